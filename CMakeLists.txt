@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.20)
+project(shipmotion VERSION 0.1.0 LANGUAGES CXX)
+
+# C++17: Simbody 3.7's headers (ContactGeometry.h) fail to compile as C++20.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Never define NDEBUG: a Simbody header changes a class layout under NDEBUG and Debian
+# built the libraries without it (a Release build with it segfaults in realizeTopology).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+
+option(SHIPMOTION_WERROR "Treat the project's own warnings as errors" OFF)
+option(SHIPMOTION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHIPMOTION_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(SHIPMOTION_FUZZ "Build the libFuzzer target for the scenario reader (needs clang)" OFF)
+
+find_package(Simbody REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+
+set(SHIPMOTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(SHIPMOTION_WERROR)
+  list(APPEND SHIPMOTION_WARNINGS -Werror)
+endif()
+if(SHIPMOTION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: model core (src/) and Simbody force elements (forces/).
+file(GLOB SHIPMOTION_SOURCES CONFIGURE_DEPENDS src/*.cpp forces/*.cpp)
+list(FILTER SHIPMOTION_SOURCES EXCLUDE REGEX ".*/src/main\\.cpp$")
+add_library(shipmotion STATIC ${SHIPMOTION_SOURCES})
+target_include_directories(shipmotion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(shipmotion PRIVATE ${SHIPMOTION_WARNINGS})
+# Imported targets: their headers count as system headers, so our warnings stay strict.
+target_link_libraries(shipmotion PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen yaml-cpp)
+target_compile_definitions(shipmotion PUBLIC SHIPMOTION_VERSION="${PROJECT_VERSION}"
+                                              SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(shipmotion_cli src/main.cpp)
+set_target_properties(shipmotion_cli PROPERTIES OUTPUT_NAME shipmotion)
+target_compile_options(shipmotion_cli PRIVATE ${SHIPMOTION_WARNINGS})
+target_link_libraries(shipmotion_cli PRIVATE shipmotion)
+
+# Scenario programs (paper figure reproductions and demos): scenarios/*.cpp.
+file(GLOB SHIPMOTION_SCENARIO_PROGRAMS CONFIGURE_DEPENDS scenarios/*.cpp)
+foreach(program_source ${SHIPMOTION_SCENARIO_PROGRAMS})
+  get_filename_component(program_name ${program_source} NAME_WE)
+  add_executable(${program_name} ${program_source})
+  target_compile_options(${program_name} PRIVATE ${SHIPMOTION_WARNINGS})
+  target_link_libraries(${program_name} PRIVATE shipmotion)
+endforeach()
+
+enable_testing()
+add_subdirectory(tests)
+
+if(SHIPMOTION_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

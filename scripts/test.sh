@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Quick start, command 2: set up, build and run the whole test suite.
+#   SHIPMOTION_SANITIZE=1  also build and run the suite under ASan + UBSan (build-asan/)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/setup.sh"
+jobs="$(nproc 2>/dev/null || echo 2)"
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
+if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
+  BUILD_DIR="$SHIPMOTION_ROOT/build-asan" CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_SANITIZE=ON -DSHIPMOTION_BENCH=OFF" \
+    source "$here/setup.sh"
+  ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs" -LE slow
+fi

@@ -1,0 +1,19 @@
+// A time history of rigid-body motion, the common result of the analytical models and the
+// simulation, so that comparing them is a join on time.
+#pragma once
+
+#include <vector>
+
+#include "src/conventions.h"
+
+namespace shipmotion {
+
+// eta[i] = [x, y, z, roll, pitch, yaw] (m, rad) of Bo relative to the initial equilibrium,
+// rates[i] its time derivative (m/s, rad/s), at time[i] (s).
+struct MotionHistory {
+  std::vector<double> time;
+  std::vector<Vector6> eta;
+  std::vector<Vector6> rates;
+};
+
+}  // namespace shipmotion

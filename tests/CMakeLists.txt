@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# One executable per tests/*_test.cpp. A test file states its ctest labels in a line
+#   // ctest-labels: unit analytic
+# (labels: unit, analytic, regression). Tests run from the build directory.
+file(GLOB SHIPMOTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(test_source ${SHIPMOTION_TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  file(STRINGS ${test_source} label_line REGEX "^// ctest-labels:" LIMIT_COUNT 1)
+  if(NOT label_line)
+    message(FATAL_ERROR "${test_source} has no '// ctest-labels:' line")
+  endif()
+  string(REGEX REPLACE "^// ctest-labels:[ ]*" "" labels "${label_line}")
+  separate_arguments(labels)
+  add_executable(${test_name} ${test_source})
+  target_compile_options(${test_name} PRIVATE ${SHIPMOTION_WARNINGS})
+  target_link_libraries(${test_name} PRIVATE shipmotion GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${test_name} PRIVATE
+      SHIPMOTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${test_name}
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+      PROPERTIES LABELS "${labels}"
+      DISCOVERY_TIMEOUT 60)
+endforeach()
