@@ -1,6 +1,8 @@
 // Rigid mass properties of a vessel or an item, in the hull frame B.
 #pragma once
 
+#include <string>
+
 #include "src/conventions.h"
 
 namespace shipmotion {
