@@ -48,6 +48,12 @@ inline Matrix3 toEigen(const SimTK::Mat33& m) {
   return out;
 }
 inline Matrix3 toEigen(const SimTK::Rotation& R) { return toEigen(R.asMat33()); }
+// R must be orthonormal (as every R_WB here is); re-orthonormalised to round-off.
+inline SimTK::Rotation toSimTKRotation(const Matrix3& R) {
+  const SimTK::Mat33 m(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                       R(2, 2));
+  return SimTK::Rotation(m);
+}
 
 // attitude R_WB from roll, pitch, yaw (rad): R_WB = Rz(yaw) Ry(pitch) Rx(roll).
 inline SimTK::Rotation rotationFromRollPitchYaw(double roll, double pitch, double yaw) {

@@ -1,0 +1,40 @@
+// A load on the hull: one physical effect (hydrostatics, damping, waves, an external
+// moment) computed from the hull's motion as a ship 6-vector [force; moment about Bo] in B.
+// The vessel force element (vessel_force.h) sums every HullLoad acting on the vessel, as
+// the added-mass treatment needs the total; hull_load_force.h wraps a single one as a
+// stand-alone Simbody force element.
+#pragma once
+
+#include <string>
+
+#include "src/conventions.h"
+
+namespace SimTK {
+class State;
+}
+
+namespace shipmotion {
+
+// the hull's motion at one evaluation: time, pose and velocity of B.
+struct HullMotion {
+  double time = 0.0;                        // s
+  Matrix3 R_WB = Matrix3::Identity();       // attitude
+  Vector3 p_WBo = Vector3::Zero();          // position of Bo in W (m)
+  Vector6 nu = Vector6::Zero();             // [u v w p q r] in B (m/s, rad/s)
+  const SimTK::State* state = nullptr;      // for loads that own state variables
+};
+
+class HullLoad {
+ public:
+  virtual ~HullLoad() = default;
+  // [Fx Fy Fz Mx My Mz] in B, moment about Bo (N, N m).
+  virtual Vector6 calcLoad(const HullMotion& motion) const = 0;
+  // potential energy of a conservative load (J); 0 for the others.
+  virtual double calcPotentialEnergy(const HullMotion& /*motion*/) const { return 0.0; }
+  // true for loads that read only the pose (no velocity, time or state variables).
+  virtual bool dependsOnlyOnPose() const { return false; }
+  // short name for output columns and messages.
+  virtual std::string name() const = 0;
+};
+
+}  // namespace shipmotion
