@@ -76,6 +76,8 @@ struct CargoSpec {
   HandOverSpec load;
   std::optional<HandOverSpec> unload;
   bool ship_crane = false;  // hook on the hull (reaction on the hull) instead of ashore
+  std::string crane;        // crane doing the hand-overs ("quay" or "ship" by default);
+                            // the reader checks that one crane's hand-overs do not overlap
 };
 
 struct TankSpec {
@@ -98,7 +100,9 @@ struct LoadSpec {
   enum class Type { kHeelingMoment, kTrimmingMoment, kYawMoment, kForce, kMoment, kWind, kThrust };
   Type type = Type::kHeelingMoment;
   std::string name;                   // column name in the outputs
-  TimeFunctionPtr value;              // N m or N (or a scale factor for kForce/kMoment)
+  TimeFunctionPtr value;              // N m or N (or a scale factor for kForce/kMoment);
+                                      // kWind: a dimensionless gust factor, default 1
+  std::string value_input;            // value as written in the file (compact JSON), for echoes
   Vector3 direction = Vector3::UnitX();  // kForce/kMoment: unit direction
   bool world_frame = false;           // kForce/kMoment: direction fixed in W instead of B
   Vector3 point = Vector3::Zero();    // kForce: point of application in B (m)
@@ -121,6 +125,7 @@ struct SimulationSpec {
 struct Scenario {
   std::string name;
   std::string file;  // the scenario file it was read from (for messages), may be empty
+  std::string description;  // free text for the report
   EnvironmentSpec environment;
   VesselSpec vessel;
   std::vector<CargoSpec> cargo;

@@ -1,0 +1,114 @@
+// Result files: atomic writes, CSV tables and JSON documents with byte-stable formatting,
+// so that identical inputs give identical files.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace shipmotion {
+
+// writes content to path.tmp, then renames it to path (atomic on POSIX file systems): a
+// reader never sees a half-written file. Creates missing parent directories. Throws
+// std::runtime_error naming the path and the system error.
+void writeFileAtomic(const std::string& path, const std::string& content);
+
+// reads a whole file; throws std::runtime_error naming the path when it cannot.
+std::string readFile(const std::string& path);
+
+// a number as a CSV cell: printf "%.10g", "-0" written as "0", non-finite as "nan", "inf",
+// "-inf".
+std::string formatNumber(double value);
+
+// a table with a header row; column names carry their unit (time_s, roll_deg, ...).
+class CsvTable {
+ public:
+  explicit CsvTable(std::vector<std::string> columns);
+  const std::vector<std::string>& getColumns() const { return columns_; }
+  size_t getRowCount() const { return rows_.size(); }
+  const std::vector<std::string>& getRow(size_t i) const { return rows_[i]; }
+  // one value per column, formatted by formatNumber; aborts on a column count mismatch.
+  void addRow(const std::vector<double>& values);
+  // cells already formatted (text cells must not contain commas, quotes or newlines).
+  void addTextRow(std::vector<std::string> cells);
+  // header and rows, comma separated, "\n" line ends.
+  std::string toString() const;
+  void write(const std::string& path) const;
+  // parses toString()'s format (no quoting); throws std::runtime_error on ragged rows.
+  static CsvTable parse(const std::string& text, const std::string& what);
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// a JSON value; objects keep their keys in insertion order, so output is deterministic.
+class JsonValue {
+ public:
+  enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject, kRaw };
+
+  JsonValue() = default;  // null
+  JsonValue(bool value);  // NOLINT: implicit on purpose, like a JSON literal
+  JsonValue(int value);
+  JsonValue(long value);
+  JsonValue(long long value);
+  JsonValue(unsigned value);
+  JsonValue(unsigned long value);
+  JsonValue(unsigned long long value);
+  JsonValue(double value);  // non-finite numbers are written as null
+  JsonValue(const char* value);
+  JsonValue(std::string value);
+
+  static JsonValue array();
+  static JsonValue object();
+  // array of numbers.
+  static JsonValue numbers(const std::vector<double>& values);
+  // JSON text inserted verbatim (must be valid JSON, e.g. from dumpCompact()).
+  static JsonValue raw(std::string json_text);
+
+  Kind getKind() const { return kind_; }
+  // object: set key (replacing an existing key in place); aborts unless an object.
+  JsonValue& set(const std::string& key, JsonValue value);
+  // object: like set, but the key goes first.
+  JsonValue& setFirst(const std::string& key, JsonValue value);
+  // array: append; aborts unless an array.
+  JsonValue& push(JsonValue value);
+  // object member or nullptr.
+  const JsonValue* find(const std::string& key) const;
+  const std::vector<std::pair<std::string, JsonValue>>& getMembers() const { return members_; }
+  const std::vector<JsonValue>& getItems() const { return items_; }
+  double getNumber() const { return number_; }
+  const std::string& getString() const { return string_; }
+  bool getBool() const { return bool_; }
+
+  // pretty-printed with two-space indent and a final newline at top level.
+  std::string dump() const;
+  // on one line, ", " and ": " separated, no final newline.
+  std::string dumpCompact() const;
+
+ private:
+  void dumpTo(std::string& out, int indent) const;
+  void dumpCompactTo(std::string& out) const;
+  Kind kind_ = Kind::kNull;
+  bool bool_ = false;
+  double number_ = 0.0;
+  std::string string_;
+  std::vector<JsonValue> items_;
+  std::vector<std::pair<std::string, JsonValue>> members_;
+};
+
+// a JSON number: shortest of %.15g / %.17g that reads back exactly; integers without a
+// fraction; non-finite as null.
+std::string formatJsonNumber(double value);
+
+// JSON string literal with escapes.
+std::string quoteJson(const std::string& text);
+
+void writeJsonFile(const std::string& path, const JsonValue& value);
+
+// summary.json protocol for interrupted runs: the summary is written with
+// "complete": false (first key) before the run starts and rewritten with "complete": true
+// at the end, so a file left by a killed run says so.
+void writeSummary(const std::string& path, JsonValue summary, bool complete);
+
+}  // namespace shipmotion
