@@ -91,6 +91,103 @@ HullMesh makeBoxHull(double length, double beam, double depth, int divisions) {
   return mesh;
 }
 
+HullMesh makeWigleyHull(double length, double beam, double draft, double depth, int n_length,
+                        int n_draft) {
+  requirePositive(length, "Wigley length", "m");
+  requirePositive(beam, "Wigley beam", "m");
+  requirePositive(draft, "Wigley draft", "m");
+  requirePositive(depth, "Wigley depth", "m");
+  if (depth < draft) {
+    std::ostringstream out;
+    out << "Wigley depth " << depth << " m is invalid; it must be >= the draft " << draft << " m";
+    throw std::invalid_argument(out.str());
+  }
+  requireCount(n_length, "Wigley n_length", 2, 100000);
+  requireCount(n_draft, "Wigley n_draft", 1, 100000);
+  HullMesh mesh;
+  {
+    std::ostringstream out;
+    out << "Wigley hull " << length << " x " << beam << " x " << draft << " (depth " << depth
+        << ") m, " << n_length << " x " << n_draft << " panels";
+    mesh.source = out.str();
+  }
+  // panel levels: n_draft over the draft, proportionally many over the freeboard
+  const int n_above =
+      depth > draft
+          ? std::max(1, static_cast<int>(std::lround(n_draft * (depth - draft) / draft)))
+          : 0;
+  const int n_z = n_draft + n_above;
+  const auto z_of = [&](int j) {
+    if (j <= n_draft) return j == n_draft ? draft : draft * j / n_draft;
+    return j == n_z ? depth : draft + (depth - draft) * (j - n_draft) / n_above;
+  };
+  const auto x_of = [&](int i) {
+    return i == n_length ? 0.5 * length : -0.5 * length + length * i / n_length;
+  };
+  // half-breadth y = (B/2)(1 - (2x/L)^2)(1 - (zd/T)^2), zd = T - z below the waterline
+  const auto half_breadth = [&](int i, int j) {
+    if (i == 0 || i == n_length || j == 0) return 0.0;
+    const double xi = 2.0 * x_of(i) / length;
+    const double zeta = j >= n_draft ? 0.0 : (draft - z_of(j)) / draft;
+    return 0.5 * beam * (1.0 - xi * xi) * (1.0 - zeta * zeta);
+  };
+  const auto on_centreline = [&](int i, int j) { return i == 0 || i == n_length || j == 0; };
+  // vertex indices of each side, [i][j] flattened; the stems and the keel are shared
+  const int m = n_z + 1;
+  std::vector<int> port((n_length + 1) * m), starboard((n_length + 1) * m);
+  for (int i = 0; i <= n_length; ++i) {
+    for (int j = 0; j <= n_z; ++j) {
+      const double y = half_breadth(i, j);
+      port[i * m + j] = static_cast<int>(mesh.vertices.size());
+      mesh.vertices.emplace_back(x_of(i), y, z_of(j));
+      if (on_centreline(i, j)) {
+        starboard[i * m + j] = port[i * m + j];
+      } else {
+        starboard[i * m + j] = static_cast<int>(mesh.vertices.size());
+        mesh.vertices.emplace_back(x_of(i), -y, z_of(j));
+      }
+    }
+  }
+  const auto add = [&](int a, int b, int c) {
+    if (a != b && b != c && c != a) mesh.triangles.push_back({a, b, c});
+  };
+  for (int i = 0; i < n_length; ++i) {
+    for (int j = 0; j < n_z; ++j) {
+      // quad corners (a, b) in in-plane axes (u, v) with u x v outward: (z, x) on the port
+      // side (outward +y), (x, z) on the starboard side
+      for (int side = 0; side < 2; ++side) {
+        const std::vector<int>& index = side == 0 ? port : starboard;
+        const int i00 = index[i * m + j];
+        const int i11 = index[(i + 1) * m + j + 1];
+        const int i10 = side == 0 ? index[i * m + j + 1] : index[(i + 1) * m + j];
+        const int i01 = side == 0 ? index[(i + 1) * m + j] : index[i * m + j + 1];
+        // diagonals mirrored about midship keep the mesh symmetric fore and aft; a
+        // diagonal joining two centreline points would lie in y = 0 on both sides
+        bool diagonal_00_11 = 2 * i + 1 < n_length;
+        if (diagonal_00_11 && on_centreline(i, j) && on_centreline(i + 1, j + 1)) {
+          diagonal_00_11 = false;
+        }
+        if (!diagonal_00_11 && on_centreline(i + 1, j) && on_centreline(i, j + 1)) {
+          diagonal_00_11 = true;
+        }
+        if (!diagonal_00_11) {
+          add(i00, i10, i01);
+          add(i10, i11, i01);
+        } else {
+          add(i00, i10, i11);
+          add(i00, i11, i01);
+        }
+      }
+    }
+    // flat deck at z = depth, outward +z: starboard edge forward, port edge aft
+    const int s0 = starboard[i * m + n_z], s1 = starboard[(i + 1) * m + n_z];
+    const int p0 = port[i * m + n_z], p1 = port[(i + 1) * m + n_z];
+    add(s0, s1, p1);
+    add(s0, p1, p0);
+  }
+  return mesh;
+}
+
 double enclosedVolume(const HullMesh& mesh) {
   // divergence theorem: V = (1/6) sum p0 . (p1 x p2)
   double six_volume = 0.0;

@@ -225,5 +225,28 @@ TEST(Hydrostatics, YawDoesNotChangeVolumeOrWaterplaneInertiaSum) {
   expectRelNear(yawed.p_WF.x(), 7.0, 1e-9, "x_F");
 }
 
+TEST(Hydrostatics, WigleyDisplacementConvergesAtSecondOrder) {
+  // V = 4 L B T / 9 (PHYSICS.md section 4) at the design draft
+  const double L = 100, B = 10, T = 6.25, D = 10;
+  const double V_exact = 4 * L * B * T / 9;
+  std::vector<double> errors;
+  for (int n : {16, 32, 64, 128}) {
+    const HullMesh wigley = makeWigleyHull(L, B, T, D, n, n / 4);
+    const SubmergedProperties sub = computeSubmerged(wigley, poseFrom(0, 0, 0, {0, 0, -T}));
+    errors.push_back(std::abs(sub.volume - V_exact) / V_exact);
+    // the waterline is a mesh line, so the waterplane is the polygon of the waterline
+    // points; its area converges to (2/3) L B
+    EXPECT_NEAR(sub.waterplane_area, 2.0 / 3.0 * L * B, 0.02 * L * B);
+    EXPECT_NEAR(sub.p_WC.x(), 0.0, 1e-9 * L);
+    EXPECT_NEAR(sub.p_WC.y(), 0.0, 1e-9 * L);
+  }
+  for (size_t k = 0; k + 1 < errors.size(); ++k) {
+    const double order = std::log2(errors[k] / errors[k + 1]);
+    EXPECT_NEAR(order, 2.0, 0.15) << "refinement " << k << " errors " << errors[k] << " -> "
+                                  << errors[k + 1];
+  }
+  EXPECT_LT(errors.back(), 1e-3);
+}
+
 }  // namespace
 }  // namespace shipmotion
