@@ -135,6 +135,9 @@ class PiecewiseLinear final : public TimeFunction {
 
   std::vector<double> breakpoints() const override { return breaks_; }
 
+  double before() const { return a_left_; }
+  const std::vector<Piece>& knots() const { return knots_; }
+
  private:
   // index of the last knot <= t, or -1 left of all knots.
   long locate(double t) const {
@@ -174,6 +177,9 @@ class Sinusoid final : public TimeFunction {
            A_ * (cs_ * xMinusSin(w_ * t) + cc_ * 2.0 * half * half) / (w_ * w_);
   }
 
+  double mean() const { return mean_; }
+  TimeFunctionTerms::Harmonic harmonic() const { return {w_, A_ * cs_, A_ * cc_}; }
+
  private:
   double mean_, A_, w_, cs_, cc_;
 };
@@ -196,6 +202,8 @@ class Sum final : public TimeFunction {
     for (const auto& f : terms_) s += f->secondIntegral(t);
     return s;
   }
+  const std::vector<TimeFunctionPtr>& terms() const { return terms_; }
+
   std::vector<double> breakpoints() const override {
     std::vector<double> all;
     for (const auto& f : terms_) {
@@ -218,6 +226,9 @@ class Scaled final : public TimeFunction {
   double integral(double t) const override { return k_ * f_->integral(t); }
   double secondIntegral(double t) const override { return k_ * f_->secondIntegral(t); }
   std::vector<double> breakpoints() const override { return f_->breakpoints(); }
+
+  double factor() const { return k_; }
+  const TimeFunction& inner() const { return *f_; }
 
  private:
   double k_;
@@ -250,7 +261,78 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return cells;
 }
 
+// piecewise-linear part of terms at t: right-limit value and slope.
+std::pair<double, double> evaluateLinearPart(const TimeFunctionTerms& terms, double t) {
+  const auto& p = terms.pieces;
+  const auto it = std::upper_bound(p.begin(), p.end(), t,
+                                   [](double x, const TimeFunctionTerms::Piece& q) { return x < q.t; });
+  if (it == p.begin()) return {terms.before, 0.0};
+  const TimeFunctionTerms::Piece& q = *(it - 1);
+  return {q.a + q.b * (t - q.t), q.b};
+}
+
+// terms of a + b.
+TimeFunctionTerms addTerms(const TimeFunctionTerms& x, const TimeFunctionTerms& y) {
+  TimeFunctionTerms sum;
+  sum.before = x.before + y.before;
+  std::vector<double> knots;
+  for (const auto& q : x.pieces) knots.push_back(q.t);
+  for (const auto& q : y.pieces) knots.push_back(q.t);
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  for (double t : knots) {
+    const auto [ax, bx] = evaluateLinearPart(x, t);
+    const auto [ay, by] = evaluateLinearPart(y, t);
+    sum.pieces.push_back({t, ax + ay, bx + by});
+  }
+  sum.harmonics = x.harmonics;
+  sum.harmonics.insert(sum.harmonics.end(), y.harmonics.begin(), y.harmonics.end());
+  return sum;
+}
+
 }  // namespace
+
+std::optional<TimeFunctionTerms> decompose(const TimeFunction& f) {
+  TimeFunctionTerms terms;
+  if (const auto* c = dynamic_cast<const Constant*>(&f)) {
+    terms.before = c->value(0.0);
+    return terms;
+  }
+  if (const auto* pl = dynamic_cast<const PiecewiseLinear*>(&f)) {
+    terms.before = pl->before();
+    for (const auto& k : pl->knots()) terms.pieces.push_back({k.t, k.a, k.b});
+    return terms;
+  }
+  if (const auto* s = dynamic_cast<const Sinusoid*>(&f)) {
+    terms.before = s->mean();
+    terms.harmonics.push_back(s->harmonic());
+    return terms;
+  }
+  if (const auto* sum = dynamic_cast<const Sum*>(&f)) {
+    for (const auto& term : sum->terms()) {
+      const auto part = decompose(*term);
+      if (!part) return std::nullopt;
+      terms = addTerms(terms, *part);
+    }
+    return terms;
+  }
+  if (const auto* scaled = dynamic_cast<const Scaled*>(&f)) {
+    auto inner = decompose(scaled->inner());
+    if (!inner) return std::nullopt;
+    const double k = scaled->factor();
+    inner->before *= k;
+    for (auto& q : inner->pieces) {
+      q.a *= k;
+      q.b *= k;
+    }
+    for (auto& h : inner->harmonics) {
+      h.sin_coefficient *= k;
+      h.cos_coefficient *= k;
+    }
+    return inner;
+  }
+  return std::nullopt;
+}
 
 TimeFunctionPtr makeConstant(double value) {
   requireFinite("makeConstant", "value", value);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,5 +61,27 @@ TimeFunctionPtr makeSum(std::vector<TimeFunctionPtr> terms);
 
 // f(t) = factor * g(t).
 TimeFunctionPtr makeScaled(double factor, TimeFunctionPtr f);
+
+// the exact structure of a function built by the factories above: a piecewise-linear part
+// plus harmonics, f(t) = pl(t) + sum_k [s_k sin(w_k t) + c_k cos(w_k t)]. the analytical
+// models use it for closed-form Duhamel integrals.
+struct TimeFunctionTerms {
+  struct Piece {
+    double t;  // knot (s); the piece holds from t to the next knot
+    double a;  // value at the knot (right limit)
+    double b;  // slope until the next knot (unit/s)
+  };
+  struct Harmonic {
+    double omega;            // rad/s, > 0
+    double sin_coefficient;  // unit
+    double cos_coefficient;  // unit
+  };
+  double before = 0.0;          // piecewise-linear part left of the first knot
+  std::vector<Piece> pieces;    // knots strictly increasing
+  std::vector<Harmonic> harmonics;
+};
+
+// the terms of f, or nullopt when f (or one of its terms) is not built by the factories.
+std::optional<TimeFunctionTerms> decompose(const TimeFunction& f);
 
 }  // namespace shipmotion

@@ -215,6 +215,35 @@ TEST(TimeFunction, SumAndScaled) {
   EXPECT_EQ(makeSum({})->value(1.0), 0.0);
 }
 
+TEST(TimeFunction, DecomposeReproducesValues) {
+  const auto f = makeSum({makeRamp(1.0, 2.0, 0.0, 4.0), makeScaled(-3.0, makeSine(1.0, 5.0, 0.3, 2.0)),
+                          makeStep(0.5, 1.0), makeCosine(0.5, 2.0, -0.2, 0.0),
+                          makeTable({{-1.0, 2.0}, {2.5, -1.0}})});
+  const auto terms = decompose(*f);
+  ASSERT_TRUE(terms.has_value());
+  EXPECT_EQ(terms->harmonics.size(), 2u);
+  for (double t : {-3.0, 0.0, 0.7, 1.5, 2.5, 4.0}) {
+    double v = terms->before;
+    for (const auto& q : terms->pieces)
+      if (t >= q.t) v = q.a + q.b * (t - q.t);
+    for (const auto& h : terms->harmonics)
+      v += h.sin_coefficient * std::sin(h.omega * t) + h.cos_coefficient * std::cos(h.omega * t);
+    expectRel(v, f->value(t));
+  }
+}
+
+struct UserFunction final : TimeFunction {
+  double value(double t) const override { return t * t; }
+  double integral(double t) const override { return t * t * t / 3.0; }
+  double secondIntegral(double t) const override { return t * t * t * t / 12.0; }
+};
+
+TEST(TimeFunction, DecomposeOfUserFunctionIsEmpty) {
+  const TimeFunctionPtr user = std::make_shared<UserFunction>();
+  EXPECT_FALSE(decompose(*makeSum({makeConstant(1.0), user})).has_value());
+  EXPECT_TRUE(user->breakpoints().empty());
+}
+
 std::string writeTemp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
