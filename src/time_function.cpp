@@ -334,6 +334,46 @@ std::optional<TimeFunctionTerms> decompose(const TimeFunction& f) {
   return std::nullopt;
 }
 
+TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms) {
+  requireFinite("makeFromTerms", "before", terms.before);
+  std::vector<PiecewiseLinear::Piece> pieces;
+  std::vector<double> breaks;
+  double left_value = terms.before, left_slope = 0.0, left_t = 0.0;
+  for (size_t k = 0; k < terms.pieces.size(); ++k) {
+    const auto& q = terms.pieces[k];
+    const std::string at = "pieces[" + std::to_string(k) + "]";
+    requireFinite("makeFromTerms", at + ".t (s)", q.t);
+    requireFinite("makeFromTerms", at + ".a", q.a);
+    requireFinite("makeFromTerms", at + ".b", q.b);
+    if (k > 0 && !(q.t > left_t)) {
+      throwInvalid("makeFromTerms", at + ".t (s)", q.t, "> the previous knot (strictly increasing)");
+    }
+    // a knot is a breakpoint where the value jumps or the slope changes
+    const double left_limit = k == 0 ? left_value : left_value + left_slope * (q.t - left_t);
+    if (q.a != left_limit || q.b != left_slope) breaks.push_back(q.t);
+    pieces.push_back({q.t, q.a, q.b});
+    left_value = q.a;
+    left_slope = q.b;
+    left_t = q.t;
+  }
+  TimeFunctionPtr linear =
+      std::make_shared<PiecewiseLinear>(terms.before, std::move(pieces), std::move(breaks));
+  if (terms.harmonics.empty()) return linear;
+  std::vector<TimeFunctionPtr> all{linear};
+  for (size_t k = 0; k < terms.harmonics.size(); ++k) {
+    const auto& h = terms.harmonics[k];
+    const std::string at = "harmonics[" + std::to_string(k) + "]";
+    requireFinite("makeFromTerms", at + ".sin_coefficient", h.sin_coefficient);
+    requireFinite("makeFromTerms", at + ".cos_coefficient", h.cos_coefficient);
+    if (!(h.omega > 0.0) || !std::isfinite(h.omega)) {
+      throwInvalid("makeFromTerms", at + ".omega (rad/s)", h.omega, "finite and > 0");
+    }
+    all.push_back(std::make_shared<Sinusoid>(0.0, 1.0, h.omega, h.sin_coefficient,
+                                             h.cos_coefficient));
+  }
+  return std::make_shared<Sum>(std::move(all));
+}
+
 TimeFunctionPtr makeConstant(double value) {
   requireFinite("makeConstant", "value", value);
   return std::make_shared<Constant>(value);

@@ -84,4 +84,8 @@ struct TimeFunctionTerms {
 // the terms of f, or nullopt when f (or one of its terms) is not built by the factories.
 std::optional<TimeFunctionTerms> decompose(const TimeFunction& f);
 
+// the function with these terms, collapsed into one piecewise-linear part plus harmonics
+// (fast to evaluate; makeFromTerms(*decompose(f)) equals f). knots must be strictly increasing.
+TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms);
+
 }  // namespace shipmotion

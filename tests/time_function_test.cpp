@@ -232,6 +232,18 @@ TEST(TimeFunction, DecomposeReproducesValues) {
   }
 }
 
+TEST(TimeFunction, MakeFromTermsEqualsOriginal) {
+  const auto f = makeSum({makeRamp(1.0, 2.0, 0.0, 4.0), makeSine(1.0, 5.0, 0.3, 2.0),
+                          makeStep(0.5, 1.0), makeScaled(2.0, makeRamp(1.0, 2.0, 0.0, 1.0))});
+  const auto g = makeFromTerms(*decompose(*f));
+  for (double t : {-1.0, 0.2, 0.5, 1.5, 3.0, 9.0}) {
+    expectRel(g->value(t), f->value(t));
+    expectRel(g->integral(t), f->integral(t));
+    expectRel(g->secondIntegral(t), f->secondIntegral(t));
+  }
+  EXPECT_EQ(g->breakpoints(), f->breakpoints());
+}
+
 struct UserFunction final : TimeFunction {
   double value(double t) const override { return t * t; }
   double integral(double t) const override { return t * t * t / 3.0; }
