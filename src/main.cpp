@@ -1,13 +1,12 @@
 // The shipmotion command.
-#include <cstdio>
+#include <iostream>
 #include <string>
+#include <vector>
+
+#include "src/cli.h"
 
 int main(int argc, char** argv) {
-  const std::string command = argc > 1 ? argv[1] : "";
-  if (command == "--version") {
-    std::printf("shipmotion %s\n", SHIPMOTION_VERSION);
-    return 0;
-  }
-  std::fprintf(stderr, "usage: shipmotion --version\n");
-  return 2;
+  shipmotion::installInterruptHandler();
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  return shipmotion::runCli(args, std::cout, std::cerr);
 }
