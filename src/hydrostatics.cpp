@@ -65,14 +65,21 @@ SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose)
   const Matrix3& R_WB = pose.R_WB;
   const Vector3& p_WBo = pose.p_WBo;
   const Vector3* v_B = mesh.vertices.data();
+  const Vector3 r_z = R_WB.row(2).transpose();  // z_W = r_z . p_BoV + z_WBo
   for (const auto& t : mesh.triangles) {
-    const Vector3 p[3] = {R_WB * v_B[t[0]] + p_WBo, R_WB * v_B[t[1]] + p_WBo,
-                          R_WB * v_B[t[2]] + p_WBo};
+    // heights first: dry triangles (about half the hull) cost three dot products
+    const double z[3] = {r_z.dot(v_B[t[0]]) + p_WBo.z(), r_z.dot(v_B[t[1]]) + p_WBo.z(),
+                         r_z.dot(v_B[t[2]]) + p_WBo.z()};
     // a vertex on the waterplane counts as dry, so a face lying in z = 0 is the lid,
     // not wetted surface
-    const bool dry[3] = {p[0].z() >= 0.0, p[1].z() >= 0.0, p[2].z() >= 0.0};
+    const bool dry[3] = {z[0] >= 0.0, z[1] >= 0.0, z[2] >= 0.0};
     const int n_dry = int(dry[0]) + int(dry[1]) + int(dry[2]);
     if (n_dry == 3) continue;
+    Vector3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      const Vector3& v = v_B[t[k]];
+      p[k] = Vector3(R_WB.row(0).dot(v) + p_WBo.x(), R_WB.row(1).dot(v) + p_WBo.y(), z[k]);
+    }
     if (n_dry == 0) {
       addTriangle(p[0], p[1], p[2], s);
       continue;
