@@ -33,7 +33,10 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
   int best_distance = 0;
   const int limit = std::max(2, static_cast<int>(word.size()) / 3);
   for (const auto& candidate : candidates) {
-    const int distance = editDistance(word, candidate);
+    int distance = editDistance(word, candidate);
+    // a word that starts the candidate ("heeling" for "heeling_moment") is close too
+    if (word.size() >= 3 && candidate.compare(0, word.size(), word) == 0)
+      distance = std::min(distance, limit);
     if (distance <= limit && (best.empty() || distance < best_distance)) {
       best = candidate;
       best_distance = distance;
