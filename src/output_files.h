@@ -97,7 +97,7 @@ class JsonValue {
   std::vector<std::pair<std::string, JsonValue>> members_;
 };
 
-// a JSON number: shortest of %.15g / %.17g that reads back exactly; integers without a
+// a JSON number: the shortest of %.15g, %.16g, %.17g that reads back exactly; integers without a
 // fraction; non-finite as null.
 std::string formatJsonNumber(double value);
 
