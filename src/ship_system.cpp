@@ -43,7 +43,57 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(std::make_shared<DampingLoad>(model.damping));
   }
   for (const auto& load : model.loads) vessel_force_->addLoad(load);
+  if (model.cargo && !model.cargo->empty()) {
+    const SimTK::Body::Rigid empty_slot(SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
+    for (const auto& item : model.cargo->getItems()) {
+      item_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(item.properties.p_BG)), empty_slot,
+                               SimTK::Transform());
+    }
+    for (const auto& tank : model.cargo->getTanks()) {
+      tank_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(tank.centre)), empty_slot,
+                               SimTK::Transform());
+    }
+    cargo_load_ = std::make_shared<CargoLoad>(model.cargo, model.gravity);
+    vessel_force_->addLoad(cargo_load_);
+    setSlotMasses(0.0);
+  }
   system_.realizeTopology();
+}
+
+void ShipSystem::setSlotMasses(double t) {
+  const CargoPlan& plan = *model_.cargo;
+  for (size_t i = 0; i < item_slots_.size(); ++i) {
+    const CargoItem& item = plan.getItems()[i];
+    MassProperties in_slot;  // about the slot frame at the item's G
+    if (CargoPlan::isAttached(item, t)) {
+      in_slot.mass = item.properties.mass;
+      in_slot.I_G_B = item.properties.I_G_B;
+    }
+    item_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
+  }
+  std::vector<MassProperties> folded(tank_slots_.size());
+  for (size_t i = 0; i < tank_slots_.size(); ++i) {
+    const int tank = static_cast<int>(i);
+    folded[i] = plan.calcTankWater(tank, plan.getTankVolume(tank, t));
+    MassProperties in_slot = folded[i];  // about the slot frame at the tank centre
+    in_slot.p_BG -= plan.getTanks()[i].centre;
+    tank_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
+  }
+  cargo_load_->setFoldedWater(std::move(folded));
+  vessel_force_->setRigidMassProperties(plan.calcMassProperties(model_.lightship, t));
+}
+
+SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {
+  if (!cargo_load_) return state;
+  setSlotMasses(state.getTime());
+  system_.realizeTopology();
+  SimTK::State carried = system_.getDefaultState();
+  carried.setTime(state.getTime());
+  carried.updQ() = state.getQ();
+  carried.updU() = state.getU();
+  carried.updZ() = state.getZ();
+  system_.realize(carried, SimTK::Stage::Velocity);
+  return carried;
 }
 
 SimTK::State ShipSystem::makeState(const HullPose& pose, const Vector6& nu) const {

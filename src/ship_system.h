@@ -1,10 +1,21 @@
 // Builds the Simbody model of a vessel: the hull as a Free body from Ground, Simbody's
 // gravity on the rigid masses, and one VesselForce carrying hydrostatics, damping, the
 // other loads and the added-mass correction.
+//
+// Cargo items and ballast water are bodies of their own: one MobilizedBody::Weld slot on
+// the hull per item (frame at its centre of gravity) and per tank (frame at the tank
+// centre). Simbody fixes mass properties at Topology stage, so the cargo plan is applied
+// at events: the slots' masses are set (zero when an item is not on board), the topology
+// realized again and the state (t, q, u, z) carried over. Velocities are unchanged, as the
+// item arrives moving with the hull (m dv/dt = F).
 #pragma once
+
+#include <memory>
+#include <vector>
 
 #include <Simbody.h>
 
+#include "forces/cargo_load.h"
 #include "forces/vessel_force.h"
 #include "src/hydrostatics.h"
 #include "src/vessel_model.h"
@@ -19,6 +30,15 @@ class ShipSystem {
 
   // a realized (Velocity stage) state with Bo at `pose` and the hull moving with nu.
   SimTK::State makeState(const HullPose& pose, const Vector6& nu = Vector6::Zero()) const;
+
+  // sets the slots' masses to the cargo plan at state's time and returns the state carried
+  // over to the new topology, realized to Velocity stage; the integrator must then be
+  // initialized with it.
+  SimTK::State applyCargoPlan(const SimTK::State& state);
+  // the rigid mass of the vessel the slots hold now.
+  const MassProperties& getRigidMassProperties() const {
+    return vessel_force_->getRigidMassProperties();
+  }
 
   // the hull's pose and nu in `state` (Position / Velocity stage).
   HullMotion getMotion(const SimTK::State& state) const;
@@ -41,6 +61,11 @@ class ShipSystem {
   SimTK::MobilizedBody::Free hull_;
   VesselForce* vessel_force_;  // owned by the Force::Custom below
   SimTK::Force::Custom vessel_force_handle_;
+  std::vector<SimTK::MobilizedBody::Weld> item_slots_;
+  std::vector<SimTK::MobilizedBody::Weld> tank_slots_;
+  std::shared_ptr<CargoLoad> cargo_load_;
+
+  void setSlotMasses(double t);
 };
 
 // Simbody mass properties (inertia about the body origin) from ours (inertia about G).

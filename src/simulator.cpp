@@ -1,5 +1,6 @@
 #include "src/simulator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -31,17 +32,67 @@ const HydrostaticLoad& findHydrostatics(const ShipSystem& ship) {
   throw std::logic_error("ship system without hydrostatics");
 }
 
-OutputRow makeRow(const ShipSystem& ship, const HydrostaticLoad& hydrostatics,
-                  const SimTK::State& state) {
+// the loading-condition part of a row, from the submerged geometry and the plan
+struct RowContext {
+  const ShipSystem& ship;
+  const HydrostaticLoad& hydrostatics;
+  double x_fwd, x_aft;  // m, ends of the hull in B
+  bool record_energy;
+};
+
+OutputRow makeRow(const RowContext& context, const SimTK::State& state) {
+  const ShipSystem& ship = context.ship;
   const HullMotion motion = ship.getMotion(state);
   OutputRow row;
   row.time = state.getTime();
   const Vector3 rpy = rollPitchYawFromRotation(ship.getHull().getBodyRotation(state));
   row.eta << motion.p_WBo, rpy;
   row.nu = motion.nu;
-  row.submerged_volume = hydrostatics.calcSubmerged(motion).volume;
-  row.energy = ship.calcTotalEnergy(state);
+  const SubmergedProperties submerged = context.hydrostatics.calcSubmerged(motion);
+  row.submerged_volume = submerged.volume;
+  if (context.record_energy) row.energy = ship.calcTotalEnergy(state);
+
+  const VesselModel& model = ship.getModel();
+  row.mass = model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time)
+                         : model.lightship;
+  const auto depth = [&](double x) { return -(motion.p_WBo + motion.R_WB * Vector3(x, 0, 0)).z(); };
+  row.draft_mid = depth(0.0);
+  row.draft_fwd = depth(context.x_fwd);
+  row.draft_aft = depth(context.x_aft);
+  if (submerged.volume > 0.0) {
+    // second moments of the waterplane about the ship's own horizontal axes (yaw psi)
+    const double psi = rpy[2], c = std::cos(psi), s = std::sin(psi);
+    const double I_T = c * c * submerged.waterplane_Ixx + s * s * submerged.waterplane_Iyy -
+                       2 * s * c * submerged.waterplane_Ixy;
+    const double I_L = s * s * submerged.waterplane_Ixx + c * c * submerged.waterplane_Iyy +
+                       2 * s * c * submerged.waterplane_Ixy;
+    const double z_G = (motion.p_WBo + motion.R_WB * row.mass.p_BG).z();
+    row.GM_T = submerged.p_WC.z() + I_T / submerged.volume - z_G;
+    row.GM_L = submerged.p_WC.z() + I_L / submerged.volume - z_G;
+  }
+  if (model.cargo) {
+    row.free_surface_correction = model.cargo->calcFreeSurfaceMoment(row.time) / row.mass.mass;
+    row.hook_load = model.cargo->calcHookLoad(row.time, model.gravity);
+    for (const auto& item : model.cargo->getItems()) {
+      row.items_on_board += CargoPlan::isAttached(item, row.time) ? 1 : 0;
+    }
+  }
   return row;
+}
+
+// cargo events, and folds of the ballast water while it flows
+std::vector<double> collectEventTimes(const VesselModel& model, const SimulationOptions& options) {
+  if (!model.cargo) return {};
+  std::vector<double> times = model.cargo->getEventTimes(options.duration);
+  for (const auto& transfer : model.cargo->getTransfers()) {
+    for (double t = transfer.start + options.ballast_fold_interval; t < transfer.end();
+         t += options.ballast_fold_interval) {
+      if (t <= options.duration) times.push_back(t);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
 }
 
 }  // namespace
@@ -65,6 +116,9 @@ void validateSimulationOptions(const SimulationOptions& options) {
   if (!(options.accuracy > 0.0 && options.accuracy <= 0.1)) {
     fail("accuracy", options.accuracy, "(0, 0.1]");
   }
+  if (!(options.ballast_fold_interval > 0.0) || !std::isfinite(options.ballast_fold_interval)) {
+    fail("ballast_fold_interval", options.ballast_fold_interval, "finite and > 0 s");
+  }
   if (!(options.capsize_heel > 0.0 && options.capsize_heel <= kPi)) {
     fail("capsize_heel", options.capsize_heel, "(0, pi] rad");
   }
@@ -82,8 +136,16 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
   validateSimulationOptions(options);
   const auto wall_start = std::chrono::steady_clock::now();
   const HydrostaticLoad& hydrostatics = findHydrostatics(ship);
-  const double hull_volume = enclosedVolume(hydrostatics.getMesh());
+  const HullMesh& mesh = hydrostatics.getMesh();
+  const double hull_volume = enclosedVolume(mesh);
+  RowContext context{ship, hydrostatics, -1e300, 1e300, options.record_energy};
+  for (const auto& vertex : mesh.vertices) {
+    context.x_fwd = std::max(context.x_fwd, vertex.x());
+    context.x_aft = std::min(context.x_aft, vertex.x());
+  }
 
+  SimulationResult result;
+  result.event_times = collectEventTimes(ship.getModel(), options);
   SimTK::State state = ship.makeState(options.initial_pose, options.initial_nu);
   std::unique_ptr<SimTK::Integrator> integrator =
       makeIntegrator(options.integrator, ship.getSystem());
@@ -91,14 +153,13 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
   integrator->setFinalTime(options.duration);
   integrator->initialize(state);
 
-  SimulationResult result;
   const auto stop = [&](StopReason reason, const std::string& message) {
     result.stop_reason = reason;
     result.stop_message = message;
   };
   // a row is kept, then checked: the row that shows the failure is part of the record
   const auto recordAndCheck = [&](const SimTK::State& current) {
-    const OutputRow row = makeRow(ship, hydrostatics, current);
+    const OutputRow row = makeRow(context, current);
     result.rows.push_back(row);
     std::ostringstream out;
     if (!row.eta.allFinite() || !row.nu.allFinite()) {
@@ -117,21 +178,41 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
     return result.stop_reason == StopReason::kCompleted;
   };
 
+  // march over the union of output times and event times; an event and an output at the
+  // same time (within 1e-9 s) are one stop, the event applied before the row is taken
   bool running = recordAndCheck(integrator->getState());
-  for (long k = 1; running; ++k) {
-    const double t_report = std::min(k * options.output_interval, options.duration);
+  size_t next_event = 0;
+  long next_output = 1;
+  while (running) {
+    const double t_output = std::min(next_output * options.output_interval, options.duration);
+    const double t_event = next_event < result.event_times.size()
+                               ? result.event_times[next_event]
+                               : SimTK::Infinity;
+    const bool at_event = t_event <= t_output + 1e-9;
+    const bool at_output = t_output <= t_event + 1e-9;
+    const double target = at_event ? t_event : t_output;
     try {
-      integrator->stepTo(t_report);
+      integrator->stepTo(target, t_event);
+      if (at_event) {
+        // initialize() restarts the integrator's statistics
+        result.steps += integrator->getNumStepsTaken();
+        result.force_evaluations += integrator->getNumRealizations();
+        integrator->initialize(ship.applyCargoPlan(integrator->getState()));
+        ++next_event;
+      }
     } catch (const std::exception& error) {
       stop(StopReason::kIntegratorFailure,
            std::string("the integrator failed: ") + error.what());
       break;
     }
-    running = recordAndCheck(integrator->getState());
-    if (t_report >= options.duration) break;
+    if (at_output) {
+      running = recordAndCheck(integrator->getState());
+      ++next_output;
+      if (t_output >= options.duration) break;
+    }
   }
-  result.steps = integrator->getNumStepsTaken();
-  result.force_evaluations = integrator->getNumRealizations();
+  result.steps += integrator->getNumStepsTaken();
+  result.force_evaluations += integrator->getNumRealizations();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -17,6 +17,10 @@ struct SimulationOptions {
   double capsize_heel = kPi / 2;   // rad: stop when |roll| exceeds it
   HullPose initial_pose;
   Vector6 initial_nu = Vector6::Zero();
+  // ballast water is folded into the tanks' rigid slots every fold_interval seconds while
+  // it flows (the weight is exact at every instant; the inertia lags by at most one interval)
+  double ballast_fold_interval = 10.0;  // s, > 0
+  bool record_energy = false;  // fill OutputRow::energy (costs one force evaluation a row)
 };
 
 // one output row: the state of the vessel at `time`.
@@ -26,6 +30,16 @@ struct OutputRow {
   Vector6 nu = Vector6::Zero();      // [u v w p q r] in B (m/s, rad/s)
   double submerged_volume = 0.0;     // m^3
   double energy = 0.0;               // J, kinetic (incl. added mass) + potential
+  // loading condition
+  MassProperties mass;               // rigid mass of the vessel now, G and inertia in B
+  double draft_mid = 0.0;            // m, depth of the keel below the surface at midship
+  double draft_fwd = 0.0;            // m, at the forward end of the hull (max x)
+  double draft_aft = 0.0;            // m, at the aft end (min x)
+  double GM_T = 0.0;                 // m, from the current waterplane: z_C + I_T / V - z_G
+  double GM_L = 0.0;                 // m, likewise about the transverse axis
+  double free_surface_correction = 0.0;  // m, sum(rho_w i_t) / Delta, to subtract from GM_T
+  double hook_load = 0.0;            // N carried by the crane hooks
+  int items_on_board = 0;            // cargo items attached to the hull
 };
 
 enum class StopReason { kCompleted, kNotFinite, kSinking, kCapsize, kIntegratorFailure };
@@ -34,6 +48,7 @@ struct SimulationResult {
   std::vector<OutputRow> rows;
   StopReason stop_reason = StopReason::kCompleted;
   std::string stop_message;   // why the run stopped early, empty when completed
+  std::vector<double> event_times;  // s, cargo and ballast events handled exactly
   long steps = 0;             // integrator steps taken
   long force_evaluations = 0; // realizations of the derivatives
   double wall_time = 0.0;     // s

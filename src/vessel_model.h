@@ -7,6 +7,7 @@
 
 #include "forces/damping_force.h"
 #include "forces/hull_load.h"
+#include "src/cargo_plan.h"
 #include "src/hull_mesh.h"
 #include "src/mass_properties.h"
 
@@ -21,6 +22,8 @@ struct VesselModel {
   double gravity = kDefaultGravity;             // m/s^2
   // every load besides hydrostatics and damping (external moments, waves, resistance)
   std::vector<std::shared_ptr<const HullLoad>> loads;
+  // cargo items and ballast tanks; may be null (no cargo)
+  std::shared_ptr<const CargoPlan> cargo;
 };
 
 }  // namespace shipmotion

@@ -175,6 +175,7 @@ double rollEnergyDrift(double accuracy, double* total_energy, double* exchanged_
   options.duration = 10 * period;
   options.output_interval = period / 20;
   options.accuracy = accuracy;
+  options.record_energy = true;
   const SimulationResult result = simulate(ship, options);
   EXPECT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
   const double e0 = result.rows.front().energy;

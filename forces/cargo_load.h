@@ -1,0 +1,34 @@
+// The loads of the cargo plan on the hull that the rigid slots do not carry:
+// - the hoist during a crane hand-over: an upward force (1 - s(t)) m g at the item's centre
+//   of gravity, s the share the hull supports (CargoPlan::supportedFraction); for a ship's
+//   crane the reaction, the same force downward, acts at the hook on the hull;
+// - ballast water between folds: the slots carry the water folded at the last fold; this
+//   load adds the weight of the water now, at its centroid now, minus that folded weight,
+//   so the statics are exact at every instant (PHYSICS.md section 2; issue 4).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "forces/hull_load.h"
+#include "src/cargo_plan.h"
+
+namespace shipmotion {
+
+class CargoLoad : public HullLoad {
+ public:
+  CargoLoad(std::shared_ptr<const CargoPlan> plan, double gravity);
+
+  Vector6 calcLoad(const HullMotion& motion) const override;
+  std::string name() const override { return "cargo"; }
+
+  // the water each tank's slot carries from now on (mass properties in B).
+  void setFoldedWater(std::vector<MassProperties> folded) { folded_water_ = std::move(folded); }
+
+ private:
+  std::shared_ptr<const CargoPlan> plan_;
+  double gravity_;
+  std::vector<MassProperties> folded_water_;
+};
+
+}  // namespace shipmotion
