@@ -192,7 +192,11 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
     const bool at_output = t_output <= t_event + 1e-9;
     const double target = at_event ? t_event : t_output;
     try {
-      integrator->stepTo(target, t_event);
+      // stepTo returns at once after initialize() (StartOfContinuousInterval): step until
+      // the integrator has reached the target
+      while (integrator->getTime() < target) {
+        if (integrator->stepTo(target, t_event) == SimTK::Integrator::EndOfSimulation) break;
+      }
       if (at_event) {
         // initialize() restarts the integrator's statistics
         result.steps += integrator->getNumStepsTaken();
