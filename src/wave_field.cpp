@@ -121,36 +121,45 @@ double WaveField::calcRampFactor(double time) const {
 }
 
 double WaveField::calcElevation(double x, double y, double time) const {
-  const double ramp = calcRampFactor(time);
-  if (ramp == 0.0) return 0.0;
-  double zeta = 0.0;
-  for (const WaveComponent& c : components_) {
-    const double theta = c.wave_number * (x * std::cos(c.heading) + y * std::sin(c.heading)) -
-                         c.omega * time + c.phase;
-    zeta += c.amplitude * std::cos(theta);
-  }
-  return ramp * zeta;
+  return WaveSnapshot(*this, time).calcElevation(x, y);
 }
 
 double WaveField::calcPressureHead(const Vector3& p_W, double time) const {
-  const double ramp = calcRampFactor(time);
-  if (ramp == 0.0) return 0.0;
+  return WaveSnapshot(*this, time).calcPressureHead(p_W);
+}
+
+WaveSnapshot::WaveSnapshot(const WaveField& field, double time) : depth_(field.getDepth()) {
+  const double ramp = field.calcRampFactor(time);
+  if (ramp == 0.0) return;
+  terms_.reserve(field.getComponents().size());
+  for (const WaveComponent& c : field.getComponents()) {
+    if (c.amplitude == 0.0) continue;
+    const double k = c.wave_number;
+    terms_.push_back({ramp * c.amplitude, k * std::cos(c.heading), k * std::sin(c.heading), k,
+                      c.phase - c.omega * time});
+    amplitude_bound_ += ramp * c.amplitude;
+  }
+}
+
+double WaveSnapshot::calcElevation(double x, double y) const {
+  double zeta = 0.0;
+  for (const Term& c : terms_) zeta += c.amplitude * std::cos(c.kx * x + c.ky * y + c.phase);
+  return zeta;
+}
+
+double WaveSnapshot::calcPressureHead(const Vector3& p_W) const {
   // above the mean surface: the value at z = 0; below the seabed: the value at the seabed
   double z = std::min(p_W.z(), 0.0);
-  if (!std::isinf(depth_)) z = std::max(z, -depth_);
+  const bool deep = std::isinf(depth_);
+  if (!deep) z = std::max(z, -depth_);
   double head = 0.0;
-  for (const WaveComponent& c : components_) {
-    const double k = c.wave_number;
-    const double theta =
-        k * (p_W.x() * std::cos(c.heading) + p_W.y() * std::sin(c.heading)) - c.omega * time +
-        c.phase;
+  for (const Term& c : terms_) {
     // cosh(k (z + h)) / cosh(k h) written with decaying exponentials only
-    double Z = std::exp(k * z);
-    if (!std::isinf(depth_)) Z *= (1.0 + std::exp(-2.0 * k * (z + depth_))) /
-                                  (1.0 + std::exp(-2.0 * k * depth_));
-    head += c.amplitude * Z * std::cos(theta);
+    double Z = std::exp(c.k * z);
+    if (!deep) Z *= (1.0 + std::exp(-2.0 * c.k * (z + depth_))) / (1.0 + std::exp(-2.0 * c.k * depth_));
+    head += c.amplitude * Z * std::cos(c.kx * p_W.x() + c.ky * p_W.y() + c.phase);
   }
-  return ramp * head;
+  return head;
 }
 
 double WaveField::calcAmplitudeBound() const {

@@ -118,6 +118,29 @@ class WaveField {
   double ramp_time_;
 };
 
+// the sea frozen at one time: the per-component constants (ramp included) computed once, for
+// evaluation at many points (the wave load's quadrature). Same formulas as WaveField's.
+class WaveSnapshot {
+ public:
+  WaveSnapshot(const WaveField& field, double time);
+  double calcElevation(double x, double y) const;
+  // as WaveField::calcPressureHead
+  double calcPressureHead(const Vector3& p_W) const;
+  // sum of |a_j| r(t) (m): a bound on |zeta| at this time.
+  double getAmplitudeBound() const { return amplitude_bound_; }
+
+ private:
+  struct Term {
+    double amplitude;  // a_j r(t) (m)
+    double kx, ky;     // k_j cos beta_j, k_j sin beta_j (rad/m)
+    double k;          // rad/m
+    double phase;      // eps_j - omega_j t (rad)
+  };
+  std::vector<Term> terms_;
+  double depth_;
+  double amplitude_bound_ = 0.0;
+};
+
 // throws std::invalid_argument for a negative amplitude, non-positive period or length.
 WaveField makeRegularWaveField(const RegularWave& wave, double depth = kDeepWater,
                                double gravity = kDefaultGravity, double ramp_time = 0.0);
