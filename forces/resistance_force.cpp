@@ -1,0 +1,97 @@
+#include "forces/resistance_force.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "forces/hull_load_force.h"
+#include "src/hydrostatics.h"
+
+namespace shipmotion {
+namespace {
+
+constexpr double kMinReynolds = 1e5;  // lower end of the friction line's use here
+
+void check(bool ok, const std::string& name, double value, const std::string& range) {
+  if (ok) return;
+  std::ostringstream out;
+  out << "resistance: " << name << " = " << value << " is invalid; valid range: " << range;
+  throw std::invalid_argument(out.str());
+}
+
+}  // namespace
+
+double ittc1957FrictionCoefficient(double reynolds_number) {
+  const double log_re = std::log10(std::max(reynolds_number, kMinReynolds));
+  return 0.075 / ((log_re - 2.0) * (log_re - 2.0));
+}
+
+ResistanceLoad::ResistanceLoad(std::shared_ptr<const HullMesh> mesh,
+                               const ResistanceParameters& parameters)
+    : mesh_(std::move(mesh)), parameters_(parameters) {
+  if (!mesh_) throw std::invalid_argument("resistance: no hull mesh given");
+  const ResistanceParameters& p = parameters_;
+  check(p.length > 0.0 && std::isfinite(p.length), "length (m)", p.length, "> 0, finite");
+  check(p.form_factor >= 0.0 && std::isfinite(p.form_factor), "form factor k", p.form_factor,
+        ">= 0, finite");
+  check(p.correlation_allowance >= 0.0 && std::isfinite(p.correlation_allowance),
+        "correlation allowance C_A", p.correlation_allowance, ">= 0, finite");
+  check(p.kinematic_viscosity > 0.0 && std::isfinite(p.kinematic_viscosity),
+        "kinematic viscosity (m^2/s)", p.kinematic_viscosity, "> 0, finite");
+  check(p.water_density > 0.0 && std::isfinite(p.water_density), "water density (kg/m^3)",
+        p.water_density, "> 0, finite");
+  if (!p.p_BoR.allFinite()) throw std::invalid_argument("resistance: p_BoR must be finite");
+}
+
+double ResistanceLoad::calcResistance(double u, double wetted_area) const {
+  const ResistanceParameters& p = parameters_;
+  const double reynolds = std::abs(u) * p.length / p.kinematic_viscosity;
+  const double C_T =
+      (1.0 + p.form_factor) * ittc1957FrictionCoefficient(reynolds) + p.correlation_allowance;
+  return 0.5 * p.water_density * wetted_area * C_T * u * std::abs(u);
+}
+
+Vector6 ResistanceLoad::calcLoad(const HullMotion& motion) const {
+  Vector6 tau = Vector6::Zero();
+  const double u = motion.nu[kSurge];
+  if (u == 0.0) return tau;
+  HullPose pose;
+  pose.R_WB = motion.R_WB;
+  pose.p_WBo = motion.p_WBo;
+  const double S = computeSubmerged(*mesh_, pose).wetted_area;
+  // against the surge speed, along x_B at R
+  const Vector3 F_B(-calcResistance(u, S), 0.0, 0.0);
+  tau << F_B, parameters_.p_BoR.cross(F_B);
+  return tau;
+}
+
+ThrustLoad::ThrustLoad(TimeFunctionPtr thrust, const Vector3& p_BoT, std::string name)
+    : thrust_(std::move(thrust)), p_BoT_(p_BoT), name_(std::move(name)) {
+  if (!thrust_) throw std::invalid_argument(name_ + ": thrust is null; valid: a TimeFunctionPtr");
+  if (!p_BoT_.allFinite()) throw std::invalid_argument(name_ + ": p_BoT must be finite");
+}
+
+Vector6 ThrustLoad::calcLoad(const HullMotion& motion) const {
+  const Vector3 F_B(thrust_->value(motion.time), 0.0, 0.0);
+  Vector6 tau;
+  tau << F_B, p_BoT_.cross(F_B);
+  return tau;
+}
+
+SimTK::Force::Custom addResistanceForce(SimTK::GeneralForceSubsystem& forces,
+                                        const SimTK::MobilizedBody& hull,
+                                        std::shared_ptr<const HullMesh> mesh,
+                                        const ResistanceParameters& parameters) {
+  return addHullLoadForce(forces, hull,
+                          std::make_shared<ResistanceLoad>(std::move(mesh), parameters));
+}
+
+SimTK::Force::Custom addThrustForce(SimTK::GeneralForceSubsystem& forces,
+                                    const SimTK::MobilizedBody& hull, TimeFunctionPtr thrust,
+                                    const Vector3& p_BoT) {
+  return addHullLoadForce(forces, hull, std::make_shared<ThrustLoad>(std::move(thrust), p_BoT));
+}
+
+}  // namespace shipmotion
