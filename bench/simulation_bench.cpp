@@ -1,0 +1,99 @@
+// Real-time factor of the Simbody vessel (issues 2 and 4): 1 h of simulated time of the
+// box barge, (a) roll decay for each integrator, (b) three containers loaded by crane and
+// a ballast transfer. Counters: rtf = simulated / wall time, steps, force evaluations,
+// and us per evaluation.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+
+#include "src/simulator.h"
+
+namespace shipmotion {
+namespace {
+
+constexpr double kL = 100, kB = 20, kD = 10, kT = 5, kKG = 6, kRho = 1025, kG = 9.81;
+
+VesselModel makeBarge() {
+  VesselModel model;
+  model.mesh = std::make_shared<HullMesh>(makeBoxHull(kL, kB, kD));
+  const double mass = kRho * kL * kB * kT;
+  model.lightship.mass = mass;
+  model.lightship.p_BG = Vector3(0, 0, kKG);
+  model.lightship.I_G_B = Vector3(mass * 64, mass * 625, mass * 676).asDiagonal();
+  Vector6 added;
+  added << 0.05 * mass, mass, mass, 0.2 * mass * 64, mass * 625, mass * 676;
+  model.added_mass_Bo = shiftInertiaMatrix(Matrix6(added.asDiagonal()), model.lightship.p_BG);
+  const double C44 = kRho * kG * kL * kB * kT * (kT / 2 + kB * kB / (12 * kT) - kKG);
+  model.damping.linear << 1e5, 1e6, 2e6, 2 * 0.05 * std::sqrt(C44 * 1.2 * mass * 64), 1e9, 1e8;
+  model.damping.p_BR = model.lightship.p_BG;
+  model.water_density = kRho;
+  model.gravity = kG;
+  return model;
+}
+
+SimulationOptions hourLong(const std::string& integrator) {
+  SimulationOptions options;
+  options.integrator = integrator;
+  options.accuracy = 1e-6;
+  options.duration = 3600;
+  options.output_interval = 1.0;
+  options.initial_pose.p_WBo = Vector3(0, 0, -kT);
+  return options;
+}
+
+void report(benchmark::State& state, const SimulationResult& result, double duration) {
+  state.counters["rtf"] = duration / result.wall_time;
+  state.counters["steps"] = static_cast<double>(result.steps);
+  state.counters["evaluations"] = static_cast<double>(result.force_evaluations);
+  state.counters["us_per_evaluation"] = 1e6 * result.wall_time / result.force_evaluations;
+}
+
+void BM_RollDecayOneHour(benchmark::State& state, const std::string& integrator) {
+  ShipSystem ship(makeBarge());
+  SimulationOptions options = hourLong(integrator);
+  const Matrix3 R = toEigen(rotationFromRollPitchYaw(degToRad(5.0), 0, 0));
+  options.initial_pose.R_WB = R;
+  options.initial_pose.p_WBo = Vector3(0, 0, kKG - kT) - R * Vector3(0, 0, kKG);
+  SimulationResult result;
+  for (auto _ : state) result = simulate(ship, options);
+  report(state, result, options.duration);
+}
+
+void BM_CraneLoadingAndBallastOneHour(benchmark::State& state, const std::string& integrator) {
+  VesselModel model = makeBarge();
+  std::vector<CargoItem> items;
+  const double y[3] = {5.0, -3.0, 2.0};
+  for (int i = 0; i < 3; ++i) {
+    CargoItem item;
+    item.name = "c" + std::to_string(i + 1);
+    item.properties.mass = 5e4;
+    item.properties.p_BG = Vector3(-30 + 30 * i, y[i], kD + 1.3);
+    item.properties.I_G_B = blockInertia(5e4, Vector3(12.2, 2.44, 2.59));
+    item.load = {60.0 + 120 * i, 30.0};
+    items.push_back(item);
+  }
+  BallastTank port{"wing_port", Vector3(0, 7, 2), Vector3(10, 4, 4), 120.0, 1025.0};
+  BallastTank starboard{"wing_starboard", Vector3(0, -7, 2), Vector3(10, 4, 4), 40.0, 1025.0};
+  model.cargo = std::make_shared<CargoPlan>(items, std::vector<BallastTank>{port, starboard},
+                                            std::vector<BallastTransfer>{{0, 1, 600, 40, 0.2}});
+  ShipSystem ship(model);
+  const SimulationOptions options = hourLong(integrator);
+  SimulationResult result;
+  for (auto _ : state) result = simulate(ship, options);
+  report(state, result, options.duration);
+  state.counters["events"] = static_cast<double>(result.event_times.size());
+}
+
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, cpodes, std::string("cpodes"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_merson, std::string("rk_merson"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_feldberg, std::string("rk_feldberg"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk3, std::string("rk3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, cpodes, std::string("cpodes"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_merson, std::string("rk_merson"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_feldberg, std::string("rk_feldberg"))->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace shipmotion
+
+BENCHMARK_MAIN();
