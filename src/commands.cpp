@@ -369,15 +369,15 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
       for (const OutputRow& r : rows) s.y.push_back(get(r));
       return s;
     };
-    // channel c of the compared motions, absolute (equilibrium added back), output units
-    const Vector3 eq_motion(eq.roll, eq.pitch, eq.heave);
+    // roll or pitch of the models, absolute (equilibrium added back), deg
+    const Vector3 eq_motion(eq.roll, eq.pitch, 0.0);
     const auto addModels = [&](ReportPlot& plot, int channel) {
       for (const ModelRun& run : comparison.models) {
         if (!run.error.empty()) continue;
         PlotSeries s{run.label, time, {}};
         for (const Vector3& m : run.motion) {
           const double value = m[channel] + eq_motion[channel];
-          s.y.push_back(channel < 2 ? radToDeg(value) : value);
+          s.y.push_back(radToDeg(value));
         }
         plot.series.push_back(s);
       }
@@ -394,7 +394,16 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
     if (compare) {
       addModels(roll, 0);
       addModels(pitch, 1);
-      addModels(heave, 2);
+      // heave as the models see it: the hull point at G of t = 0, from the equilibrium
+      heave = {"Heave of the hull point at G(t = 0), from the equilibrium at t = 0", "time (s)",
+               "heave (m)", {PlotSeries{"simulation (model C)", time, {}}}};
+      for (const Vector3& m : comparison.simulation) heave.series[0].y.push_back(m[2]);
+      for (const ModelRun& run : comparison.models) {
+        if (!run.error.empty()) continue;
+        PlotSeries s{run.label, time, {}};
+        for (const Vector3& m : run.motion) s.y.push_back(m[2]);
+        heave.series.push_back(s);
+      }
     }
     ReportPlot drafts{"Drafts", "time (s)", "draft (m)",
                       {series("midship", [](const OutputRow& r) { return r.draft_mid; }),

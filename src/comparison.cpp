@@ -22,20 +22,52 @@ double toOutputUnit(int channel, double value) {
 TimeFunctionPtr makeSupportedWeight(const CargoItem& item, double g) {
   const double weight = item.properties.mass * g;
   const bool ship = item.crane == CargoItem::Crane::kShip;
-  std::vector<TimeFunctionPtr> terms = {
-      makeRamp(item.load.time, ship ? 0.0 : item.load.duration, 0.0, weight)};
-  if (item.unload) {
-    terms.push_back(makeRamp(ship ? item.unload->end() : item.unload->time,
-                             ship ? 0.0 : item.unload->duration, 0.0, -weight));
-  }
-  return makeSum(std::move(terms));
+  const TimeFunctionPtr load = makeRamp(item.load.time, ship ? 0.0 : item.load.duration, 0.0, weight);
+  if (!item.unload) return load;
+  return makeSum({load, makeRamp(ship ? item.unload->end() : item.unload->time,
+                                 ship ? 0.0 : item.unload->duration, 0.0, -weight)});
 }
 
 // m_n(t) (kg): attached from the start of the load to the end of the unload
 TimeFunctionPtr makeAttachedMass(const CargoItem& item) {
-  std::vector<TimeFunctionPtr> terms = {makeStep(item.load.time, item.properties.mass)};
-  if (item.unload) terms.push_back(makeStep(item.unload->end(), -item.properties.mass));
-  return makeSum(std::move(terms));
+  const TimeFunctionPtr load = makeStep(item.load.time, item.properties.mass);
+  if (!item.unload) return load;
+  return makeSum({load, makeStep(item.unload->end(), -item.properties.mass)});
+}
+
+// the change of a tank's water weight from t = 0 (N, piecewise linear: exact as a table),
+// acting at the tank's centre (a vertical weight's moments do not depend on its height)
+struct TankWeightChange {
+  TimeFunctionPtr weight;
+  Vector3 p_B = Vector3::Zero();
+};
+
+std::vector<TankWeightChange> listTankWeightChanges(const CargoPlan& plan, double g) {
+  std::vector<double> knots = {0.0};
+  for (const BallastTransfer& transfer : plan.getTransfers()) {
+    knots.push_back(transfer.start);
+    knots.push_back(transfer.end());
+  }
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  knots.erase(std::remove_if(knots.begin(), knots.end(), [](double t) { return t < 0.0; }),
+              knots.end());
+  std::vector<TankWeightChange> changes;
+  for (int i = 0; i < static_cast<int>(plan.getTanks().size()); ++i) {
+    const BallastTank& tank = plan.getTanks()[i];
+    const double v0 = plan.getTankVolume(i, 0.0);
+    std::vector<std::pair<double, double>> points;
+    bool changes_at_all = false;
+    for (double t : knots) {
+      const double dw = tank.water_density * (plan.getTankVolume(i, t) - v0) * g;
+      changes_at_all = changes_at_all || dw != 0.0;
+      points.emplace_back(t, dw);
+    }
+    if (!changes_at_all) continue;
+    if (points.size() == 1) points.emplace_back(points.front().first + 1.0, points.front().second);
+    changes.push_back({makeTable(points), tank.centre});
+  }
+  return changes;
 }
 
 // the external loads per dof as [force; moment about p_BG0] (N, N m), each a sum
@@ -164,6 +196,14 @@ PaperModelInput makePaperModelInput(const Scenario& scenario, const ScenarioMode
     pitch_moment += cargo.weight->value(0.0) * cargo.lever.y2n;
     in.cargo.push_back(cargo);
   }
+  for (const TankWeightChange& change : listTankWeightChanges(*model.plan, g)) {
+    PaperCargoItem water;
+    water.weight = change.weight;
+    water.mass = makeScaled(1.0 / g, change.weight);
+    water.p_GC = change.p_B - p_BG0;
+    water.lever = leverArmsFromPosition(water.p_GC);
+    in.cargo.push_back(water);
+  }
   // the restoring levers held at their initial values: they balance the cargo on board at
   // t = 0 (the loading condition is at equilibrium) and right the initial offset
   const double rho_g_V = rho * g * table.volume;
@@ -242,6 +282,12 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
     if (lever.x2n != 0.0) forcing[kRoll].push_back(makeScaled(lever.x2n, extra));
     if (lever.y2n != 0.0) forcing[kPitch].push_back(makeScaled(lever.y2n, extra));
   }
+  for (const TankWeightChange& change : listTankWeightChanges(plan, g)) {
+    const PaperLeverArms lever = leverArmsFromPosition(change.p_B - p_BG0);
+    forcing[kHeave].push_back(makeScaled(-1.0, change.weight));
+    if (lever.x2n != 0.0) forcing[kRoll].push_back(makeScaled(lever.x2n, change.weight));
+    if (lever.y2n != 0.0) forcing[kPitch].push_back(makeScaled(lever.y2n, change.weight));
+  }
   const std::array<TimeFunctionPtr, 6> external = makeExternalForcing(scenario, p_BG0);
   for (int i = 0; i < 6; ++i) {
     forcing[i].push_back(external[i]);
@@ -257,11 +303,15 @@ ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel
       "Model C (the simulation) is the reference: nonlinear 6-DOF rigid-body dynamics with "
       "the exact hydrostatics of the hull below the calm water plane, cargo as bodies.";
   const FloatingEquilibrium& equilibrium = model.initial_table.equilibrium;
+  const Vector3& p_BG0 = model.initial_loading.p_BG;
+  const double z_G0 = equilibrium.p_WG.z();
   for (const OutputRow& row : rows) {
     result.time.push_back(row.time);
+    const SimTK::Rotation R_WB =
+        rotationFromRollPitchYaw(row.eta[kRoll], row.eta[kPitch], row.eta[kYaw]);
+    const double z_G = row.eta[kHeave] + toEigen(R_WB).row(2).dot(p_BG0);
     result.simulation.emplace_back(row.eta[kRoll] - equilibrium.roll,
-                                   row.eta[kPitch] - equilibrium.pitch,
-                                   row.eta[kHeave] - equilibrium.heave);
+                                   row.eta[kPitch] - equilibrium.pitch, z_G - z_G0);
   }
   const Vector3 offset = initialOffset(scenario);
   for (const std::string& name : scenario.compare) {
@@ -343,7 +393,9 @@ JsonValue comparisonToJson(const ComparisonResult& comparison) {
   }
   out.set("models", models);
   out.set("reference", comparison.validity);
-  out.set("motions", "roll, pitch, heave (z of Bo) relative to the equilibrium at t = 0");
+  out.set("motions",
+          "roll, pitch, and heave of the hull point at G of t = 0, relative to the equilibrium "
+          "at t = 0");
   JsonValue metrics = JsonValue::array();
   for (const ErrorMetric& m : comparison.metrics) {
     JsonValue item = JsonValue::object();

@@ -12,8 +12,10 @@
 //   taken as fixed in B);
 // - the initial offset: model A as the restoring moment held at its initial value, model B
 //   as the initial displacement of its oscillators.
-// Not given to them: ballast transfers (tank water stays at its t = 0 level), quadratic
-// damping (model B), the free-surface correction (the tanks' water is solid, as in C).
+// - ballast transfers as the change of each tank's water weight at the tank's centre
+//   (coefficients of model B stay those of the tank levels at t = 0).
+// Not given to them: quadratic damping (model B is linear), the free-surface correction (the
+// tanks' water is solid, as in C).
 #pragma once
 
 #include <string>
@@ -28,7 +30,8 @@
 
 namespace shipmotion {
 
-// compared channels, in this order: roll (rad), pitch (rad), heave (m: z of Bo)
+// compared channels, in this order: roll (rad), pitch (rad), heave (m: z of the hull point at
+// the centre of gravity of t = 0, so that a rotation about G is no heave)
 constexpr int kComparedChannels = 3;
 
 struct ModelRun {
