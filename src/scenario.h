@@ -115,7 +115,7 @@ struct LoadSpec {
 struct SimulationSpec {
   double duration = 60.0;         // s
   double output_interval = 0.1;   // s
-  std::string integrator = "cpodes";  // cpodes, rk_merson, rk_feldberg, rk3, verlet
+  std::string integrator = "rk_merson";  // cpodes, rk_merson, rk_feldberg, rk3, verlet (default by benchmark)
   double accuracy = 1e-6;
   bool start_at_equilibrium = true;
   Vector3 initial_offset = Vector3::Zero();  // [roll rad, pitch rad, heave m] from equilibrium

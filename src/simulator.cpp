@@ -40,17 +40,19 @@ struct RowContext {
   bool record_energy;
 };
 
-OutputRow makeRow(const RowContext& context, const SimTK::State& state) {
+// a row from the hull's motion; `state` (may be null) is the exact state at that time,
+// needed only for the energy
+OutputRow makeRow(const RowContext& context, const HullMotion& motion,
+                  const SimTK::State* state) {
   const ShipSystem& ship = context.ship;
-  const HullMotion motion = ship.getMotion(state);
   OutputRow row;
-  row.time = state.getTime();
-  const Vector3 rpy = rollPitchYawFromRotation(ship.getHull().getBodyRotation(state));
+  row.time = motion.time;
+  const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
   row.eta << motion.p_WBo, rpy;
   row.nu = motion.nu;
   const SubmergedProperties submerged = context.hydrostatics.calcSubmerged(motion);
   row.submerged_volume = submerged.volume;
-  if (context.record_energy) row.energy = ship.calcTotalEnergy(state);
+  if (context.record_energy && state != nullptr) row.energy = ship.calcTotalEnergy(*state);
 
   const VesselModel& model = ship.getModel();
   row.mass = model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time)
@@ -78,6 +80,49 @@ OutputRow makeRow(const RowContext& context, const SimTK::State& state) {
     }
   }
   return row;
+}
+
+// the hull's generalized coordinates and their rates at the end of an integrator step:
+// q = [quaternion of R_WB; p_WBo], u = [w_WB; v_WBo] in W (the Free mobilizer's own).
+// Only the hull has mobilities; cargo slots are welds.
+struct Knot {
+  double t = 0.0;
+  Eigen::Matrix<double, 7, 1> q, qdot;
+  Vector6 u, udot;
+};
+
+Knot makeKnot(const SimTK::MultibodySystem& system, const SimTK::State& state) {
+  system.realize(state, SimTK::Stage::Acceleration);
+  Knot knot;
+  knot.t = state.getTime();
+  for (int i = 0; i < 7; ++i) {
+    knot.q[i] = state.getQ()[i];
+    knot.qdot[i] = state.getQDot()[i];
+  }
+  for (int i = 0; i < 6; ++i) {
+    knot.u[i] = state.getU()[i];
+    knot.udot[i] = state.getUDot()[i];
+  }
+  return knot;
+}
+
+// the motion at t in [a.t, b.t] by cubic Hermite interpolation of q and u with their
+// rates (fourth-order accurate, like the integrators' own dense output, but without
+// copying Simbody States); the quaternion is normalized afterwards
+HullMotion interpolateMotion(const Knot& a, const Knot& b, double t) {
+  const double h = b.t - a.t;
+  const double s = h > 0.0 ? std::clamp((t - a.t) / h, 0.0, 1.0) : 1.0;
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+  const Eigen::Matrix<double, 7, 1> q = h00 * a.q + h10 * h * a.qdot + h01 * b.q + h11 * h * b.qdot;
+  const Vector6 u = h00 * a.u + h10 * h * a.udot + h01 * b.u + h11 * h * b.udot;
+  const SimTK::Rotation R_WB(SimTK::Quaternion(SimTK::Vec4(q[0], q[1], q[2], q[3])));
+  HullMotion motion;
+  motion.time = t;
+  motion.R_WB = toEigen(R_WB);
+  motion.p_WBo = q.tail<3>();
+  motion.nu = nuFromFreeSpeeds(SimTK::Vec3(u[0], u[1], u[2]), SimTK::Vec3(u[3], u[4], u[5]), R_WB);
+  return motion;
 }
 
 // cargo events, and folds of the ballast water while it flows
@@ -151,6 +196,15 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
       makeIntegrator(options.integrator, ship.getSystem());
   integrator->setAccuracy(options.accuracy);
   integrator->setFinalTime(options.duration);
+  // rows come from our own interpolation between internal steps (dense output); with
+  // record_energy the integrator lands on every output time instead, so the energy is
+  // that of an exact state
+  const bool dense = !options.record_energy;
+  if (dense) {
+    integrator->setReturnEveryInternalStep(true);
+  } else {
+    integrator->setAllowInterpolation(false);
+  }
   integrator->initialize(state);
 
   const auto stop = [&](StopReason reason, const std::string& message) {
@@ -158,8 +212,8 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
     result.stop_message = message;
   };
   // a row is kept, then checked: the row that shows the failure is part of the record
-  const auto recordAndCheck = [&](const SimTK::State& current) {
-    const OutputRow row = makeRow(context, current);
+  const auto recordAndCheck = [&](const HullMotion& motion, const SimTK::State* exact) {
+    const OutputRow row = makeRow(context, motion, exact);
     result.rows.push_back(row);
     std::ostringstream out;
     if (!row.eta.allFinite() || !row.nu.allFinite()) {
@@ -178,30 +232,54 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
     return result.stop_reason == StopReason::kCompleted;
   };
 
-  // march over the union of output times and event times; an event and an output at the
-  // same time (within 1e-9 s) are one stop, the event applied before the row is taken
-  bool running = recordAndCheck(integrator->getState());
-  size_t next_event = 0;
+  // output k is at min(k dt, duration), k = 0 .. output_count
+  constexpr double kTimeTolerance = 1e-9;  // s: an event and an output this close coincide
+  const long output_count =
+      static_cast<long>(std::ceil(options.duration / options.output_interval - kTimeTolerance));
+  const auto outputTime = [&](long k) {
+    return std::min(k * options.output_interval, options.duration);
+  };
   long next_output = 1;
+  const auto currentMotion = [&]() { return ship.getMotion(integrator->getState()); };
+  bool running = recordAndCheck(currentMotion(), &integrator->getState());
+  Knot previous = makeKnot(ship.getSystem(), integrator->getState());
+  // rows at output times in (previous.t, current.t] that lie before `limit`
+  const auto emitRowsBefore = [&](const Knot& current, double limit) {
+    while (running && next_output <= output_count) {
+      const double t = outputTime(next_output);
+      if (t > current.t + kTimeTolerance || t >= limit - kTimeTolerance) break;
+      const bool exact = std::abs(t - current.t) <= kTimeTolerance;
+      running = recordAndCheck(exact ? currentMotion() : interpolateMotion(previous, current, t),
+                               exact ? &integrator->getState() : nullptr);
+      ++next_output;
+    }
+  };
+
+  size_t next_event = 0;
   while (running) {
-    const double t_output = std::min(next_output * options.output_interval, options.duration);
     const double t_event = next_event < result.event_times.size()
                                ? result.event_times[next_event]
                                : SimTK::Infinity;
-    const bool at_event = t_event <= t_output + 1e-9;
-    const bool at_output = t_output <= t_event + 1e-9;
-    const double target = at_event ? t_event : t_output;
+    const double segment_end = std::min(t_event, options.duration);
+    // integrate the continuous interval up to the next event (or the end)
     try {
-      // stepTo returns at once after initialize() (StartOfContinuousInterval): step until
-      // the integrator has reached the target
-      while (integrator->getTime() < target) {
-        if (integrator->stepTo(target, t_event) == SimTK::Integrator::EndOfSimulation) break;
+      while (running && integrator->getTime() < segment_end - kTimeTolerance) {
+        const double target = dense ? segment_end : std::min(outputTime(next_output), segment_end);
+        if (integrator->stepTo(target, t_event) == SimTK::Integrator::EndOfSimulation &&
+            integrator->getTime() < segment_end - kTimeTolerance) {
+          throw std::runtime_error("the integrator ended the simulation early");
+        }
+        const Knot current = makeKnot(ship.getSystem(), integrator->getState());
+        emitRowsBefore(current, segment_end);
+        previous = current;
       }
-      if (at_event) {
-        // initialize() restarts the integrator's statistics
-        result.steps += integrator->getNumStepsTaken();
+      if (!running) break;
+      // the event is applied before the row at its time is taken
+      if (t_event <= options.duration + kTimeTolerance) {
+        result.steps += integrator->getNumStepsTaken();  // initialize() restarts the counts
         result.force_evaluations += integrator->getNumRealizations();
         integrator->initialize(ship.applyCargoPlan(integrator->getState()));
+        previous = makeKnot(ship.getSystem(), integrator->getState());
         ++next_event;
       }
     } catch (const std::exception& error) {
@@ -209,11 +287,8 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
            std::string("the integrator failed: ") + error.what());
       break;
     }
-    if (at_output) {
-      running = recordAndCheck(integrator->getState());
-      ++next_output;
-      if (t_output >= options.duration) break;
-    }
+    emitRowsBefore(previous, segment_end + 2 * kTimeTolerance);
+    if (segment_end >= options.duration) break;
   }
   result.steps += integrator->getNumStepsTaken();
   result.force_evaluations += integrator->getNumRealizations();

@@ -12,7 +12,7 @@ namespace shipmotion {
 struct SimulationOptions {
   double duration = 60.0;          // s, > 0
   double output_interval = 0.1;    // s, > 0
-  std::string integrator = "cpodes";  // cpodes, rk_merson, rk_feldberg, rk3, verlet
+  std::string integrator = "rk_merson";  // default chosen by bench/simulation_bench
   double accuracy = 1e-6;          // relative accuracy of the integrator, in (0, 0.1]
   double capsize_heel = kPi / 2;   // rad: stop when |roll| exceeds it
   HullPose initial_pose;
