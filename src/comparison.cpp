@@ -94,7 +94,9 @@ std::array<TimeFunctionPtr, 6> makeExternalForcing(const Scenario& scenario,
             terms[3 + i].push_back(makeScaled(load.direction[i], load.value));
         }
         break;
-      case LoadSpec::Type::kWind: break;  // not modelled yet (the builder refuses it)
+      case LoadSpec::Type::kWind:  // the upright heeling moment (no cos^2 fall-off)
+        terms[kRoll].push_back(calcLoadValue(load));
+        break;
     }
   }
   std::array<TimeFunctionPtr, 6> out;

@@ -7,6 +7,7 @@
 
 #include "forces/added_mass.h"
 #include "forces/external_load.h"
+#include "forces/wind_load.h"
 #include "src/equilibrium.h"
 #include "src/yaml_input.h"
 
@@ -20,19 +21,6 @@ std::string fileOf(const Scenario& scenario) {
 
 [[noreturn]] void fail(const Scenario& scenario, const std::string& message) {
   throw ScenarioError(fileOf(scenario) + ": " + message);
-}
-
-std::string loadTypeName(LoadSpec::Type type) {
-  switch (type) {
-    case LoadSpec::Type::kHeelingMoment: return "heeling_moment";
-    case LoadSpec::Type::kTrimmingMoment: return "trimming_moment";
-    case LoadSpec::Type::kYawMoment: return "yaw_moment";
-    case LoadSpec::Type::kForce: return "force";
-    case LoadSpec::Type::kMoment: return "moment";
-    case LoadSpec::Type::kWind: return "wind";
-    case LoadSpec::Type::kThrust: return "thrust";
-  }
-  return "unknown";
 }
 
 std::string waveTypeName(WaveSpec::Type type) {
@@ -89,6 +77,15 @@ MassProperties calcAllOnBoardLoading(const CargoPlan& plan, const MassProperties
   }
   for (const CargoItem& item : plan.getItems()) loading = combine(loading, item.properties);
   return loading;
+}
+
+TimeFunctionPtr calcLoadValue(const LoadSpec& load) {
+  if (load.type != LoadSpec::Type::kWind) return load.value;
+  // P_ref (U / U_ref)^2 G(t) A Z, with the defaults of WindHeelingParameters
+  const WindHeelingParameters defaults;
+  const double ratio = load.wind_speed / defaults.reference_wind_speed;
+  return makeScaled(defaults.reference_pressure * ratio * ratio * load.lateral_area * load.lever,
+                    load.value);
 }
 
 HullMesh buildHullMesh(const Scenario& scenario) {
@@ -243,12 +240,22 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
       case LoadSpec::Type::kMoment:
         element = std::make_shared<PointLoad>(load.name, frame, load.point, TimeVector3{}, along);
         break;
-      case LoadSpec::Type::kWind:
-        fail(scenario, "loads: load type " + loadTypeName(load.type) + " ('" + load.name +
-                           "') is not available yet");
+      case LoadSpec::Type::kWind: {
+        WindHeelingParameters wind;
+        wind.lateral_area = load.lateral_area;
+        wind.lever = load.lever;
+        wind.wind_speed = makeConstant(load.wind_speed);
+        wind.gust_factor = load.value;
+        try {
+          element = std::make_shared<WindHeelingLoad>(wind);
+        } catch (const std::exception& error) {
+          fail(scenario, "loads: '" + load.name + "': " + error.what());
+        }
+        break;
+      }
     }
     vm.loads.push_back(element);
-    model.load_channels.push_back({load.name + unit, load.value});
+    model.load_channels.push_back({load.name + unit, calcLoadValue(load)});
   }
   if (scenario.environment.waves.type != WaveSpec::Type::kNone) {
     fail(scenario, "environment.waves: wave type " +

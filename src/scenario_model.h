@@ -63,6 +63,11 @@ MassProperties calcSupportedLoading(const CargoPlan& plan, const MassProperties&
 MassProperties calcAllOnBoardLoading(const CargoPlan& plan, const MassProperties& lightship,
                                      double* all_on_board_time);
 
+// the value of a load over time as its output column shows it (N m or N): the value itself,
+// or for wind the upright heeling moment P(t) A Z (forces/wind_load.h), which the
+// analytical models take as a heeling moment.
+TimeFunctionPtr calcLoadValue(const LoadSpec& load);
+
 // the hull mesh of the scenario; throws ScenarioError.
 HullMesh buildHullMesh(const Scenario& scenario);
 
