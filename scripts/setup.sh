@@ -3,6 +3,7 @@
 # Sourced or run by scripts/demo.sh, scripts/test.sh and .ci/run.
 #   BUILD_DIR     build directory (default: build)
 #   CMAKE_ARGS    extra arguments for the configure step
+#   BUILD_TARGET  build only this target (default: all)
 set -euo pipefail
 
 SHIPMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -27,4 +28,4 @@ fi
 jobs="$(nproc 2>/dev/null || echo 2)"
 # shellcheck disable=SC2086
 cmake -S "$SHIPMOTION_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} >/dev/null
-cmake --build "$BUILD_DIR" -j "$jobs"
+cmake --build "$BUILD_DIR" -j "$jobs" ${BUILD_TARGET:+--target "$BUILD_TARGET"}
