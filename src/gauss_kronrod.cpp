@@ -24,8 +24,7 @@ constexpr double kWg[4] = {0.129484966168869693270611432679082, 0.27970539148927
 
 struct Panel {
   double a, b;
-  std::vector<double> value, error;
-  double badness;  // max over components of error / tolerance
+  std::vector<double> value, error;  // K15 value and |K15 - G7| per component
 };
 
 // one K15/G7 panel of the vector integrand.
@@ -69,7 +68,7 @@ QuadratureResult integrateAdaptive(const VectorIntegrand& f, int dimension, doub
   std::vector<double> k15, g7, buffer;
   const auto makePanel = [&](double lo, double hi) {
     rule(f, n, lo, hi, k15, g7, buffer);
-    Panel p{lo, hi, k15, std::vector<double>(n), 0.0};
+    Panel p{lo, hi, k15, std::vector<double>(n)};
     for (int i = 0; i < n; ++i) p.error[i] = std::abs(k15[i] - g7[i]);
     return p;
   };

@@ -58,6 +58,12 @@ TEST(LinearModel, StepCriticallyDamped) {
   for (double t : {0.3, 2.0, 7.7, 30.0}) {
     expectRel(rollAt(model, t), st * (1 - std::exp(-wn * t) * (1 + wn * t)), 1e-10);
   }
+  // continuous through critical: zeta = 1 -+ 1e-7 moves the response by O(1e-7) only
+  for (double zeta : {1.0 - 1e-7, 1.0 + 1e-7}) {
+    const LinearModel near =
+        rollOscillator(kI, 2.0 * zeta * std::sqrt(kC * kI), kC, makeStep(0.0, kM0));
+    for (double t : {0.3, 7.7}) expectRel(rollAt(near, t), rollAt(model, t), 1e-6);
+  }
 }
 
 TEST(LinearModel, StepOverDamped) {
@@ -156,6 +162,31 @@ double rk4(const LinearModelInput& in, int dof, double t_end, const std::vector<
     }
   }
   return x;
+}
+
+TEST(LinearModel, FreeBodyDofsMatchRk4) {
+  // C = 0: surge damped with a table force, yaw undamped with a sine moment, over two segments
+  LinearModelInput in;
+  LinearSegment s0;
+  s0.inertia[kSurge] = 5.0e6;
+  s0.damping[kSurge] = 4.0e5;
+  s0.inertia[kYaw] = 3.0e9;
+  LinearSegment s1 = s0;
+  s1.start = 7.0;
+  s1.inertia[kSurge] = 6.0e6;
+  s1.damping[kSurge] = 1.0e5;
+  s1.inertia[kYaw] = 4.0e9;
+  in.segments = {s0, s1};
+  in.forcing[kSurge] = makeTable({{0.0, 0.0}, {3.0, 2.0e5}, {10.0, -1.0e5}});
+  in.forcing[kYaw] = makeSine(1.0e6, 6.0, 0.2, 0.0);
+  const LinearModel model(in);
+  for (double t : {2.0, 7.0, 12.5}) {
+    const Vector6 eta = model.calcMotion({t}).eta[0];
+    const double ref_x = rk4(in, kSurge, t, in.forcing[kSurge]->breakpoints(), 2e-3);
+    const double ref_yaw = rk4(in, kYaw, t, {}, 2e-3);
+    EXPECT_NEAR(eta[kSurge], ref_x, 1e-8 * std::max(1e-3, std::abs(ref_x)));
+    EXPECT_NEAR(eta[kYaw], ref_yaw, 1e-8 * std::max(1e-6, std::abs(ref_yaw)));
+  }
 }
 
 TEST(LinearModel, SegmentsAndMixedForcingMatchRk4) {
