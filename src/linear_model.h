@@ -6,7 +6,8 @@
 // new static equilibrium emerges. Solved by Duhamel's integral in closed form for forcing built
 // from steps, ramps, tables (all piecewise linear) and sinusoids, under-, critically and
 // over-damped, and C = 0; other forcing falls back to numerical convolution (G7-K15).
-// Motions are measured from the initial equilibrium.
+// Motions are measured from the initial equilibrium; as in model A the dofs are uncoupled and
+// the translations are those of the point the coefficients refer to (G for the box barge).
 #pragma once
 
 #include <array>

@@ -74,12 +74,17 @@ struct PaperModelInput {
 
 struct PaperModelOptions {
   double rel_tol = 1e-10;  // quadrature relative tolerance (continuously varying mass only)
-  double abs_tol = 0.0;    // quadrature absolute tolerance per unit time (m/s^2 or rad/s^2)
+  // quadrature absolute tolerance on the acceleration (m/s^2 or rad/s^2): v to abs_tol h,
+  // x to abs_tol h^2 over each interval of length h
+  double abs_tol = 0.0;
   int max_evaluations_per_interval = 200000;
 };
 
 struct PaperModelResult {
-  MotionHistory history;  // eta = [x, y, z, theta, psi, phi], rates = [v_x .. w_z]
+  // eta = [x, y, z, theta, psi, phi], rates = [v_x .. w_z]. the paper's equations are
+  // Newton's law for the centre of mass, so x, y, z are displacements of G (not Bo); the
+  // angles are the same for every point of the hull.
+  MotionHistory history;
   bool closed_form = true;  // true: exact closed form; false: G7-K15 quadrature was needed
   // estimated absolute error of eta and rates at each time (zero when closed form)
   std::vector<Vector6> eta_error;
@@ -99,8 +104,8 @@ class PaperModel {
   // v and x (eqs. 2-3) at the given times (s, each >= 0, any order). cost O(n log n + events).
   PaperModelResult calcMotion(const std::vector<double>& times) const;
 
-  // closed-form batched roll-type evaluation for constant inertia: out[i] = eta_dof(times[i]);
-  // throws std::logic_error if the inertia varies in time. the fast path of the benchmarks.
+  // eq. (3) for one axis at n times (s) into out, x = S(t)/D: the batched fast path for
+  // constant inertia (no cargo mass events); throws std::logic_error otherwise.
   void calcDisplacementBatch(Dof dof, const double* times, double* out, size_t n) const;
 
   // true when all cargo masses are piecewise constant, so eqs. (2)-(3) are closed form.
