@@ -50,8 +50,8 @@ BENCHMARK(BM_ModelAClosedFormConstant)->Arg(4096);
 
 // model A, closed form, ramp plus sine heeling moment
 void BM_ModelAClosedFormRampSine(benchmark::State& state) {
-  const PaperModel model(shipWithLoads(
-      makeSum({makeRamp(2.0, 10.0, 0.0, 5.0e5), makeSine(1.0e5, 8.0, 0.3, 0.0)})));
+  const PaperModel model(
+      shipWithLoads(makeSum({makeRamp(2.0, 10.0, 0.0, 5.0e5), makeSine(1.0e5, 8.0, 0.3, 0.0)})));
   const std::vector<double> t = timeGrid(static_cast<size_t>(state.range(0)), 60.0);
   std::vector<double> out(t.size());
   for (auto _ : state) {

@@ -68,7 +68,8 @@ BoxBargeModel buildBoxBarge(const BoxBargeInput& in) {
     requireNonNegative(at + ".time (s)", c.time);
     requireNonNegative(at + ".duration (s)", c.duration);
     for (int i = 0; i < 3; ++i) {
-      if (!std::isfinite(c.p_BC[i])) throwInvalid(at + ".p_BC[" + std::to_string(i) + "] (m)", c.p_BC[i], "finite");
+      if (!std::isfinite(c.p_BC[i]))
+        throwInvalid(at + ".p_BC[" + std::to_string(i) + "] (m)", c.p_BC[i], "finite");
       requireNonNegative(at + ".size[" + std::to_string(i) + "] (m)", c.size[i]);
     }
     order[n] = n;
@@ -106,9 +107,9 @@ BoxBargeModel buildBoxBarge(const BoxBargeInput& in) {
     c.segment.inertia = M + in.added_mass_fraction.cwiseProduct(M);
     c.segment.stiffness = C;
     for (int i = 0; i < 6; ++i) {
-      c.segment.damping[i] = C[i] > 0.0
-                                 ? 2.0 * in.damping_ratio[i] * std::sqrt(C[i] * c.segment.inertia[i])
-                                 : in.free_damping[i];
+      c.segment.damping[i] =
+          C[i] > 0.0 ? 2.0 * in.damping_ratio[i] * std::sqrt(C[i] * c.segment.inertia[i])
+                     : in.free_damping[i];
     }
     if (!model.conditions.empty() && model.conditions.back().time == time) {
       model.conditions.back() = c;  // several items complete at once

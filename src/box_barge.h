@@ -14,11 +14,11 @@
 namespace shipmotion {
 
 struct BoxBargeCargo {
-  double mass = 0.0;                // kg, > 0
-  Vector3 p_BC = Vector3::Zero();   // centre in B: x from midship, y to port, z above keel (m)
-  Vector3 size = Vector3::Zero();   // block dimensions (m) for its own inertia; 0 = point mass
-  double time = 0.0;                // start of loading (s), >= 0
-  double duration = 0.0;            // loading ramp (s), >= 0; 0 = landed at once
+  double mass = 0.0;               // kg, > 0
+  Vector3 p_BC = Vector3::Zero();  // centre in B: x from midship, y to port, z above keel (m)
+  Vector3 size = Vector3::Zero();  // block dimensions (m) for its own inertia; 0 = point mass
+  double time = 0.0;               // start of loading (s), >= 0
+  double duration = 0.0;           // loading ramp (s), >= 0; 0 = landed at once
 };
 
 struct BoxBargeInput {
@@ -29,16 +29,16 @@ struct BoxBargeInput {
   // lightship radii of gyration about G (m); <= 0 picks 0.35 B, 0.25 L, 0.25 L
   Vector3 radius_of_gyration = Vector3::Zero();
   Vector6 added_mass_fraction = Vector6::Zero();  // A_ii / M_ii per dof, >= 0
-  Vector6 damping_ratio = Vector6::Zero();   // zeta for heave, roll, pitch (b = 2 zeta sqrt(C(M+A)))
-  Vector6 free_damping = Vector6::Zero();    // b for surge, sway, yaw (C = 0) (N s/m, N m s/rad)
+  Vector6 damping_ratio = Vector6::Zero();  // zeta for heave, roll, pitch (b = 2 zeta sqrt(C(M+A)))
+  Vector6 free_damping = Vector6::Zero();   // b for surge, sway, yaw (C = 0) (N s/m, N m s/rad)
   std::vector<BoxBargeCargo> cargo;
-  std::array<TimeFunctionPtr, 6> external;   // extra forcing per dof, e.g. M_kr on roll (N, N m)
+  std::array<TimeFunctionPtr, 6> external;  // extra forcing per dof, e.g. M_kr on roll (N, N m)
 };
 
 // the loading condition after an event (the first at t = 0 is the lightship).
 struct BoxBargeCondition {
-  double time = 0.0;   // s
-  double mass = 0.0;   // displacement Delta' (kg)
+  double time = 0.0;  // s
+  double mass = 0.0;  // displacement Delta' (kg)
   double T = 0.0, KG = 0.0, KB = 0.0, BM_T = 0.0, BM_L = 0.0, GM_T = 0.0, GM_L = 0.0;  // m
   Vector3 p_BG = Vector3::Zero();  // centre of gravity in B (m)
   LinearSegment segment;           // coefficients from this time on

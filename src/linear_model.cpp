@@ -146,8 +146,9 @@ LinearModel::LinearModel(LinearModelInput input, LinearModelOptions options)
       }
     }
   }
-  if (!std::isfinite(options_.rel_tol) || options_.rel_tol < 0.0 || !std::isfinite(options_.abs_tol) ||
-      options_.abs_tol < 0.0 || (options_.rel_tol == 0.0 && options_.abs_tol == 0.0)) {
+  if (!std::isfinite(options_.rel_tol) || options_.rel_tol < 0.0 ||
+      !std::isfinite(options_.abs_tol) || options_.abs_tol < 0.0 ||
+      (options_.rel_tol == 0.0 && options_.abs_tol == 0.0)) {
     throwInvalid("options.rel_tol", options_.rel_tol, "finite, >= 0, with abs_tol, not both 0");
   }
   for (int i = 0; i < 6; ++i) {
@@ -262,8 +263,7 @@ MotionHistory LinearModel::calcMotion(const std::vector<double>& times) const {
   return history;
 }
 
-void LinearModel::calcDisplacementBatch(Dof dof, const double* times, double* out,
-                                        size_t n) const {
+void LinearModel::calcDisplacementBatch(Dof dof, const double* times, double* out, size_t n) const {
   std::vector<double> sorted(times, times + n);
   for (size_t k = 0; k < n; ++k) {
     if (!std::isfinite(sorted[k]) || sorted[k] < 0.0 || (k > 0 && sorted[k] < sorted[k - 1])) {

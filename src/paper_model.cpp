@@ -24,8 +24,8 @@ void requireFinite(const std::string& name, double value) {
   if (!std::isfinite(value)) throwInvalid(name, value, "finite");
 }
 
-const char* const kAxisInertiaName[6] = {"m + m_x (kg)",       "m + m_y (kg)",
-                                         "m + m_z (kg)",       "L_xx + L_x (kg m^2)",
+const char* const kAxisInertiaName[6] = {"m + m_x (kg)",        "m + m_y (kg)",
+                                         "m + m_z (kg)",        "L_xx + L_x (kg m^2)",
                                          "L_yy + L_y (kg m^2)", "L_zz + L_z (kg m^2)"};
 
 // f or zero.
@@ -59,11 +59,11 @@ PaperModel::PaperModel(PaperModelInput input, PaperModelOptions options)
     : input_(std::move(input)), options_(options) {
   const PaperModelInput& in = input_;
   const std::pair<const char*, double> scalars[] = {
-      {"m (kg)", in.m},          {"m_x (kg)", in.m_x},      {"m_y (kg)", in.m_y},
-      {"m_z (kg)", in.m_z},      {"L_xx (kg m^2)", in.L_xx}, {"L_yy (kg m^2)", in.L_yy},
+      {"m (kg)", in.m},           {"m_x (kg)", in.m_x},       {"m_y (kg)", in.m_y},
+      {"m_z (kg)", in.m_z},       {"L_xx (kg m^2)", in.L_xx}, {"L_yy (kg m^2)", in.L_yy},
       {"L_zz (kg m^2)", in.L_zz}, {"L_x (kg m^2)", in.L_x},   {"L_y (kg m^2)", in.L_y},
-      {"L_z (kg m^2)", in.L_z},  {"rho (kg/m^3)", in.rho},  {"g (m/s^2)", in.g},
-      {"V (m^3)", in.V},         {"x1 (m)", in.x1},         {"y1 (m)", in.y1},
+      {"L_z (kg m^2)", in.L_z},   {"rho (kg/m^3)", in.rho},   {"g (m/s^2)", in.g},
+      {"V (m^3)", in.V},          {"x1 (m)", in.x1},          {"y1 (m)", in.y1},
       {"z1 (m)", in.z1}};
   for (const auto& [name, value] : scalars) requireFinite(name, value);
   if (in.rho <= 0.0) throwInvalid("rho (kg/m^3)", in.rho, "> 0");
@@ -85,17 +85,16 @@ PaperModel::PaperModel(PaperModelInput input, PaperModelOptions options)
                  ">= 30");
   }
 
-  base_inertia_ << in.m + in.m_x, in.m + in.m_y, in.m + in.m_z, in.L_xx + in.L_x,
-      in.L_yy + in.L_y, in.L_zz + in.L_z;
+  base_inertia_ << in.m + in.m_x, in.m + in.m_y, in.m + in.m_z, in.L_xx + in.L_x, in.L_yy + in.L_y,
+      in.L_zz + in.L_z;
 
   // right-hand sides of eq. (1), axis by axis; the cargo weight and its moments about G
   std::vector<TimeFunctionPtr> heave{makeConstant(in.rho * in.g * in.V - F_g), orZero(in.F_z1),
                                      orZero(in.F_z2)};
   std::vector<TimeFunctionPtr> roll{orZero(in.M_kr), makeConstant(-in.rho * in.g * in.V * in.x1),
                                     orZero(in.M_x1), orZero(in.M_x2)};
-  std::vector<TimeFunctionPtr> pitch{orZero(in.M_diff),
-                                     makeConstant(-in.rho * in.g * in.V * in.y1), orZero(in.M_y1),
-                                     orZero(in.M_y2)};
+  std::vector<TimeFunctionPtr> pitch{orZero(in.M_diff), makeConstant(-in.rho * in.g * in.V * in.y1),
+                                     orZero(in.M_y1), orZero(in.M_y2)};
   std::vector<TimeFunctionPtr> yaw{orZero(in.M_z), makeConstant(-in.rho * in.g * in.V * in.z1),
                                    orZero(in.M_z1), orZero(in.M_z2)};
   for (size_t n = 0; n < in.cargo.size(); ++n) {
@@ -111,8 +110,8 @@ PaperModel::PaperModel(PaperModelInput input, PaperModelOptions options)
     for (int i = 0; i < 3; ++i) {
       requireFinite(at + ".p_GC[" + std::to_string(i) + "] (m)", item.p_GC[i]);
       requireFinite(at + ".size[" + std::to_string(i) + "] (m)", item.size[i]);
-      if (item.size[i] < 0.0) throwInvalid(at + ".size[" + std::to_string(i) + "] (m)",
-                                            item.size[i], ">= 0");
+      if (item.size[i] < 0.0)
+        throwInvalid(at + ".size[" + std::to_string(i) + "] (m)", item.size[i], ">= 0");
     }
     heave.push_back(makeScaled(-1.0, item.weight));
     roll.push_back(makeScaled(item.lever.x2n, item.weight));
@@ -187,7 +186,8 @@ PaperModelResult PaperModel::calcMotion(const std::vector<double>& times) const 
 
   if (closed_form_) {
     // piecewise-constant inertia D_j on [e_j, e_j+1): eqs. (2)-(3) exact through F and S,
-    // v(t) = v_j + (F(t) - F(e_j))/D_j, x(t) = x_j + v_j (t - e_j) + (S(t) - S(e_j) - F(e_j)(t - e_j))/D_j
+    // v(t) = v_j + (F(t) - F(e_j))/D_j, x(t) = x_j + v_j (t - e_j) + (S(t) - S(e_j) - F(e_j)(t -
+    // e_j))/D_j
     double e = 0.0;
     size_t next_event = 0;
     Vector6 v_e = Vector6::Zero(), x_e = Vector6::Zero(), F_e = Vector6::Zero(),
@@ -274,8 +274,7 @@ PaperModelResult PaperModel::calcMotion(const std::vector<double>& times) const 
   return result;
 }
 
-void PaperModel::calcDisplacementBatch(Dof dof, const double* times, double* out,
-                                       size_t n) const {
+void PaperModel::calcDisplacementBatch(Dof dof, const double* times, double* out, size_t n) const {
   if (!mass_events_.empty() || !closed_form_) {
     throw std::logic_error("PaperModel::calcDisplacementBatch needs constant inertia");
   }

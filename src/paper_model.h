@@ -54,15 +54,15 @@ struct PaperCargoItem {
 
 // all terms of eqs. (1)-(3), named as in the paper. null time functions are zero.
 struct PaperModelInput {
-  double m = 0.0;                              // vessel (lightship) mass (kg)
-  double m_x = 0.0, m_y = 0.0, m_z = 0.0;      // added masses of water (kg)
-  double L_xx = 0.0, L_yy = 0.0, L_zz = 0.0;   // central moments of inertia of the vessel (kg m^2)
-  double L_x = 0.0, L_y = 0.0, L_z = 0.0;      // added moments of inertia of water (kg m^2)
-  double rho = kDefaultWaterDensity;           // water density (kg/m^3)
-  double g = kDefaultGravity;                  // gravity (m/s^2)
-  double V = 0.0;                              // volumetric displacement (m^3), >= 0
-  std::optional<double> F_g;                   // vessel weight (N); unset means m g
-  double x1 = 0.0, y1 = 0.0, z1 = 0.0;         // restoring levers B - G (m), held at initial values
+  double m = 0.0;                             // vessel (lightship) mass (kg)
+  double m_x = 0.0, m_y = 0.0, m_z = 0.0;     // added masses of water (kg)
+  double L_xx = 0.0, L_yy = 0.0, L_zz = 0.0;  // central moments of inertia of the vessel (kg m^2)
+  double L_x = 0.0, L_y = 0.0, L_z = 0.0;     // added moments of inertia of water (kg m^2)
+  double rho = kDefaultWaterDensity;          // water density (kg/m^3)
+  double g = kDefaultGravity;                 // gravity (m/s^2)
+  double V = 0.0;                             // volumetric displacement (m^3), >= 0
+  std::optional<double> F_g;                  // vessel weight (N); unset means m g
+  double x1 = 0.0, y1 = 0.0, z1 = 0.0;        // restoring levers B - G (m), held at initial values
   std::vector<PaperCargoItem> cargo;
   // resistance (F_1, M_1) and disturbing (F_2, M_2) forces (N) and moments (N m)
   TimeFunctionPtr F_x1, F_y1, F_z1, M_x1, M_y1, M_z1;
@@ -114,11 +114,11 @@ class PaperModel {
  private:
   PaperModelInput input_;
   PaperModelOptions options_;
-  std::array<TimeFunctionPtr, 6> rhs_;        // right-hand side per axis
-  Vector6 base_inertia_;                      // without cargo
-  std::vector<TimeFunctionPtr> cargo_mass_;   // m_n(t) (kg)
-  std::vector<Vector6> cargo_inertia_factor_; // d(inertia)/d m_n per axis (1 or m^2)
-  std::vector<double> mass_events_;           // breakpoints of the cargo masses (s)
+  std::array<TimeFunctionPtr, 6> rhs_;         // right-hand side per axis
+  Vector6 base_inertia_;                       // without cargo
+  std::vector<TimeFunctionPtr> cargo_mass_;    // m_n(t) (kg)
+  std::vector<Vector6> cargo_inertia_factor_;  // d(inertia)/d m_n per axis (1 or m^2)
+  std::vector<double> mass_events_;            // breakpoints of the cargo masses (s)
   bool closed_form_ = true;
 };
 

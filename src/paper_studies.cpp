@@ -82,8 +82,8 @@ BoxBargeInput modelBInput(const PaperStudyAssumptions& a, const Case& c) {
     added_roll = c.L_x.value_or(a.added_inertia_fraction * *c.L_xx) / *c.L_xx;
   }
   in.added_mass_fraction << 0.05, f, f, added_roll, f, f;
-  in.damping_ratio << 0.0, 0.0, a.heave_damping_ratio, a.roll_damping_ratio,
-      a.heave_damping_ratio, 0.0;
+  in.damping_ratio << 0.0, 0.0, a.heave_damping_ratio, a.roll_damping_ratio, a.heave_damping_ratio,
+      0.0;
   if (c.cargo_mass > 0.0) {
     BoxBargeCargo item;
     item.mass = c.cargo_mass;
@@ -133,8 +133,7 @@ StudyFigure studyRollVsDisplacement(const PaperStudyAssumptions& assumptions,
   for (double rho : densities) {
     StudyCurve curve{"rho (kg/m^3)", rho, {}, {}, {}};
     for (double V : V_values) {
-      addPoint(assumptions, {V, rho, assumptions.cargo_mass, std::nullopt, std::nullopt}, V,
-               curve);
+      addPoint(assumptions, {V, rho, assumptions.cargo_mass, std::nullopt, std::nullopt}, V, curve);
     }
     figure.curves.push_back(curve);
   }

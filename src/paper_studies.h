@@ -15,19 +15,19 @@ namespace shipmotion {
 
 struct PaperStudyAssumptions {
   // paper values
-  double V = 1.0e5;         // volumetric displacement (m^3)
-  double rho = 1025.0;      // water density (kg/m^3)
-  double M_kr = 5.0e5;      // heeling moment of external forces (N m), constant from t = 0
+  double V = 1.0e5;            // volumetric displacement (m^3)
+  double rho = 1025.0;         // water density (kg/m^3)
+  double M_kr = 5.0e5;         // heeling moment of external forces (N m), constant from t = 0
   double cargo_mass = 50.0e3;  // P = 50 t unless the study varies it (kg)
   double g = kDefaultGravity;  // m/s^2
   // assumptions
   double t_star = 2.0;  // s: time at which Figs. 1-3 read theta, well inside the roll period
                         // (model A is the early-time asymptote of the motion)
   // box hull of the given V: B and T fixed, L = V/(B T) (250 m at V = 1e5 m^3)
-  double B = 32.0, T = 12.5;  // m
-  double KG = 11.0;           // lightship centre of gravity above keel (m): GM_T = 2.08 m
-  double k_xx_over_B = 0.35;  // lightship roll radius of gyration / B
-  double k_yy_over_L = 0.25;  // pitch and yaw radii of gyration / L
+  double B = 32.0, T = 12.5;            // m
+  double KG = 11.0;                     // lightship centre of gravity above keel (m): GM_T = 2.08 m
+  double k_xx_over_B = 0.35;            // lightship roll radius of gyration / B
+  double k_yy_over_L = 0.25;            // pitch and yaw radii of gyration / L
   double added_inertia_fraction = 0.2;  // L_x / L_xx, and A44 / I44 for model B
   double added_mass_fraction = 0.8;     // m_z / m, and heave, pitch, yaw added fractions
   // cargo landed at t = 0 on deck: 10 m to starboard (so its heel adds to M_kr), 20 m aft of
@@ -38,15 +38,15 @@ struct PaperStudyAssumptions {
   bool inertia_from_displacement = true;
   // the restoring lever x1 (m) of eq. (3), held at its initial value; 0 for an upright start
   double x1 = 0.0;
-  double roll_damping_ratio = 0.05;    // model B
-  double heave_damping_ratio = 0.2;    // model B, also pitch
+  double roll_damping_ratio = 0.05;  // model B
+  double heave_damping_ratio = 0.2;  // model B, also pitch
 };
 
 // one curve of a figure: theta(t*) (rad) of models A and B at each x value.
 struct StudyCurve {
-  std::string parameter_name;  // e.g. "P (kg)"
-  double parameter = 0.0;      // the curve's parameter value (SI)
-  std::vector<double> x;       // abscissa (SI)
+  std::string parameter_name;   // e.g. "P (kg)"
+  double parameter = 0.0;       // the curve's parameter value (SI)
+  std::vector<double> x;        // abscissa (SI)
   std::vector<double> theta_a;  // roll at t* by model A (rad)
   std::vector<double> theta_b;  // roll at t* by model B (rad)
 };

@@ -264,8 +264,8 @@ std::vector<std::string> splitCsv(const std::string& line) {
 // piecewise-linear part of terms at t: right-limit value and slope.
 std::pair<double, double> evaluateLinearPart(const TimeFunctionTerms& terms, double t) {
   const auto& p = terms.pieces;
-  const auto it = std::upper_bound(p.begin(), p.end(), t,
-                                   [](double x, const TimeFunctionTerms::Piece& q) { return x < q.t; });
+  const auto it = std::upper_bound(
+      p.begin(), p.end(), t, [](double x, const TimeFunctionTerms::Piece& q) { return x < q.t; });
   if (it == p.begin()) return {terms.before, 0.0};
   const TimeFunctionTerms::Piece& q = *(it - 1);
   return {q.a + q.b * (t - q.t), q.b};
@@ -346,7 +346,8 @@ TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms) {
     requireFinite("makeFromTerms", at + ".a", q.a);
     requireFinite("makeFromTerms", at + ".b", q.b);
     if (k > 0 && !(q.t > left_t)) {
-      throwInvalid("makeFromTerms", at + ".t (s)", q.t, "> the previous knot (strictly increasing)");
+      throwInvalid("makeFromTerms", at + ".t (s)", q.t,
+                   "> the previous knot (strictly increasing)");
     }
     // a knot is a breakpoint where the value jumps or the slope changes
     const double left_limit = k == 0 ? left_value : left_value + left_slope * (q.t - left_t);
@@ -368,8 +369,8 @@ TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms) {
     if (!(h.omega > 0.0) || !std::isfinite(h.omega)) {
       throwInvalid("makeFromTerms", at + ".omega (rad/s)", h.omega, "finite and > 0");
     }
-    all.push_back(std::make_shared<Sinusoid>(0.0, 1.0, h.omega, h.sin_coefficient,
-                                             h.cos_coefficient));
+    all.push_back(
+        std::make_shared<Sinusoid>(0.0, 1.0, h.omega, h.sin_coefficient, h.cos_coefficient));
   }
   return std::make_shared<Sum>(std::move(all));
 }
@@ -396,8 +397,7 @@ TimeFunctionPtr makeRamp(double start, double duration, double from, double to) 
   if (duration == 0.0) return makeStep(start, to, from);
   const double slope = (to - from) / duration;
   return std::make_shared<PiecewiseLinear>(
-      from,
-      std::vector<PiecewiseLinear::Piece>{{start, from, slope}, {start + duration, to, 0.0}},
+      from, std::vector<PiecewiseLinear::Piece>{{start, from, slope}, {start + duration, to, 0.0}},
       std::vector<double>{start, start + duration});
 }
 
@@ -410,8 +410,7 @@ TimeFunctionPtr makeSine(double amplitude, double period, double phase_rad, doub
 TimeFunctionPtr makeCosine(double amplitude, double period, double phase_rad, double mean) {
   const double w = checkedOmega("makeCosine", amplitude, period, phase_rad, mean);
   // cos(w t + p) = -sin p sin(w t) + cos p cos(w t)
-  return std::make_shared<Sinusoid>(mean, amplitude, w, -std::sin(phase_rad),
-                                    std::cos(phase_rad));
+  return std::make_shared<Sinusoid>(mean, amplitude, w, -std::sin(phase_rad), std::cos(phase_rad));
 }
 
 TimeFunctionPtr makeTable(std::vector<std::pair<double, double>> points) {
@@ -434,10 +433,9 @@ TimeFunctionPtr makeTable(std::vector<std::pair<double, double>> points) {
   std::vector<PiecewiseLinear::Piece> pieces;
   std::vector<double> breaks;
   for (size_t i = 0; i < points.size(); ++i) {
-    const double slope = i + 1 < points.size()
-                             ? (points[i + 1].second - points[i].second) /
-                                   (points[i + 1].first - points[i].first)
-                             : 0.0;
+    const double slope = i + 1 < points.size() ? (points[i + 1].second - points[i].second) /
+                                                     (points[i + 1].first - points[i].first)
+                                               : 0.0;
     pieces.push_back({points[i].first, points[i].second, slope});
     breaks.push_back(points[i].first);
   }
@@ -506,16 +504,16 @@ TimeFunctionPtr makeTableFromCsv(const std::string& path, const std::string& col
       std::istringstream parse(cell);
       double number = 0.0;
       if (cell.empty() || !(parse >> number) || !parse.eof() || !std::isfinite(number)) {
-        fail(line_number, "column '" + header[columns[j]] + "' value '" + cell +
-                              "' is not a finite number");
+        fail(line_number,
+             "column '" + header[columns[j]] + "' value '" + cell + "' is not a finite number");
       }
       row[j] = number;
     }
     if (!points.empty() && !(row[0] > points.back().first)) {
       std::ostringstream message;
       message.precision(17);
-      message << "time " << row[0] << " s is not after the previous time "
-              << points.back().first << " s; valid: strictly increasing times";
+      message << "time " << row[0] << " s is not after the previous time " << points.back().first
+              << " s; valid: strictly increasing times";
       fail(line_number, message.str());
     }
     points.emplace_back(row[0], row[1]);

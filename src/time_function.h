@@ -76,8 +76,8 @@ struct TimeFunctionTerms {
     double sin_coefficient;  // unit
     double cos_coefficient;  // unit
   };
-  double before = 0.0;          // piecewise-linear part left of the first knot
-  std::vector<Piece> pieces;    // knots strictly increasing
+  double before = 0.0;        // piecewise-linear part left of the first knot
+  std::vector<Piece> pieces;  // knots strictly increasing
   std::vector<Harmonic> harmonics;
 };
 

@@ -31,9 +31,7 @@ LinearModel rollOscillator(double I, double c, double C, TimeFunctionPtr f) {
   return LinearModel(in);
 }
 
-double rollAt(const LinearModel& model, double t) {
-  return model.calcMotion({t}).eta[0][kRoll];
-}
+double rollAt(const LinearModel& model, double t) { return model.calcMotion({t}).eta[0][kRoll]; }
 
 constexpr double kI = 2.0e9, kC = 3.0e9, kM0 = 4.0e6;  // kg m^2, N m/rad, N m
 
@@ -45,9 +43,10 @@ TEST(LinearModel, StepUnderDamped) {
   EXPECT_TRUE(model.isClosedForm(kRoll));
   for (double t : {0.3, 2.0, 7.7, 30.0}) {
     const double e = std::exp(-zeta * wn * t);
-    expectRel(rollAt(model, t),
-              st * (1 - e * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t))),
-              1e-10);
+    expectRel(
+        rollAt(model, t),
+        st * (1 - e * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t))),
+        1e-10);
   }
 }
 
@@ -67,7 +66,8 @@ TEST(LinearModel, StepCriticallyDamped) {
 }
 
 TEST(LinearModel, StepOverDamped) {
-  // zeta = 2.5: roots r = wn(-zeta +- sqrt(zeta^2 - 1)), phi = phi_st [1 - (r2 e^(r1 t) - r1 e^(r2 t))/(r2 - r1)]
+  // zeta = 2.5: roots r = wn(-zeta +- sqrt(zeta^2 - 1)), phi = phi_st [1 - (r2 e^(r1 t) - r1 e^(r2
+  // t))/(r2 - r1)]
   const double zeta = 2.5, wn = std::sqrt(kC / kI), c = 2.0 * zeta * std::sqrt(kC * kI);
   const double r1 = wn * (-zeta + std::sqrt(zeta * zeta - 1)),
                r2 = wn * (-zeta - std::sqrt(zeta * zeta - 1)), st = kM0 / kC;
@@ -85,8 +85,8 @@ TEST(LinearModel, RampUnderDamped) {
   const double c = 2.0 * zeta * std::sqrt(kC * kI), st = kM0 / kC, tr = 5.0;
   const auto Y = [&](double t) {
     return t - 2 * zeta / wn +
-           std::exp(-zeta * wn * t) *
-               ((2 * zeta / wn) * std::cos(wd * t) + ((2 * zeta * zeta - 1) / wd) * std::sin(wd * t));
+           std::exp(-zeta * wn * t) * ((2 * zeta / wn) * std::cos(wd * t) +
+                                       ((2 * zeta * zeta - 1) / wd) * std::sin(wd * t));
   };
   const LinearModel model = rollOscillator(kI, c, kC, makeRamp(0.0, tr, 0.0, kM0));
   for (double t : {1.0, 5.0, 6.3, 40.0}) {
@@ -148,14 +148,17 @@ double rk4(const LinearModelInput& in, int dof, double t_end, const std::vector<
     const double h = (b - a) / steps;
     // forcing evaluated inside (a, b) only: the left limit at b is the continuous extension
     const auto f = [&](double t) {
-      return in.forcing[dof]->value(std::min(std::max(t, a + 1e-12 * (b - a)), b - 1e-12 * (b - a)));
+      return in.forcing[dof]->value(
+          std::min(std::max(t, a + 1e-12 * (b - a)), b - 1e-12 * (b - a)));
     };
     const auto acc = [&](double t, double xx, double vv) { return (f(t) - c * vv - C * xx) / M; };
     for (int k = 0; k < steps; ++k) {
       const double t = a + k * h;
       const double k1x = v, k1v = acc(t, x, v);
-      const double k2x = v + 0.5 * h * k1v, k2v = acc(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v);
-      const double k3x = v + 0.5 * h * k2v, k3v = acc(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+      const double k2x = v + 0.5 * h * k1v,
+                   k2v = acc(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+      const double k3x = v + 0.5 * h * k2v,
+                   k3v = acc(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v);
       const double k4x = v + h * k3v, k4v = acc(t + h, x + h * k3x, v + h * k3v);
       x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
       v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
@@ -204,8 +207,7 @@ TEST(LinearModel, SegmentsAndMixedForcingMatchRk4) {
   };
   in.segments = {seg(0.0, kC, 0.05), seg(6.0, 0.7 * kC, 1.8), seg(13.0, 1.2 * kC, 1.0)};
   in.forcing[kRoll] = makeSum({makeTable({{1.0, 0.0}, {4.0, kM0}, {9.0, -0.5 * kM0}}),
-                               makeStep(11.0, 0.3 * kM0),
-                               makeCosine(0.2 * kM0, 3.3, 0.4, 0.0)});
+                               makeStep(11.0, 0.3 * kM0), makeCosine(0.2 * kM0, 3.3, 0.4, 0.0)});
   const LinearModel model(in);
   EXPECT_TRUE(model.isClosedForm(kRoll));
   const std::vector<double> times{2.5, 6.0, 9.7, 13.0, 20.0};
@@ -295,7 +297,7 @@ TEST(LinearModel, BoxBargeStaticLimitAfterLoading) {
   ASSERT_EQ(barge.conditions.size(), 2u);
   const double rho = 1025.0, L = 100.0, B = 20.0, T = 5.0, KG = 6.0;
   const double delta = rho * L * B * T, w = item.mass, delta1 = delta + w;
-  const double T1 = T + w / (rho * L * B);                     // sinkage w/(rho A_wp)
+  const double T1 = T + w / (rho * L * B);  // sinkage w/(rho A_wp)
   const double KG1 = (delta * KG + w * 9.0) / delta1;
   const double GM1 = T1 / 2 + B * B / (12 * T1) - KG1;
   const double GML1 = T1 / 2 + L * L / (12 * T1) - KG1;
@@ -337,10 +339,12 @@ TEST(LinearModel, BadInputThrows) {
   LinearSegment ok;
   LinearSegment late = ok;
   late.start = 2.0;
-  expectThrowsMentioning([&] { LinearModel m(withSegments({late})); },
-                         {"segments[0].start", "2"});
-  expectThrowsMentioning([&] { LinearModel m(withSegments({ok, late, late})); },
-                         {"segments[2].start", "strictly increasing"});
+  expectThrowsMentioning([&] { LinearModel m(withSegments({late})); }, {"segments[0].start", "2"});
+  expectThrowsMentioning(
+      [&] {
+        LinearModel m(withSegments({ok, late, late}));
+      },
+      {"segments[2].start", "strictly increasing"});
   LinearSegment bad = ok;
   bad.inertia[kHeave] = 0.0;
   expectThrowsMentioning([&] { LinearModel m(withSegments({bad})); },

@@ -64,7 +64,8 @@ TEST(PaperModel, FreeBodyRampMoment) {
     const double e = std::max(0.0, t - tr);
     const double expected = M0 * (t * t * t - e * e * e) / (6.0 * I * tr);
     expectRel(model.calcMotion({t}).history.eta[0][kPitch], expected);
-    expectRel(model.calcMotion({t}).history.rates[0][kPitch], M0 * (t * t - e * e) / (2.0 * I * tr));
+    expectRel(model.calcMotion({t}).history.rates[0][kPitch],
+              M0 * (t * t - e * e) / (2.0 * I * tr));
   }
 }
 

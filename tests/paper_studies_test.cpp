@@ -102,8 +102,8 @@ TEST(PaperStudies, Fig2ConstantRestoringLeverGivesLinearFall) {
   expectDecreasing(c.theta_a);
   EXPECT_NEAR(c.theta_a[0] - c.theta_a[1], c.theta_a[1] - c.theta_a[2], 1e-12 * c.theta_a[0]);
   const double I = referenceLxx(a, a.V, a.rho);
-  const double expected = thetaA(a, a.M_kr, a.cargo_mass, V[1], 1025.0, I,
-                                 a.added_inertia_fraction * I);
+  const double expected =
+      thetaA(a, a.M_kr, a.cargo_mass, V[1], 1025.0, I, a.added_inertia_fraction * I);
   EXPECT_NEAR(c.theta_a[1], expected, 1e-12 * std::abs(expected));
 }
 

@@ -19,16 +19,15 @@ namespace {
 constexpr double kRel = 1e-12;
 
 void expectRel(double actual, double expected, double rel = kRel) {
-  EXPECT_NEAR(actual, expected, rel * std::max(1.0, std::abs(expected)))
-      << "expected " << expected;
+  EXPECT_NEAR(actual, expected, rel * std::max(1.0, std::abs(expected))) << "expected " << expected;
 }
 
 // independent quadrature: 5-point Gauss-Legendre on 400 panels per piece between the
 // function's breakpoints (exact for polynomials of degree <= 9 on each panel).
 double gauss(const std::function<double(double)>& g, double a, double b,
              const std::vector<double>& breaks) {
-  static const double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831,
-                              -0.9061798459386640, 0.9061798459386640};
+  static const double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                              0.9061798459386640};
   static const double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
                               0.2369268850561891, 0.2369268850561891};
   const double sign = b >= a ? 1.0 : -1.0;
@@ -58,8 +57,7 @@ void expectIntegralsMatchQuadrature(const TimeFunction& f, double t) {
   const double scale_S =
       gauss([&](double s) { return std::abs((t - s) * f.value(s)); }, 0.0, t, breaks);
   EXPECT_NEAR(f.integral(t), F, 1e-12 * std::max(1e-300, std::abs(scale_F))) << "t = " << t;
-  EXPECT_NEAR(f.secondIntegral(t), S, 1e-12 * std::max(1e-300, std::abs(scale_S)))
-      << "t = " << t;
+  EXPECT_NEAR(f.secondIntegral(t), S, 1e-12 * std::max(1e-300, std::abs(scale_S))) << "t = " << t;
 }
 
 TEST(TimeFunction, ConstantClosedForm) {
@@ -169,8 +167,8 @@ TEST(TimeFunction, SineSecondIntegralAccurateAtSmallTime) {
   const double T = 10.0, W = 2.0 * kPi / T, t = 1e-3 / W;
   const auto f = makeSine(1.0, T, 0.0, 0.0);
   const double x = W * t;
-  const double expected = (x * x * x / 6.0 - std::pow(x, 5) / 120.0 + std::pow(x, 7) / 5040.0) /
-                          (W * W);
+  const double expected =
+      (x * x * x / 6.0 - std::pow(x, 5) / 120.0 + std::pow(x, 7) / 5040.0) / (W * W);
   expectRel(f->secondIntegral(t) / expected, 1.0);
 }
 
@@ -207,8 +205,8 @@ TEST(TimeFunction, SumAndScaled) {
   for (double t : {0.2, 1.7, 5.0}) {
     expectRel(f->value(t), ramp->value(t) - 3.0 * sine->value(t) + step->value(t));
     expectRel(f->integral(t), ramp->integral(t) - 3.0 * sine->integral(t) + step->integral(t));
-    expectRel(f->secondIntegral(t), ramp->secondIntegral(t) - 3.0 * sine->secondIntegral(t) +
-                                        step->secondIntegral(t));
+    expectRel(f->secondIntegral(t),
+              ramp->secondIntegral(t) - 3.0 * sine->secondIntegral(t) + step->secondIntegral(t));
     expectIntegralsMatchQuadrature(*f, t);
   }
   EXPECT_EQ(f->breakpoints(), (std::vector<double>{0.5, 1.0, 3.0}));
@@ -216,9 +214,9 @@ TEST(TimeFunction, SumAndScaled) {
 }
 
 TEST(TimeFunction, DecomposeReproducesValues) {
-  const auto f = makeSum({makeRamp(1.0, 2.0, 0.0, 4.0), makeScaled(-3.0, makeSine(1.0, 5.0, 0.3, 2.0)),
-                          makeStep(0.5, 1.0), makeCosine(0.5, 2.0, -0.2, 0.0),
-                          makeTable({{-1.0, 2.0}, {2.5, -1.0}})});
+  const auto f = makeSum({makeRamp(1.0, 2.0, 0.0, 4.0),
+                          makeScaled(-3.0, makeSine(1.0, 5.0, 0.3, 2.0)), makeStep(0.5, 1.0),
+                          makeCosine(0.5, 2.0, -0.2, 0.0), makeTable({{-1.0, 2.0}, {2.5, -1.0}})});
   const auto terms = decompose(*f);
   ASSERT_TRUE(terms.has_value());
   EXPECT_EQ(terms->harmonics.size(), 2u);
@@ -299,10 +297,16 @@ TEST(TimeFunction, BadParametersThrow) {
   expectThrowsMentioning([&] { makeCosine(inf, 1.0, 0.0, 0.0); }, {"amplitude", "inf"});
   expectThrowsMentioning([&] { makeCosine(1.0, 1.0, nan, 0.0); }, {"phase_rad"});
   expectThrowsMentioning([&] { makeTable({}); }, {"points", "empty"});
-  expectThrowsMentioning([&] { makeTable({{0.0, 1.0}, {0.0, 2.0}}); },
-                         {"points[1].time", "strictly increasing"});
-  expectThrowsMentioning([&] { makeTable({{0.0, 1.0}, {2.0, 2.0}, {1.0, 0.0}}); },
-                         {"points[2].time", "1", "> points[1].time = 2"});
+  expectThrowsMentioning(
+      [&] {
+        makeTable({{0.0, 1.0}, {0.0, 2.0}});
+      },
+      {"points[1].time", "strictly increasing"});
+  expectThrowsMentioning(
+      [&] {
+        makeTable({{0.0, 1.0}, {2.0, 2.0}, {1.0, 0.0}});
+      },
+      {"points[2].time", "1", "> points[1].time = 2"});
   expectThrowsMentioning([&] { makeTable({{0.0, nan}}); }, {"points[0].value", "finite"});
   expectThrowsMentioning([&] { makeScaled(nan, makeConstant(1.0)); }, {"factor"});
   expectThrowsMentioning([&] { makeScaled(1.0, nullptr); }, {"null"});
