@@ -31,6 +31,7 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
       columns.push_back("on_board_" + columnWord(item.name));
   }
   for (const LoadChannel& channel : model.load_channels) columns.push_back(channel.column);
+  if (model.waves) columns.push_back("wave_elevation_m");
   return columns;
 }
 
@@ -56,6 +57,7 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
     }
     for (const LoadChannel& channel : model.load_channels)
       values.push_back(channel.value->value(row.time));
+    if (model.waves) values.push_back(model.waves->calcElevation(row.eta[0], row.eta[1], row.time));
     table.addRow(values);
   }
   return table;

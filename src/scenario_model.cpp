@@ -7,6 +7,8 @@
 
 #include "forces/added_mass.h"
 #include "forces/external_load.h"
+#include "forces/resistance_force.h"
+#include "forces/wave_load.h"
 #include "forces/wind_load.h"
 #include "src/equilibrium.h"
 #include "src/yaml_input.h"
@@ -257,14 +259,46 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
     vm.loads.push_back(element);
     model.load_channels.push_back({load.name + unit, calcLoadValue(load)});
   }
-  if (scenario.environment.waves.type != WaveSpec::Type::kNone) {
-    fail(scenario, "environment.waves: wave type " +
-                       waveTypeName(scenario.environment.waves.type) + " is not available yet");
+  const WaveSpec& waves = scenario.environment.waves;
+  if (waves.type != WaveSpec::Type::kNone) {
+    const double depth = waves.water_depth > 0.0 ? waves.water_depth : kDeepWater;
+    try {
+      if (waves.type == WaveSpec::Type::kRegular) {
+        RegularWave wave;
+        wave.amplitude = waves.amplitude;
+        wave.period = waves.period;
+        wave.heading = waves.heading;
+        wave.phase = waves.phase;
+        model.waves = std::make_shared<WaveField>(makeRegularWaveField(wave, depth, g, waves.ramp_time));
+      } else {
+        IrregularSea sea;
+        sea.spectrum = waves.type == WaveSpec::Type::kJonswap ? SpectrumType::kJonswap
+                                                              : SpectrumType::kPiersonMoskowitz;
+        sea.Hs = waves.significant_height;
+        sea.Tp = waves.peak_period;
+        sea.gamma = waves.gamma;
+        sea.heading = waves.heading;
+        sea.components = waves.components;
+        sea.seed = waves.seed;
+        model.waves = std::make_shared<WaveField>(makeIrregularWaveField(sea, depth, g, waves.ramp_time));
+      }
+      vm.loads.push_back(std::make_shared<FroudeKrylovLoad>(vm.mesh, model.waves, rho));
+    } catch (const std::invalid_argument& error) {
+      fail(scenario, "environment.waves (" + waveTypeName(waves.type) + "): " + error.what());
+    }
   }
   if (vessel.surge_form_factor >= 0.0) {
-    model.warnings.push_back(
-        "calm-water surge resistance is not available yet: the run has none "
-        "(vessel.surge_form_factor is ignored)");
+    ResistanceParameters resistance;
+    resistance.length = vessel.hull.length;
+    resistance.form_factor = vessel.surge_form_factor;
+    resistance.water_density = rho;
+    // acting at half the draft at t = 0, below midship
+    resistance.p_BoR = Vector3(0.0, 0.0, 0.5 * model.initial_table.draft_mid);
+    try {
+      vm.loads.push_back(std::make_shared<ResistanceLoad>(vm.mesh, resistance));
+    } catch (const std::invalid_argument& error) {
+      fail(scenario, std::string("vessel.surge_form_factor: ") + error.what());
+    }
   }
 
   SimulationOptions& options = model.options;

@@ -9,7 +9,9 @@
 // - a cargo item's inertia is that of a uniform block of its size unless given; a ship's
 //   crane has its hook on the hull vertically above the item's centre of gravity;
 // - the start pose is the floating equilibrium of the loading condition at t = 0, then the
-//   initial offset: roll and pitch added as a rotation about G, heave added to z.
+//   initial offset: roll and pitch added as a rotation about G, heave added to z;
+// - waves load the hull by Froude-Krylov (forces/wave_load.h); surge_form_factor >= 0 adds
+//   the calm-water resistance at half the draft at t = 0.
 #pragma once
 
 #include <memory>
@@ -21,6 +23,7 @@
 #include "src/scenario.h"
 #include "src/simulator.h"
 #include "src/vessel_model.h"
+#include "src/wave_field.h"
 
 namespace shipmotion {
 
@@ -40,6 +43,7 @@ struct ScenarioModel {
   HydrostaticTable initial_table;  // at t = 0 (free-surface moment of the tanks at t = 0)
   double roll_damping_from_ratio = 0.0;  // N m s/rad added to b44 by roll_damping_ratio
   std::vector<LoadChannel> load_channels;
+  std::shared_ptr<const WaveField> waves;  // null in calm water
   std::vector<std::string> warnings;  // parts of the scenario not modelled, said plainly
 };
 

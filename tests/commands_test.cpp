@@ -174,6 +174,11 @@ vessel:
   centre_of_gravity: [0.0, 0.0, 6.0]
   radii_of_gyration: [7.0, 25.0, 25.0]
 )";
+  // one triangle: an open surface, which the mesh validation rejects
+  const std::string kOpenStl = freshDir("open") + ".stl";
+  writeFileAtomic(kOpenStl,
+                  "solid open\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                  "vertex 0 1 0\nendloop\nendfacet\nendsolid open\n");
   struct Case {
     std::string name, text, message;
   };
@@ -191,8 +196,10 @@ vessel:
        base.substr(0, base.find("[0.0, 0.0, 6.0]")) + "[0.0, 0.0, 9.5]\n" +
            "  radii_of_gyration: [7.0, 25.0, 25.0]\n  damping: {roll_damping_ratio: 0.1}\n",
        "roll_damping_ratio = 0.1"},
-      {"waves", base + "environment:\n  waves: {type: regular, amplitude: 0.5, period: 8.0}\n",
-       "not available yet"},
+      {"open_stl",
+       base.substr(0, base.find("{type: box")) + "{type: stl, file: " + kOpenStl + "}\n" +
+           base.substr(base.find("  mass:")),
+       "vessel.hull"},
   };
   for (const Case& c : cases) {
     const std::string file = freshDir("bad_input_" + c.name) + ".yaml";

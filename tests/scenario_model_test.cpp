@@ -126,7 +126,9 @@ TEST(ScenarioModel, LoadsBecomeElementsAndColumns) {
   - {type: heeling_moment, value: {type: ramp, start: 0.0, duration: 2.0, to: 1.0e6}}
   - {type: force, value: 1000.0, direction: [0.0, 1.0, 0.0], point: [0.0, 0.0, 8.0]}
 )"));
-  ASSERT_EQ(model.vessel.loads.size(), 2u);
+  // the two loads, then the calm-water resistance (surge_form_factor defaults to 0)
+  ASSERT_EQ(model.vessel.loads.size(), 3u);
+  EXPECT_EQ(model.vessel.loads[2]->name(), "resistance");
   ASSERT_EQ(model.load_channels.size(), 2u);
   EXPECT_EQ(model.load_channels[0].column, "heeling_moment_N_m");
   EXPECT_EQ(model.load_channels[1].column, "force_N");
