@@ -158,7 +158,9 @@ StudyFigure studyRollVsInertia(const PaperStudyAssumptions& assumptions,
 StudyTimeHistories studyTimeHistories(const PaperStudyAssumptions& a,
                                       const std::vector<double>& times) {
   // the paper's Fig. 4 labels the third curve "trim" but plots Phi, by its definitions the
-  // rotation about z (yaw); both pitch and yaw are returned, by name, in eta
+  // rotation about z (yaw); both pitch and yaw are returned, by name, in eta. in model A the
+  // yaw stays 0 (M_z = 0, z2n = 0) and the trim psi falls (cargo aft); z falls as
+  // -P t^2 / (2 (m + m_z + m_c)) with z up (the paper's rising z suggests z measured down)
   const Case c{a.V, a.rho, a.cargo_mass, std::nullopt, std::nullopt};
   StudyTimeHistories out;
   out.model_a = PaperModel(modelAInput(a, c)).calcMotion(times).history;
