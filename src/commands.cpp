@@ -46,6 +46,7 @@ std::string stopReasonName(StopReason reason) {
     case StopReason::kSinking: return "sinking";
     case StopReason::kCapsize: return "capsize";
     case StopReason::kIntegratorFailure: return "integrator_failure";
+    case StopReason::kStoppedByCaller: return "interrupted";
   }
   return "unknown";
 }

@@ -57,10 +57,14 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion,
   const VesselModel& model = ship.getModel();
   row.mass = model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time)
                          : model.lightship;
-  const auto depth = [&](double x) { return -(motion.p_WBo + motion.R_WB * Vector3(x, 0, 0)).z(); };
-  row.draft_mid = depth(0.0);
-  row.draft_fwd = depth(context.x_fwd);
-  row.draft_aft = depth(context.x_aft);
+  // draft at x: from the keel point (x, 0, 0) along z_B up to the water plane, the way
+  // draft marks read (and as in the hydrostatic table)
+  const auto draft = [&](double x) {
+    return -(motion.p_WBo + motion.R_WB * Vector3(x, 0, 0)).z() / motion.R_WB(2, 2);
+  };
+  row.draft_mid = draft(0.0);
+  row.draft_fwd = draft(context.x_fwd);
+  row.draft_aft = draft(context.x_aft);
   if (submerged.volume > 0.0) {
     // second moments of the waterplane about the ship's own horizontal axes (yaw psi)
     const double psi = rpy[2], c = std::cos(psi), s = std::sin(psi);
@@ -228,6 +232,11 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
           << radToDeg(row.eta[kRoll]) << " deg exceeds the capsize limit "
           << radToDeg(options.capsize_heel) << " deg";
       stop(StopReason::kCapsize, out.str());
+    }
+    if (result.stop_reason == StopReason::kCompleted && options.observer &&
+        !options.observer(row)) {
+      out << "stopped by the caller at t = " << row.time << " s";
+      stop(StopReason::kStoppedByCaller, out.str());
     }
     return result.stop_reason == StopReason::kCompleted;
   };

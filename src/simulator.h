@@ -2,12 +2,15 @@
 // clean stop on NaN, sinking or capsize that keeps the rows so far.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "src/ship_system.h"
 
 namespace shipmotion {
+
+struct OutputRow;
 
 struct SimulationOptions {
   double duration = 60.0;          // s, > 0
@@ -21,6 +24,9 @@ struct SimulationOptions {
   // it flows (the weight is exact at every instant; the inertia lags by at most one interval)
   double ballast_fold_interval = 10.0;  // s, > 0
   bool record_energy = false;  // fill OutputRow::energy (costs one force evaluation a row)
+  // called with every row once it is recorded (progress, Ctrl-C); returning false stops
+  // the run cleanly with StopReason::kStoppedByCaller. May be empty.
+  std::function<bool(const OutputRow&)> observer;
 };
 
 // one output row: the state of the vessel at `time`.
@@ -32,9 +38,9 @@ struct OutputRow {
   double energy = 0.0;               // J, kinetic (incl. added mass) + potential
   // loading condition
   MassProperties mass;               // rigid mass of the vessel now, G and inertia in B
-  double draft_mid = 0.0;            // m, depth of the keel below the surface at midship
-  double draft_fwd = 0.0;            // m, at the forward end of the hull (max x)
-  double draft_aft = 0.0;            // m, at the aft end (min x)
+  double draft_mid = 0.0;  // m, keel to water plane along z_B at midship (a draft mark)
+  double draft_fwd = 0.0;  // m, likewise at the forward end of the hull (max x)
+  double draft_aft = 0.0;  // m, at the aft end (min x)
   double GM_T = 0.0;                 // m, from the current waterplane: z_C + I_T / V - z_G
   double GM_L = 0.0;                 // m, likewise about the transverse axis
   double free_surface_correction = 0.0;  // m, sum(rho_w i_t) / Delta, to subtract from GM_T
@@ -42,7 +48,14 @@ struct OutputRow {
   int items_on_board = 0;            // cargo items attached to the hull
 };
 
-enum class StopReason { kCompleted, kNotFinite, kSinking, kCapsize, kIntegratorFailure };
+enum class StopReason {
+  kCompleted,
+  kNotFinite,
+  kSinking,
+  kCapsize,
+  kIntegratorFailure,
+  kStoppedByCaller,
+};
 
 struct SimulationResult {
   std::vector<OutputRow> rows;

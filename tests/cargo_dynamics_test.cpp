@@ -63,12 +63,6 @@ StaticLoading wallSidedLoading(const BoxBarge& box, double w, double y, double k
   return {std::atan(t), T1 - box.T};
 }
 
-// the centreline waterline height above the keel, along z_B (wall-sided box: the sinkage
-// measure that does not depend on the heel)
-double centrelineDraft(const OutputRow& row) {
-  return row.draft_mid / (std::cos(row.eta[kRoll]) * std::cos(row.eta[kPitch]));
-}
-
 class StaticHeelTest : public ::testing::TestWithParam<double> {};
 
 TEST_P(StaticHeelTest, DeckCargoHeelsAndSinksAsTheWallSidedFormula) {
@@ -85,7 +79,8 @@ TEST_P(StaticHeelTest, DeckCargoHeelsAndSinksAsTheWallSidedFormula) {
   // port cargo heels to port: negative roll
   EXPECT_LT(last.eta[kRoll], 0.0);
   EXPECT_NEAR(-last.eta[kRoll], expected.heel, 0.005 * expected.heel);
-  EXPECT_NEAR(centrelineDraft(last) - box.T, expected.sinkage, 1e-4);
+  // the midship draft is read along z_B: for the wall-sided box it does not change with heel
+  EXPECT_NEAR(last.draft_mid - box.T, expected.sinkage, 1e-4);
   EXPECT_NEAR(last.mass.mass, box.mass() + w, 1e-9 * box.mass());
 }
 

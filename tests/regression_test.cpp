@@ -89,8 +89,8 @@ TEST_F(Regression, EndsAtTheClosedFormStaticHeelAndDraft) {
   const double heel_deg = -radToDeg(std::atan(t));
   const double final_heel = run_.at("roll_deg").back();
   EXPECT_NEAR(final_heel, heel_deg, 0.01 * std::abs(heel_deg));  // decay residual < 1 %
-  // vertical depth of the keel at midship: T' cos(phi), heave residual < 1 mm
-  EXPECT_NEAR(run_.at("draft_mid_m").back(), T * std::cos(degToRad(heel_deg)), 1e-3);
+  // midship draft along z_B: T' for the wall-sided box at any heel, heave residual < 1 mm
+  EXPECT_NEAR(run_.at("draft_mid_m").back(), T, 1e-3);
   EXPECT_NEAR(run_.at("mass_kg").back(), mass, 1e-6);
   EXPECT_NEAR(run_.at("zg_m").back(), KG, 1e-9);
 }
