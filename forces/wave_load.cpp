@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -11,18 +13,197 @@
 namespace shipmotion {
 namespace {
 
-// 7-point degree-5 rule on a triangle: barycentric (a, b, b) and permutations, weights sum 1
-constexpr double kCentreWeight = 0.225;
-constexpr double kA1 = 0.059715871789769820, kB1 = 0.470142064105115090;
-constexpr double kW1 = 0.132394152788506181;
-constexpr double kA2 = 0.797426985353087322, kB2 = 0.101286507323456339;
-constexpr double kW2 = 0.125939180544827153;
+using Complex = std::complex<double>;
+using Term = WaveSnapshot::Term;
+
+// divided differences of exp: closed forms when every |f_i - f_j| >= kClosedFormMin (their
+// cancellation grows like 1 / min |f_i - f_j|^3), a Taylor series when every |f_i - f_j| <=
+// kSeriesSpread, a recursion that divides by the farthest pair otherwise
+constexpr double kClosedFormMin = 0.3;
+constexpr double kSeriesSpread = 1.0;
+
+// e[p_0 .. p_n-1] from the series about p_0: E_0 sum_m h_m(p - p_0) / (m + n - 1)!, h_m the
+// complete homogeneous symmetric polynomials; |p_i - p_j| <= spread <= kSeriesSpread.
+Complex divideSeries(const Complex* p, int n, Complex E0, double spread) {
+  Complex y[4], h[4];
+  double inv_factorial = 1.0;  // 1 / (m + n - 1)!
+  for (int r = 0; r < n; ++r) {
+    y[r] = p[r] - p[0];
+    h[r] = 1.0;
+    if (r > 0) inv_factorial /= r;
+  }
+  Complex sum = inv_factorial;
+  double bound = 1.0;  // spread^m / m!: |term| <= bound / (n - 1)!
+  for (int m = 1; m < 40; ++m) {
+    bound *= spread / m;
+    if (bound < 1e-17) break;
+    h[0] *= y[0];
+    for (int r = 1; r < n; ++r) h[r] = h[r - 1] + y[r] * h[r];
+    inv_factorial /= (m + n - 1);
+    sum += h[n - 1] * inv_factorial;
+  }
+  return E0 * sum;
+}
+
+// e[p_0 .. p_n-1] of exp for n <= 4 points (repeats allowed), E_i = exp(p_i) given (the p_i
+// may be shifted by a common constant that E includes).
+Complex divideExp(const Complex* p, const Complex* E, int n) {
+  if (n == 1) return E[0];
+  double widest = -1.0;
+  int ia = 0, ib = 1;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const double d = std::norm(p[j] - p[i]);
+      if (d > widest) widest = d, ia = i, ib = j;
+    }
+  }
+  const double spread = std::sqrt(widest);
+  if (spread <= kSeriesSpread) return divideSeries(p, n, E[0], spread);
+  // e[S] = (e[S without a] - e[S without b]) / (p_b - p_a)
+  Complex pa[3], Ea[3], pb[3], Eb[3];
+  int na = 0, nb = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i != ia) pa[na] = p[i], Ea[na++] = E[i];
+    if (i != ib) pb[nb] = p[i], Eb[nb++] = E[i];
+  }
+  return (divideExp(pa, Ea, na) - divideExp(pb, Eb, nb)) / (p[ib] - p[ia]);
+}
+
+// for the vertex values f_i = f_0 + (0, x1, x2) and E_i = exp(f_i):
+// D = e[f0, f1, f2] and Dm[i] = e[f_i, f0, f1, f2].
+void divideTriangle(Complex x1, Complex x2, const Complex E[3], Complex& D, Complex Dm[3]) {
+  const double a = std::norm(x1), b = std::norm(x2), c = std::norm(x2 - x1);
+  const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
+  if (lo >= kClosedFormMin * kClosedFormMin) {
+    // e[f0,f1,f2] = sum_i E_i / prod_(j != i) (f_i - f_j); Dm[i] = its derivative by f_i
+    const Complex r01 = -1.0 / x1, r02 = -1.0 / x2, r12 = 1.0 / (x1 - x2);
+    const Complex t0 = E[0] * r01 * r02, t1 = E[1] * r01 * r12, t2 = E[2] * r02 * r12;
+    D = t0 - t1 + t2;
+    Dm[0] = t0 * (1.0 - r01 - r02) + t1 * r01 - t2 * r02;
+    Dm[1] = t0 * r01 - t1 * (1.0 + r01 - r12) - t2 * r12;
+    Dm[2] = t0 * r02 - t1 * r12 + t2 * (1.0 + r02 + r12);
+    return;
+  }
+  if (hi <= kSeriesSpread * kSeriesSpread) {
+    // about f0: D = E0 sum H_m / (m+2)!, H_m = h_m(x1, x2); Dm[0] = E0 sum H_m / (m+3)!,
+    // Dm[i] = E0 sum G_m / (m+3)!, G_m = h_m(x_i, x1, x2) = H_m + x_i G_(m-1)
+    const double spread = std::sqrt(hi);
+    Complex P = 1.0, H = 1.0, G1 = 1.0, G2 = 1.0;
+    double f2 = 0.5, f3 = 1.0 / 6.0;  // 1 / (m+2)!, 1 / (m+3)!
+    Complex sD = f2, s0 = f3, s1 = f3, s2 = f3;
+    double bound = 1.0;
+    for (int m = 1; m < 40; ++m) {
+      bound *= spread / m;
+      if (bound < 1e-17) break;
+      P *= x1;
+      H = P + x2 * H;
+      G1 = H + x1 * G1;
+      G2 = H + x2 * G2;
+      f2 /= (m + 2);
+      f3 /= (m + 3);
+      sD += H * f2;
+      s0 += H * f3;
+      s1 += G1 * f3;
+      s2 += G2 * f3;
+    }
+    D = E[0] * sD;
+    Dm[0] = E[0] * s0;
+    Dm[1] = E[0] * s1;
+    Dm[2] = E[0] * s2;
+    return;
+  }
+  const Complex p[3] = {0.0, x1, x2};
+  D = divideExp(p, E, 3);
+  for (int i = 0; i < 3; ++i) {
+    const Complex p4[4] = {p[i], 0.0, x1, x2};
+    const Complex E4[4] = {E[i], E[0], E[1], E[2]};
+    Dm[i] = divideExp(p4, E4, 4);
+  }
+}
+
+// the per-evaluation constants of the sea: its terms and, per term, the weight of each
+// exponential in Z(z) = w (e^(k z) + e^(-2 k h) e^(-k z)) (w = 1, no second one, deep)
+struct SeaTerms {
+  const std::vector<Term>* terms;
+  bool deep;
+  std::vector<double> weight;  // a_j w_j (m)
+  std::vector<double> image;   // e^(-2 k_j h)
+  explicit SeaTerms(const WaveSnapshot& sea) : terms(&sea.getTerms()) {
+    const double h = sea.getDepth();
+    deep = std::isinf(h);
+    for (const Term& c : *terms) {
+      const double e = deep ? 0.0 : std::exp(-2.0 * c.k * h);
+      weight.push_back(c.amplitude / (1.0 + e));
+      image.push_back(e);
+    }
+  }
+  size_t size() const { return weight.size(); }
+};
+
+// exponentials at the point q of W: E[j] = e^(k z + i theta_j), E2[j] = e^(-2kh) e^(-k z +
+// i theta_j) (finite depth only); returns zeta there.
+double calcPointExp(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2) {
+  double zeta = 0.0;
+  for (size_t j = 0; j < sea.size(); ++j) {
+    const Term& c = (*sea.terms)[j];
+    const double theta = c.kx * q.x() + c.ky * q.y() + c.phase;
+    const double cs = std::cos(theta), sn = std::sin(theta);
+    zeta += c.amplitude * cs;
+    const double ez = std::exp(c.k * q.z());
+    E[j] = Complex(ez * cs, ez * sn);
+    if (!sea.deep) {
+      const double e2 = sea.image[j] / ez;
+      E2[j] = Complex(e2 * cs, e2 * sn);
+    }
+  }
+  return zeta;
+}
+
+// int h_w dS and int h_w q dS over the flat triangle q (W) from the vertex exponentials.
+DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3],
+                                const Complex* const E[3], const Complex* const E2[3]) {
+  DynamicHeadIntegral out;
+  const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
+  const double A = 0.5 * e1.cross(e2).norm();
+  if (A == 0.0) return out;
+  double s0 = 0.0, s[3] = {0.0, 0.0, 0.0};
+  Complex D, Dm[3];
+  for (size_t j = 0; j < sea.size(); ++j) {
+    const Term& c = (*sea.terms)[j];
+    const double t1 = c.kx * e1.x() + c.ky * e1.y(), t2 = c.kx * e2.x() + c.ky * e2.y();
+    const double w = sea.weight[j];
+    const Complex Ev[3] = {E[0][j], E[1][j], E[2][j]};
+    divideTriangle(Complex(c.k * e1.z(), t1), Complex(c.k * e2.z(), t2), Ev, D, Dm);
+    s0 += w * D.real();
+    for (int i = 0; i < 3; ++i) s[i] += w * Dm[i].real();
+    if (!sea.deep) {
+      const Complex Iv[3] = {E2[0][j], E2[1][j], E2[2][j]};
+      divideTriangle(Complex(-c.k * e1.z(), t1), Complex(-c.k * e2.z(), t2), Iv, D, Dm);
+      s0 += w * D.real();
+      for (int i = 0; i < 3; ++i) s[i] += w * Dm[i].real();
+    }
+  }
+  out.head = 2.0 * A * s0;
+  out.head_moment = 2.0 * A * (s[0] * q[0] + s[1] * q[1] + s[2] * q[2]);
+  return out;
+}
 
 // running force and moment about Bo, both in W
 struct LoadSum {
   Vector3 F_W = Vector3::Zero();
   Vector3 M_Bo_W = Vector3::Zero();
 };
+
+// adds -rho g int h_w n dS over the flat triangle q (outward normal from the orientation).
+void addDynamicHead(const DynamicHeadIntegral& I, const Vector3 q[3], double rho_g,
+                    const Vector3& p_WBo, LoadSum& sum) {
+  const Vector3 N = (q[1] - q[0]).cross(q[2] - q[0]);
+  const double norm = N.norm();
+  if (norm == 0.0) return;
+  const Vector3 n = N / norm;
+  sum.F_W -= rho_g * I.head * n;
+  sum.M_Bo_W -= rho_g * (I.head_moment - I.head * p_WBo).cross(n);
+}
 
 // adds -int p n dS over the flat triangle (q0, q1, q2) (W, counter-clockwise from outside)
 // for the pressure p linear over it with vertex values p0, p1, p2: exact.
@@ -40,62 +221,165 @@ void addLinearPressure(const Vector3& q0, const Vector3& q1, const Vector3& q2, 
   sum.M_Bo_W -= int_pr.cross(n);
 }
 
-// adds -int rho_g h_w n dS over the flat triangle by the 7-point rule.
-void addDynamicPressure(const Vector3& q0, const Vector3& q1, const Vector3& q2,
-                        const WaveSnapshot& sea, double rho_g, const Vector3& p_WBo,
-                        LoadSum& sum) {
-  const Vector3 N = 0.5 * (q1 - q0).cross(q2 - q0);  // A n
-  double int_p = 0.0;
-  Vector3 int_pr = Vector3::Zero();
-  auto add = [&](double w, double l0, double l1, double l2) {
-    const Vector3 q = l0 * q0 + l1 * q1 + l2 * q2;
-    const double p = w * sea.calcPressureHead(q);
-    int_p += p;
-    int_pr += p * (q - p_WBo);
-  };
-  add(kCentreWeight, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0);
-  add(kW1, kA1, kB1, kB1);
-  add(kW1, kB1, kA1, kB1);
-  add(kW1, kB1, kB1, kA1);
-  add(kW2, kA2, kB2, kB2);
-  add(kW2, kB2, kA2, kB2);
-  add(kW2, kB2, kB2, kA2);
-  // -int p n dS = -(A n) sum w p; the moment -int r x p n dS = -(sum w p r) x (A n)
-  sum.F_W -= rho_g * int_p * N;
-  sum.M_Bo_W -= rho_g * int_pr.cross(N);
+// a vertex of a waterline cell: position in W and the interpolated elevation zeta~ there
+struct CellVertex {
+  Vector3 q;
+  double zeta;
+};
+constexpr int kMaxPolygon = 16;
+
+// Sutherland-Hodgman: the part of the convex polygon where the linear function `value` is
+// < 0 (a vertex at 0 counts as outside); orientation kept. Returns the vertex count.
+template <typename Value>
+int clipPolygon(const CellVertex* in, int n, Value value, CellVertex* out) {
+  int m = 0;
+  if (n == 0) return 0;
+  double v_cur = value(in[n - 1]);
+  const CellVertex* cur = &in[n - 1];
+  for (int i = 0; i < n; ++i) {
+    const CellVertex& next = in[i];
+    const double v_next = value(next);
+    if ((v_cur < 0.0) != (v_next < 0.0)) {
+      const double t = v_cur / (v_cur - v_next);
+      out[m++] = {cur->q + t * (next.q - cur->q), cur->zeta + t * (next.zeta - cur->zeta)};
+    }
+    if (v_next < 0.0) out[m++] = next;
+    cur = &next;
+    v_cur = v_next;
+  }
+  return m;
 }
 
-// the part of triangle q with level d < 0 (d linear over it; a vertex at d = 0 counts as
-// dry, as in computeSubmerged): 0, 1 or 2 triangles with the orientation kept.
-int clipTriangle(const Vector3 q[3], const double d[3], Vector3 out[2][3]) {
-  const bool dry[3] = {d[0] >= 0.0, d[1] >= 0.0, d[2] >= 0.0};
-  const int n_dry = int(dry[0]) + int(dry[1]) + int(dry[2]);
-  if (n_dry == 3) return 0;
-  if (n_dry == 0) {
-    out[0][0] = q[0];
-    out[0][1] = q[1];
-    out[0][2] = q[2];
-    return 1;
+// the band term of one cell: -[int_{z < zeta~} - int_{z < 0}] rho g (zeta~ - z) n dS.
+void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_WBo,
+                 LoadSum& sum) {
+  bool all_wet = true, all_dry = true;
+  for (int i = 0; i < n; ++i) {
+    const double z = cell[i].q.z(), d = z - cell[i].zeta;
+    all_wet = all_wet && z < 0.0 && d < 0.0;
+    all_dry = all_dry && z >= 0.0 && d >= 0.0;
   }
-  int i0 = 0;  // the odd one out
-  if (n_dry == 1) {
-    while (!dry[i0]) ++i0;
+  if (all_wet || all_dry || n < 3) return;  // the two parts coincide
+  CellVertex part[kMaxPolygon];
+  LoadSum wave, calm;
+  auto addFan = [&](const CellVertex* poly, int m, LoadSum& to) {
+    for (int i = 1; i + 1 < m; ++i) {
+      const CellVertex &a = poly[0], &b = poly[i], &c = poly[i + 1];
+      addLinearPressure(a.q, b.q, c.q, rho_g * (a.zeta - a.q.z()), rho_g * (b.zeta - b.q.z()),
+                        rho_g * (c.zeta - c.q.z()), p_WBo, to);
+    }
+  };
+  int m = clipPolygon(cell, n, [](const CellVertex& v) { return v.q.z() - v.zeta; }, part);
+  addFan(part, m, wave);
+  m = clipPolygon(cell, n, [](const CellVertex& v) { return v.q.z(); }, part);
+  addFan(part, m, calm);
+  sum.F_W += wave.F_W - calm.F_W;
+  sum.M_Bo_W += wave.M_Bo_W - calm.M_Bo_W;
+}
+
+// the band term of a triangle wider than one cell: zeta~ linear on a horizontal grid of
+// triangles of size <= cell_size laid over it (axis u1 horizontal in the triangle's plane).
+void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, double bound,
+                 double rho_g, const Vector3& p_WBo, LoadSum& sum) {
+  const Vector3 n = (q[1] - q[0]).cross(q[2] - q[0]);
+  double u1x = -n.y(), u1y = n.x();
+  const double un = std::hypot(u1x, u1y);
+  if (un <= 1e-9 * n.norm()) {
+    u1x = 1.0, u1y = 0.0;  // horizontal triangle: any horizontal axis
   } else {
-    while (dry[i0]) ++i0;
+    u1x /= un, u1y /= un;
   }
-  const int i1 = (i0 + 1) % 3, i2 = (i0 + 2) % 3;
-  const Vector3 ab = q[i0] + d[i0] / (d[i0] - d[i1]) * (q[i1] - q[i0]);
-  const Vector3 ac = q[i0] + d[i0] / (d[i0] - d[i2]) * (q[i2] - q[i0]);
-  if (n_dry == 1) {
-    out[0][0] = ab, out[0][1] = q[i1], out[0][2] = q[i2];
-    out[1][0] = ab, out[1][1] = q[i2], out[1][2] = ac;
-    return 2;
+  const double u2x = -u1y, u2y = u1x;
+  auto alpha = [&](const Vector3& p) { return u1x * p.x() + u1y * p.y(); };
+  auto beta = [&](const Vector3& p) { return u2x * p.x() + u2y * p.y(); };
+  const double a_lo = std::min({alpha(q[0]), alpha(q[1]), alpha(q[2])});
+  const double a_hi = std::max({alpha(q[0]), alpha(q[1]), alpha(q[2])});
+  double b_lo = std::min({beta(q[0]), beta(q[1]), beta(q[2])});
+  const double b_hi = std::max({beta(q[0]), beta(q[1]), beta(q[2])});
+  const int n1 = std::max(1, int(std::ceil((a_hi - a_lo) / cell_size)));
+  const int n2 = std::max(1, int(std::ceil((b_hi - b_lo) / cell_size)));
+  const double d1 = (a_hi - a_lo) / n1;
+  double d2 = (b_hi - b_lo) / n2;
+  if (d2 < 1e-6 * cell_size) {  // a vertical triangle: one row, centred on it
+    d2 = cell_size;
+    b_lo -= 0.5 * cell_size;
   }
-  out[0][0] = q[i0], out[0][1] = ab, out[0][2] = ac;
-  return 1;
+  // zeta at the grid nodes (a, b) -> o + a d1 u1 + b d2 u2 by complex recurrence
+  thread_local std::vector<double> node_zeta;
+  const int row = n1 + 1;
+  node_zeta.assign(size_t(row) * size_t(n2 + 1), 0.0);
+  const double ox = a_lo * u1x + b_lo * u2x, oy = a_lo * u1y + b_lo * u2y;
+  for (const Term& c : *sea.terms) {
+    const Complex step1 = std::polar(1.0, d1 * (c.kx * u1x + c.ky * u1y));
+    const Complex step2 = std::polar(1.0, d2 * (c.kx * u2x + c.ky * u2y));
+    Complex start = std::polar(c.amplitude, c.kx * ox + c.ky * oy + c.phase);
+    for (int b = 0; b <= n2; ++b, start *= step2) {
+      Complex w = start;
+      double* z = &node_zeta[size_t(b) * row];
+      for (int a = 0; a <= n1; ++a, w *= step1) z[a] += w.real();
+    }
+  }
+  CellVertex tri[3];
+  for (int i = 0; i < 3; ++i) tri[i] = {q[i], 0.0};
+  CellVertex strip[kMaxPolygon], square[kMaxPolygon], tmp[kMaxPolygon], cell[kMaxPolygon];
+  for (int a = 0; a < n1; ++a) {
+    const double lo = a_lo + a * d1, hi = a_lo + (a + 1) * d1;
+    int m = clipPolygon(tri, 3, [&](const CellVertex& v) { return lo - alpha(v.q); }, tmp);
+    m = clipPolygon(tmp, m, [&](const CellVertex& v) { return alpha(v.q) - hi; }, strip);
+    if (m < 3) continue;
+    for (int b = 0; b < n2; ++b) {
+      const double blo = b_lo + b * d2, bhi = b_lo + (b + 1) * d2;
+      int k = clipPolygon(strip, m, [&](const CellVertex& v) { return blo - beta(v.q); }, tmp);
+      k = clipPolygon(tmp, k, [&](const CellVertex& v) { return beta(v.q) - bhi; }, square);
+      if (k < 3) continue;
+      double z_lo = square[0].q.z(), z_hi = z_lo;
+      for (int i = 1; i < k; ++i) {
+        z_lo = std::min(z_lo, square[i].q.z());
+        z_hi = std::max(z_hi, square[i].q.z());
+      }
+      if (z_lo >= bound || z_hi < -bound) continue;  // outside the band
+      const double* zr = &node_zeta[size_t(b) * row + a];
+      const double z00 = zr[0], z10 = zr[1], z01 = zr[row], z11 = zr[row + 1];
+      // local coordinates s, t in [0, 1]; lower triangle t <= s, upper t > s
+      auto local = [&](const CellVertex& v, double& s, double& t) {
+        s = (alpha(v.q) - lo) / d1;
+        t = (beta(v.q) - blo) / d2;
+      };
+      for (int half = 0; half < 2; ++half) {
+        const int c = clipPolygon(
+            square, k,
+            [&](const CellVertex& v) {
+              double s, t;
+              local(v, s, t);
+              return half == 0 ? t - s : s - t;
+            },
+            cell);
+        for (int i = 0; i < c; ++i) {
+          double s, t;
+          local(cell[i], s, t);
+          cell[i].zeta = half == 0 ? z00 + s * (z10 - z00) + t * (z11 - z10)
+                                   : z00 + s * (z11 - z01) + t * (z01 - z00);
+        }
+        addBandCell(cell, c, rho_g, p_WBo, sum);
+      }
+    }
+  }
 }
 
 }  // namespace
+
+DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 q[3]) {
+  const SeaTerms terms(sea);
+  std::vector<Complex> E(3 * terms.size()), E2(3 * terms.size());
+  const Complex* Ev[3];
+  const Complex* E2v[3];
+  for (int i = 0; i < 3; ++i) {
+    calcPointExp(terms, q[i], &E[i * terms.size()], &E2[i * terms.size()]);
+    Ev[i] = &E[i * terms.size()];
+    E2v[i] = &E2[i * terms.size()];
+  }
+  return sumTriangle(terms, q, Ev, E2v);
+}
 
 FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
                                    std::shared_ptr<const WaveField> field, double water_density,
@@ -121,68 +405,119 @@ FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
   panel_size_ = options.panel_size > 0.0
                     ? options.panel_size
                     : field_->calcShortestWavelength() / options.panels_per_wavelength;
-  // refine each hull triangle into m^2 congruent panels with edges <= panel_size
-  for (const auto& t : mesh_->triangles) {
-    const Vector3& a = mesh_->vertices[t[0]];
-    const Vector3& b = mesh_->vertices[t[1]];
-    const Vector3& c = mesh_->vertices[t[2]];
-    const double edge = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int m = std::isfinite(panel_size_) ? std::max(1, int(std::ceil(edge / panel_size_))) : 1;
-    const Vector3 u = (b - a) / m, v = (c - a) / m;
-    for (int i = 0; i < m; ++i) {
-      for (int j = 0; i + j < m; ++j) {
-        const Vector3 p = a + double(i) * u + double(j) * v;
-        panels_.push_back({{p, p + u, p + v}});
-        if (i + j + 1 < m) panels_.push_back({{p + u, p + u + v, p + v}});
-      }
-    }
-  }
 }
 
 Vector6 FroudeKrylovLoad::calcLoad(const HullMotion& motion) const {
-  const WaveSnapshot sea(*field_, motion.time);
-  const double bound = sea.getAmplitudeBound();  // |zeta| <= bound everywhere
+  const WaveSnapshot snapshot(*field_, motion.time);
+  Vector6 tau = Vector6::Zero();
+  if (snapshot.getTerms().empty()) {  // calm water: exactly zero
+    if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
+    return tau;
+  }
+  const SeaTerms sea(snapshot);
+  const size_t N = sea.size();
+  const double bound = snapshot.getAmplitudeBound();  // |zeta| <= bound everywhere
+  const size_t n_vertices = mesh_->vertices.size();
+  // per vertex: position in W, exponentials (if below z = 0) and zeta (when needed)
+  thread_local std::vector<Vector3> q_W;
+  thread_local std::vector<Complex> E, E2;
+  thread_local std::vector<double> zeta;
+  thread_local std::vector<char> state;  // 0 nothing, 1 zeta, 2 zeta and exponentials
+  q_W.resize(n_vertices);
+  E.resize(n_vertices * N);
+  if (!sea.deep) E2.resize(n_vertices * N);
+  zeta.assign(n_vertices, 0.0);
+  state.assign(n_vertices, 0);
+  for (size_t v = 0; v < n_vertices; ++v) q_W[v] = motion.R_WB * mesh_->vertices[v] + motion.p_WBo;
+  auto ensureExp = [&](int v) {
+    if (state[v] == 2) return;
+    zeta[v] = calcPointExp(sea, q_W[v], &E[v * N], sea.deep ? nullptr : &E2[v * N]);
+    state[v] = 2;
+  };
+  auto ensureZeta = [&](int v) {
+    if (state[v] != 0) return;
+    double z = 0.0;
+    for (const Term& c : snapshot.getTerms()) {
+      z += c.amplitude * std::cos(c.kx * q_W[v].x() + c.ky * q_W[v].y() + c.phase);
+    }
+    zeta[v] = z;
+    state[v] = 1;
+  };
+  thread_local std::vector<Complex> cut_E, cut_E2;  // exponentials at two cut points
+  cut_E.resize(2 * N);
+  cut_E2.resize(2 * N);
   LoadSum sum;
-  for (const Panel& panel : panels_) {
-    const Vector3 q[3] = {motion.R_WB * panel.p_B[0] + motion.p_WBo,
-                          motion.R_WB * panel.p_B[1] + motion.p_WBo,
-                          motion.R_WB * panel.p_B[2] + motion.p_WBo};
+  for (const auto& t : mesh_->triangles) {
+    const Vector3 q[3] = {q_W[t[0]], q_W[t[1]], q_W[t[2]]};
     const double z_min = std::min({q[0].z(), q[1].z(), q[2].z()});
     const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
-    if (z_min >= bound) continue;  // above every crest: dry
-    if (z_max < -bound) {
-      // below every trough: wet in both seas, the hydrostatic band is empty
-      if (bound > 0.0) addDynamicPressure(q[0], q[1], q[2], sea, rho_g_, motion.p_WBo, sum);
-      continue;
+    if (z_min < 0.0) {
+      // below z = 0: exact, on the triangle clipped at z = 0 (a vertex at 0 counts as dry)
+      const bool wet[3] = {q[0].z() < 0.0, q[1].z() < 0.0, q[2].z() < 0.0};
+      const int n_wet = int(wet[0]) + int(wet[1]) + int(wet[2]);
+      for (int i = 0; i < 3; ++i) {
+        if (wet[i]) ensureExp(t[i]);
+      }
+      const Complex* Ev[3];
+      const Complex* E2v[3];
+      auto vertex = [&](int i) {
+        Ev[i] = &E[t[i] * N];
+        E2v[i] = sea.deep ? nullptr : &E2[t[i] * N];
+      };
+      if (n_wet == 3) {
+        for (int i = 0; i < 3; ++i) vertex(i);
+        addDynamicHead(sumTriangle(sea, q, Ev, E2v), q, rho_g_, motion.p_WBo, sum);
+      } else {
+        int i0 = 0;  // the odd one out
+        if (n_wet == 1) {
+          while (!wet[i0]) ++i0;
+        } else {
+          while (wet[i0]) ++i0;
+        }
+        const int i1 = (i0 + 1) % 3, i2 = (i0 + 2) % 3;
+        const Vector3 ab = q[i0] + q[i0].z() / (q[i0].z() - q[i1].z()) * (q[i1] - q[i0]);
+        const Vector3 ac = q[i0] + q[i0].z() / (q[i0].z() - q[i2].z()) * (q[i2] - q[i0]);
+        Complex* Eab = &cut_E[0];
+        Complex* Eac = &cut_E[N];
+        calcPointExp(sea, ab, Eab, &cut_E2[0]);
+        calcPointExp(sea, ac, Eac, &cut_E2[N]);
+        const Complex* E2ab = &cut_E2[0];
+        const Complex* E2ac = &cut_E2[N];
+        auto piece = [&](const Vector3& a, const Complex* Ea, const Complex* E2a, const Vector3& b,
+                         const Complex* Eb, const Complex* E2b, const Vector3& c,
+                         const Complex* Ec, const Complex* E2c) {
+          const Vector3 p[3] = {a, b, c};
+          const Complex* Ep[3] = {Ea, Eb, Ec};
+          const Complex* E2p[3] = {E2a, E2b, E2c};
+          addDynamicHead(sumTriangle(sea, p, Ep, E2p), p, rho_g_, motion.p_WBo, sum);
+        };
+        for (int i = 0; i < 3; ++i) vertex(i);
+        if (n_wet == 1) {  // i0 wet
+          piece(q[i0], Ev[i0], E2v[i0], ab, Eab, E2ab, ac, Eac, E2ac);
+        } else {  // i0 dry
+          piece(ab, Eab, E2ab, q[i1], Ev[i1], E2v[i1], q[i2], Ev[i2], E2v[i2]);
+          piece(ab, Eab, E2ab, q[i2], Ev[i2], E2v[i2], ac, Eac, E2ac);
+        }
+      }
     }
-    // near the surface: clip at the local elevation and at z = 0
-    const double zeta[3] = {sea.calcElevation(q[0].x(), q[0].y()),
-                            sea.calcElevation(q[1].x(), q[1].y()),
-                            sea.calcElevation(q[2].x(), q[2].y())};
-    const double d_wave[3] = {q[0].z() - zeta[0], q[1].z() - zeta[1], q[2].z() - zeta[2]};
-    const double d_calm[3] = {q[0].z(), q[1].z(), q[2].z()};
-    Vector3 wet[2][3];
-    // the hydrostatic pressure rho g (-z) on the part wet in the wave minus the same on the
-    // part wet in calm water (the hydrostatic element's share); both summed alike, so
-    // that they cancel exactly when the surfaces coincide
-    LoadSum band_wave, band_calm;
-    const int n_wave = clipTriangle(q, d_wave, wet);
-    for (int i = 0; i < n_wave; ++i) {
-      const Vector3* w = wet[i];
-      if (bound > 0.0) addDynamicPressure(w[0], w[1], w[2], sea, rho_g_, motion.p_WBo, sum);
-      addLinearPressure(w[0], w[1], w[2], -rho_g_ * w[0].z(), -rho_g_ * w[1].z(),
-                        -rho_g_ * w[2].z(), motion.p_WBo, band_wave);
+    if (z_min >= bound || z_max < -bound) continue;  // no waterline band here
+    // the band between z = 0 and z = zeta~
+    const auto horizontal = [](const Vector3& a, const Vector3& b) {
+      return std::hypot(a.x() - b.x(), a.y() - b.y());
+    };
+    const double extent = std::max({horizontal(q[0], q[1]), horizontal(q[1], q[2]),
+                                    horizontal(q[2], q[0])});
+    if (extent <= panel_size_) {
+      CellVertex cell[3];
+      for (int i = 0; i < 3; ++i) {
+        ensureZeta(t[i]);
+        cell[i] = {q[i], zeta[t[i]]};
+      }
+      addBandCell(cell, 3, rho_g_, motion.p_WBo, sum);
+    } else {
+      addBandGrid(sea, q, panel_size_, bound, rho_g_, motion.p_WBo, sum);
     }
-    const int n_calm = clipTriangle(q, d_calm, wet);
-    for (int i = 0; i < n_calm; ++i) {
-      const Vector3* w = wet[i];
-      addLinearPressure(w[0], w[1], w[2], -rho_g_ * w[0].z(), -rho_g_ * w[1].z(),
-                        -rho_g_ * w[2].z(), motion.p_WBo, band_calm);
-    }
-    sum.F_W += band_wave.F_W - band_calm.F_W;
-    sum.M_Bo_W += band_wave.M_Bo_W - band_calm.M_Bo_W;
   }
-  Vector6 tau;
   tau << motion.R_WB.transpose() * sum.F_W, motion.R_WB.transpose() * sum.M_Bo_W;
   if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
   return tau;

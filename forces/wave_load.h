@@ -12,12 +12,28 @@
 // pressure is hydrostatic from the local crest, p_t = rho g (zeta - z) ("linear
 // extrapolation" stretching; not Wheeler). In a trough the hull between zeta and 0 is dry.
 //
-// The wetted surface follows the local elevation to first order: the hull mesh is refined
-// once into panels no longer than panel_size, each panel is clipped where the linear
-// interpolation of z - zeta between its vertices changes sign, and the clipped pieces are
-// integrated with a 7-point degree-5 triangle rule (Strang and Fix 1973; Dunavant 1985) for
-// the dynamic part and exactly for the hydrostatic band. In calm water (zero amplitude, or
-// before the ramp starts) the two clipped surfaces coincide and the load is exactly zero.
+// The wetted surface follows the local elevation to first order and is split in two parts:
+// - below the calm plane z = 0: each triangle of the ORIGINAL hull mesh is clipped at z = 0
+//   and -int_{z<0} rho g h_w n dS (force and moment) is integrated exactly per component:
+//   on a flat triangle e^(k z) e^(i theta) = e^(f) with f complex and linear in position, and
+//   int_T e^f dS = 2 A e[f0, f1, f2], int_T lambda_i e^f dS = 2 A e[f_i, f0, f1, f2]
+//   (Hermite-Genocchi; e[...] divided differences of exp at the vertex values f_i, lambda_i
+//   barycentric), from closed forms when the f_i are well apart, a Taylor series when they
+//   are close, and a pivoted recursion in the mixed case. Finite depth: cosh(k (z + h)) /
+//   cosh(k h) = (e^(k z) + e^(-k (z + 2 h))) / (1 + e^(-2 k h)), two exponentials.
+// - the waterline band, between z = 0 and the local surface z = zeta~: zeta~ is the
+//   piecewise-linear interpolation of zeta, on the triangle's own vertices when its
+//   horizontal extent is at most panel_size, otherwise on a horizontal grid of cells of at
+//   most panel_size (split into triangles) laid over the triangle (a vertical side needs one
+//   row of cells only: zeta depends on the horizontal position alone). The band term is
+//     -[int_{z < zeta~} - int_{z < 0}] p_t n dS,  p_t = rho g (zeta~ - z)
+//   (hydrostatic from the local surface, exact for the linear p_t over each clipped cell).
+//   Above z = 0 this is the stretching stated above; in a trough (zeta < z < 0) it differs
+//   from rho g (h_w(z) - z) by rho g (h_w(z) - h_w(0)) = O(k zeta z): an O(rho g k zeta^3)
+//   force per unit waterline length, third order in the amplitude.
+//   Only triangles reaching into |z| < sum_j a_j r(t) (the bound on |zeta|) are visited.
+// In calm water (zero amplitude, or before the ramp starts) the load is exactly zero. The
+// hull is assumed to stay above the seabed (the cosh form is not clamped there).
 //
 // Not included: diffraction (the scattering of the waves by the hull) and radiation (the
 // waves the moving hull makes, i.e. frequency-dependent added mass and damping). A
@@ -50,7 +66,7 @@ class WaveExcitationModel {
 };
 
 struct WaveLoadOptions {
-  // longest panel edge (m) of the refined hull mesh; 0: the shortest wavelength of the
+  // largest horizontal size (m) of a waterline cell; 0: the shortest wavelength of the
   // field divided by panels_per_wavelength.
   double panel_size = 0.0;
   double panels_per_wavelength = 8.0;  // > 0
@@ -71,19 +87,25 @@ class FroudeKrylovLoad : public HullLoad {
 
   const WaveField& getWaveField() const { return *field_; }
   double getPanelSize() const { return panel_size_; }
-  size_t getPanelCount() const { return panels_.size(); }
+  // triangles of the hull mesh (the panels integrated exactly).
+  size_t getPanelCount() const { return mesh_->triangles.size(); }
 
  private:
-  struct Panel {
-    Vector3 p_B[3];  // vertices in B (m), counter-clockwise seen from outside
-  };
   std::shared_ptr<const HullMesh> mesh_;
   std::shared_ptr<const WaveField> field_;
   std::shared_ptr<const WaveExcitationModel> excitation_;
   double rho_g_;  // N/m^3
   double panel_size_;
-  std::vector<Panel> panels_;
 };
+
+// the exact integrals over the flat triangle q (in W, all z <= 0) of the dynamic pressure
+// head h_w (m) of the sea at one time, in its z <= 0 form: int h_w dS (m^3) and
+// int h_w p dS (m^4, p the position in W). Used by FroudeKrylovLoad; exposed for tests.
+struct DynamicHeadIntegral {
+  double head = 0.0;
+  Vector3 head_moment = Vector3::Zero();
+};
+DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 q[3]);
 
 // the incident-wave elevation (m) at the point P of the hull (p_BoP in B), e.g. for output
 // at midship or a wave probe: zeta at the horizontal position of P in W.

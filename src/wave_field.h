@@ -129,13 +129,19 @@ class WaveSnapshot {
   // sum of |a_j| r(t) (m): a bound on |zeta| at this time.
   double getAmplitudeBound() const { return amplitude_bound_; }
 
- private:
+  // one component at this time: zeta_j = amplitude cos(kx x + ky y + phase); components of
+  // zero amplitude (or all of them before the ramp starts) are left out.
   struct Term {
     double amplitude;  // a_j r(t) (m)
     double kx, ky;     // k_j cos beta_j, k_j sin beta_j (rad/m)
     double k;          // rad/m
     double phase;      // eps_j - omega_j t (rad)
   };
+  const std::vector<Term>& getTerms() const { return terms_; }
+  // m, > 0, or kDeepWater
+  double getDepth() const { return depth_; }
+
+ private:
   std::vector<Term> terms_;
   double depth_;
   double amplitude_bound_ = 0.0;
