@@ -19,8 +19,17 @@ using Term = WaveSnapshot::Term;
 // divided differences of exp: closed forms when every |f_i - f_j| >= kClosedFormMin (their
 // cancellation grows like 1 / min |f_i - f_j|^3), a Taylor series when every |f_i - f_j| <=
 // kSeriesSpread, a recursion that divides by the farthest pair otherwise
-constexpr double kClosedFormMin = 0.3;
+constexpr double kClosedFormMin = 0.1;
 constexpr double kSeriesSpread = 1.0;
+
+// complex product and reciprocal without the C99 Annex G inf/NaN recovery (finite here)
+inline Complex mul(Complex a, Complex b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+inline Complex inv(Complex a) {
+  const double n = a.real() * a.real() + a.imag() * a.imag();
+  return {a.real() / n, -a.imag() / n};
+}
 
 // e[p_0 .. p_n-1] from the series about p_0: E_0 sum_m h_m(p - p_0) / (m + n - 1)!, h_m the
 // complete homogeneous symmetric polynomials; |p_i - p_j| <= spread <= kSeriesSpread.
@@ -76,12 +85,13 @@ void divideTriangle(Complex x1, Complex x2, const Complex E[3], Complex& D, Comp
   const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
   if (lo >= kClosedFormMin * kClosedFormMin) {
     // e[f0,f1,f2] = sum_i E_i / prod_(j != i) (f_i - f_j); Dm[i] = its derivative by f_i
-    const Complex r01 = -1.0 / x1, r02 = -1.0 / x2, r12 = 1.0 / (x1 - x2);
-    const Complex t0 = E[0] * r01 * r02, t1 = E[1] * r01 * r12, t2 = E[2] * r02 * r12;
+    const Complex r01 = -inv(x1), r02 = -inv(x2), r12 = inv(x1 - x2);
+    const Complex t0 = mul(E[0], mul(r01, r02)), t1 = mul(E[1], mul(r01, r12)),
+                  t2 = mul(E[2], mul(r02, r12));
     D = t0 - t1 + t2;
-    Dm[0] = t0 * (1.0 - r01 - r02) + t1 * r01 - t2 * r02;
-    Dm[1] = t0 * r01 - t1 * (1.0 + r01 - r12) - t2 * r12;
-    Dm[2] = t0 * r02 - t1 * r12 + t2 * (1.0 + r02 + r12);
+    Dm[0] = mul(t0, 1.0 - r01 - r02) + mul(t1, r01) - mul(t2, r02);
+    Dm[1] = mul(t0, r01) - mul(t1, 1.0 + r01 - r12) - mul(t2, r12);
+    Dm[2] = mul(t0, r02) - mul(t1, r12) + mul(t2, 1.0 + r02 + r12);
     return;
   }
   if (hi <= kSeriesSpread * kSeriesSpread) {
@@ -95,10 +105,10 @@ void divideTriangle(Complex x1, Complex x2, const Complex E[3], Complex& D, Comp
     for (int m = 1; m < 40; ++m) {
       bound *= spread / m;
       if (bound < 1e-17) break;
-      P *= x1;
-      H = P + x2 * H;
-      G1 = H + x1 * G1;
-      G2 = H + x2 * G2;
+      P = mul(P, x1);
+      H = P + mul(x2, H);
+      G1 = H + mul(x1, G1);
+      G2 = H + mul(x2, G2);
       f2 /= (m + 2);
       f3 /= (m + 3);
       sD += H * f2;
@@ -106,10 +116,10 @@ void divideTriangle(Complex x1, Complex x2, const Complex E[3], Complex& D, Comp
       s1 += G1 * f3;
       s2 += G2 * f3;
     }
-    D = E[0] * sD;
-    Dm[0] = E[0] * s0;
-    Dm[1] = E[0] * s1;
-    Dm[2] = E[0] * s2;
+    D = mul(E[0], sD);
+    Dm[0] = mul(E[0], s0);
+    Dm[1] = mul(E[0], s1);
+    Dm[2] = mul(E[0], s2);
     return;
   }
   const Complex p[3] = {0.0, x1, x2};
@@ -309,14 +319,19 @@ void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, doub
   const int row = n1 + 1;
   node_zeta.assign(size_t(row) * size_t(n2 + 1), 0.0);
   const double ox = a_lo * u1x + b_lo * u2x, oy = a_lo * u1y + b_lo * u2y;
+  thread_local std::vector<double> power_re, power_im;  // step1^a
+  power_re.resize(row);
+  power_im.resize(row);
   for (const Term& c : *sea.terms) {
     const Complex step1 = std::polar(1.0, d1 * (c.kx * u1x + c.ky * u1y));
     const Complex step2 = std::polar(1.0, d2 * (c.kx * u2x + c.ky * u2y));
+    Complex w = 1.0;
+    for (int a = 0; a <= n1; ++a, w = mul(w, step1)) power_re[a] = w.real(), power_im[a] = w.imag();
     Complex start = std::polar(c.amplitude, c.kx * ox + c.ky * oy + c.phase);
-    for (int b = 0; b <= n2; ++b, start *= step2) {
-      Complex w = start;
+    for (int b = 0; b <= n2; ++b, start = mul(start, step2)) {
+      const double sr = start.real(), si = start.imag();
       double* z = &node_zeta[size_t(b) * row];
-      for (int a = 0; a <= n1; ++a, w *= step1) z[a] += w.real();
+      for (int a = 0; a <= n1; ++a) z[a] += sr * power_re[a] - si * power_im[a];
     }
   }
   CellVertex tri[3];
@@ -340,6 +355,9 @@ void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, doub
       if (z_lo >= bound || z_hi < -bound) continue;  // outside the band
       const double* zr = &node_zeta[size_t(b) * row + a];
       const double z00 = zr[0], z10 = zr[1], z01 = zr[row], z11 = zr[row + 1];
+      // zeta~ over the cell lies between its node values: wet or dry throughout
+      if (z_hi < std::min({0.0, z00, z10, z01, z11})) continue;
+      if (z_lo >= std::max({0.0, z00, z10, z01, z11})) continue;
       // local coordinates s, t in [0, 1]; lower triangle t <= s, upper t > s
       auto local = [&](const CellVertex& v, double& s, double& t) {
         s = (alpha(v.q) - lo) / d1;

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include "forces/hydrostatic_force.h"
 #include "tests/box_barge.h"
@@ -194,6 +196,136 @@ TEST(FroudeKrylov, ElevationAtAHullPointIsTheFieldAtItsPosition) {
   // the bow point (50, 0, 0) in B is at (10, 50) in W after a 90 deg yaw
   EXPECT_NEAR(calcElevationAtHullPoint(*field, motion, Vector3(50, 0, 0)),
               field->calcElevation(10.0, 50.0, 4.0), 1e-12);
+}
+
+// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n from Chebyshev guesses)
+void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  x.resize(n);
+  w.resize(n);
+  for (int i = 0; i < n; ++i) {
+    double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0;
+    for (int iter = 0; iter < 100; ++iter) {
+      double p0 = 1, p1 = t;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (t * p1 - p0) / (t * t - 1);
+      const double dt = p1 / dp;
+      t -= dt;
+      if (std::abs(dt) < 1e-16) break;
+    }
+    x[i] = 0.5 * (1 - t);
+    w[i] = 1.0 / ((1 - t * t) * dp * dp);
+  }
+}
+
+// brute force: the triangle cut into 4^levels congruent pieces, each by a collapsed
+// (Duffy) n x n Gauss-Legendre product rule of the point pressure head.
+DynamicHeadIntegral bruteForceHead(const WaveSnapshot& sea, const Vector3 q[3]) {
+  std::vector<double> x, w;
+  gaussLegendre(24, x, w);
+  DynamicHeadIntegral sum;
+  std::function<void(const Vector3&, const Vector3&, const Vector3&, int)> add =
+      [&](const Vector3& a, const Vector3& b, const Vector3& c, int level) {
+        if (level > 0) {
+          const Vector3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+          add(a, ab, ca, level - 1);
+          add(ab, b, bc, level - 1);
+          add(ca, bc, c, level - 1);
+          add(ab, bc, ca, level - 1);
+          return;
+        }
+        const double two_A = (b - a).cross(c - a).norm();
+        for (size_t i = 0; i < x.size(); ++i) {
+          for (size_t j = 0; j < x.size(); ++j) {
+            const double u = x[i], v = x[j];
+            const Vector3 p = a + u * ((1 - v) * (b - a) + v * (c - a));
+            const double h = w[i] * w[j] * two_A * u * sea.calcPressureHead(p);
+            sum.head += h;
+            sum.head_moment += h * p;
+          }
+        }
+      };
+  add(q[0], q[1], q[2], 2);
+  return sum;
+}
+
+struct ExactCase {
+  const char* name;
+  double length;   // wavelength (m)
+  double heading;  // rad
+  double depth;    // m
+  Vector3 q[3];    // triangle in W, below z = 0
+};
+
+TEST(FroudeKrylov, ExactPanelIntegralEqualsBruteForceQuadrature) {
+  const Vector3 a(-3.0, 2.0, -1.5), b(9.0, -4.0, -6.0), c(4.0, 8.0, -3.0);  // tilted
+  const double e = 1e-7;  // near-coincident vertex exponents
+  const ExactCase cases[] = {
+      {"short wave, tilted", 12.0, 0.7, kDeepWater, {a, b, c}},
+      {"wave of the panel size", 60.0, 2.2, kDeepWater, {a, b, c}},
+      {"long wave (series)", 3000.0, 1.1, kDeepWater, {a, b, c}},
+      {"finite depth", 40.0, -0.4, 25.0, {a, b, c}},
+      // beam seas: the edge ab along x at one depth has f_a = f_b exactly
+      {"edge along the crest", 15.0, kPi / 2, kDeepWater,
+       {Vector3(0, 1, -2), Vector3(20, 1, -2), Vector3(5, 9, -7)}},
+      // two vertices e apart, the third far (mixed), and all three within e (series)
+      {"nearly coincident pair", 10.0, 0.3, kDeepWater,
+       {Vector3(0, 0, -2), Vector3(e, e, -2 - e), Vector3(6, 9, -7)}},
+      {"tiny triangle", 10.0, 0.3, kDeepWater,
+       {Vector3(1, 2, -2), Vector3(1 + e, 2, -2), Vector3(1, 2 + e, -2 - e)}},
+  };
+  for (const ExactCase& ec : cases) {
+    RegularWave wave;
+    wave.amplitude = 1.3;
+    wave.length = ec.length;
+    wave.heading = ec.heading;
+    wave.phase = 0.4;
+    const WaveField field = makeRegularWaveField(wave, ec.depth, 9.81);
+    const WaveSnapshot sea(field, 3.7);
+    const DynamicHeadIntegral exact = integrateDynamicHead(sea, ec.q);
+    const DynamicHeadIntegral brute = bruteForceHead(sea, ec.q);
+    // relative to the size of the integrand's integral: amplitude times area (and lever)
+    const double area = 0.5 * (ec.q[1] - ec.q[0]).cross(ec.q[2] - ec.q[0]).norm();
+    const double scale = wave.amplitude * area;
+    const double lever = std::max({ec.q[0].norm(), ec.q[1].norm(), ec.q[2].norm()});
+    EXPECT_NEAR(exact.head, brute.head, 1e-10 * scale) << ec.name;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(exact.head_moment[i], brute.head_moment[i], 1e-10 * scale * lever)
+          << ec.name << " moment " << i;
+    }
+  }
+}
+
+TEST(FroudeKrylov, IrregularSeaLoadIsCloseToAFineQuadratureOfTheSamePressure) {
+  // the box in a 100-component sea, z < 0 part only (a draft-deep sea with tiny
+  // amplitudes, so the waterline band is negligible): the exact integral against the
+  // brute-force one on each wetted face, summed
+  const testing::BoxBarge box;
+  IrregularSea sea_input;
+  sea_input.Hs = 1e-4;
+  sea_input.Tp = 8.0;
+  sea_input.heading = 2.5;
+  const auto field = std::make_shared<WaveField>(makeIrregularWaveField(sea_input));
+  const auto mesh = std::make_shared<HullMesh>(makeBoxHull(box.L, box.B, box.D));
+  const FroudeKrylovLoad load(mesh, field, box.rho);
+  const HullMotion motion = fixedBox(box, 12.0);
+  const WaveSnapshot sea(*field, motion.time);
+  Vector3 F = Vector3::Zero();
+  for (const auto& t : mesh->triangles) {
+    Vector3 q[3];
+    for (int i = 0; i < 3; ++i) q[i] = mesh->vertices[t[i]] + motion.p_WBo;
+    // the part below z = 0 (box faces are either below or cut at z = 0 at their middle)
+    if (std::max({q[0].z(), q[1].z(), q[2].z()}) > 0.0) continue;
+    const Vector3 N = (q[1] - q[0]).cross(q[2] - q[0]).normalized();
+    F -= box.rho * box.g * bruteForceHead(sea, q).head * N;
+  }
+  const Vector6 tau = load.calcLoad(motion);
+  // only the bottom is entirely below z = 0: compare the heave force, dominated by it
+  // (the sides add no heave)
+  EXPECT_NEAR(tau[kHeave], F.z(), 1e-8 * box.C33() * field->calcAmplitudeBound());
 }
 
 TEST(FroudeKrylov, RejectsBadInput) {
