@@ -1,5 +1,13 @@
-// Cost of one Froude-Krylov load evaluation (forces/wave_load.h) on the box barge and a
-// Wigley hull, in a regular sea and in a 100-component JONSWAP sea.
+// Cost of one Froude-Krylov load evaluation (forces/wave_load.h) on the box barge (12
+// triangles) and a Wigley hull (2638 triangles), in a regular sea and in a 100-component
+// JONSWAP sea. CPU time per evaluation, one core:
+//                         refined mesh, 7-point rule   exact per triangle + waterline band
+//   box, regular                 73 us                        10 us
+//   box, 100 components         136 ms                       0.47 ms
+//   Wigley, regular             435 us                       240 us
+//   Wigley, 100 components       82 ms                        22 ms
+// The exact integrals cost (triangles below z = 0) x (components); the band costs its
+// waterline cells. "panels" is the count of hull triangles integrated exactly.
 #include <benchmark/benchmark.h>
 
 #include <memory>
