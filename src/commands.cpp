@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -23,21 +24,6 @@
 namespace shipmotion {
 
 namespace {
-
-// a load that only reports the simulated time to the progress bar (simulate() has no
-// observer hook); it adds nothing to the loads
-class ProgressMonitor : public HullLoad {
- public:
-  explicit ProgressMonitor(ProgressBar* bar) : bar_(bar) {}
-  Vector6 calcLoad(const HullMotion& motion) const override {
-    bar_->update(motion.time);
-    return Vector6::Zero();
-  }
-  std::string name() const override { return "progress"; }
-
- private:
-  ProgressBar* bar_;
-};
 
 std::string stopReasonName(StopReason reason) {
   switch (reason) {
@@ -225,6 +211,73 @@ ReportTable makeLoadingTable(const StaticConditions& conditions) {
   return table;
 }
 
+// a number for a sentence: three significant digits
+std::string formatShort(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  return buffer;
+}
+
+// one curve of a motion plot, at the plot's times
+struct MotionCurve {
+  std::string name;
+  std::vector<double> y;
+  bool grows = false;  // model A: no restoring, grows without bound; does not set the y-range
+};
+
+// a time history of one motion over t <= t_to (the whole run when t_to is the last time).
+// With model A among the curves, the y-range is that of the others (the simulation, model
+// B) with a 10 % margin, model A is clipped to it, and the caption says when it leaves.
+ReportPlot makeMotionPlot(const std::string& title, const std::string& y_label,
+                          const std::vector<double>& time, const std::vector<MotionCurve>& curves,
+                          double t_to, std::string caption) {
+  ReportPlot plot{title, "time (s)", y_label, {}};
+  size_t n = 0;
+  while (n < time.size() && time[n] <= t_to + 1e-9) ++n;
+  const std::vector<double> t(time.begin(), time.begin() + n);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::string scale_names;
+  bool any_grows = false;
+  for (const MotionCurve& curve : curves) {
+    // the models dashed over the solid simulation
+    const bool is_model = &curve != &curves.front();
+    plot.series.push_back(
+        {curve.name, t, std::vector<double>(curve.y.begin(), curve.y.begin() + n), is_model});
+    if (curve.grows) {
+      any_grows = true;
+      continue;
+    }
+    scale_names += (scale_names.empty() ? "" : " and ") + curve.name;
+    for (size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(curve.y[i])) continue;
+      lo = std::min(lo, curve.y[i]);
+      hi = std::max(hi, curve.y[i]);
+    }
+  }
+  if (n > 0 && n < time.size()) plot.x_range = AxisRange(t.front(), t.back());
+  if (any_grows && lo <= hi) {
+    const double margin =
+        std::max(0.1 * (hi - lo), 1e-3 * std::max({1.0, std::abs(lo), std::abs(hi)}));
+    lo -= margin;
+    hi += margin;
+    plot.y_range = AxisRange(lo, hi);
+    std::string clip_text;
+    for (const MotionCurve& curve : curves) {
+      if (!curve.grows) continue;
+      size_t i = 0;
+      while (i < n && curve.y[i] >= lo && curve.y[i] <= hi) ++i;
+      const std::string who = curve.name.substr(0, curve.name.find(" ("));
+      clip_text += (clip_text.empty() ? "" : "; ") + who +
+                   (i < n ? " leaves the plot at t = " + formatShort(t[i]) + " s"
+                          : " stays within the plot");
+    }
+    caption += (caption.empty() ? "" : " ") + std::string("The y-range is that of the ") +
+               scale_names + "; " + clip_text + ".";
+  }
+  plot.caption = caption;
+  return plot;
+}
+
 struct RunFiles {
   std::string timeseries, comparison, summary, report;
 };
@@ -240,7 +293,11 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   // every input check before anything is written
   ScenarioModel model = buildScenarioModel(scenario);
   ProgressBar bar("simulating " + scenario.name, scenario.simulation.duration, options.progress);
-  if (options.progress) model.vessel.loads.push_back(std::make_shared<ProgressMonitor>(&bar));
+  // every recorded row: the progress bar, and Ctrl-C stops the run at that row
+  model.options.observer = [&bar, &options](const OutputRow& row) {
+    bar.update(row.time);
+    return !(options.interrupted && options.interrupted->load());
+  };
   std::unique_ptr<ShipSystem> ship;
   try {
     ship = std::make_unique<ShipSystem>(model.vessel);
@@ -300,7 +357,9 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   }
   if (stopped) {
     JsonValue item = JsonValue::object();
-    item.set("time_s", rows.empty() ? 0.0 : rows.back().time).set("event", result.stop_message);
+    const bool by_caller = result.stop_reason == StopReason::kStoppedByCaller;
+    item.set("time_s", rows.empty() ? 0.0 : rows.back().time)
+        .set("event", by_caller ? "interrupted (Ctrl-C); the run ends here" : result.stop_message);
     events.push(item);
   }
   summary.set("events", events);
@@ -370,41 +429,64 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
       for (const OutputRow& r : rows) s.y.push_back(get(r));
       return s;
     };
-    // roll or pitch of the models, absolute (equilibrium added back), deg
+    // roll, heave and pitch of the simulation and the models over the whole run and, with
+    // model A, over the early times where model A holds
     const Vector3 eq_motion(eq.roll, eq.pitch, 0.0);
-    const auto addModels = [&](ReportPlot& plot, int channel) {
-      for (const ModelRun& run : comparison.models) {
-        if (!run.error.empty()) continue;
-        PlotSeries s{run.label, time, {}};
-        for (const Vector3& m : run.motion) {
-          const double value = m[channel] + eq_motion[channel];
-          s.y.push_back(radToDeg(value));
-        }
-        plot.series.push_back(s);
-      }
+    struct Motion {
+      const char* title;
+      const char* y_label;
+      int channel;  // compared channel: 0 roll, 1 pitch, 2 heave
     };
-    ReportPlot roll{"Roll (heel)", "time (s)", "roll (deg)",
-                    {series("simulation (model C)",
-                            [](const OutputRow& r) { return radToDeg(r.eta[kRoll]); })}};
-    ReportPlot pitch{"Pitch (trim)", "time (s)", "pitch (deg)",
-                     {series("simulation (model C)",
-                             [](const OutputRow& r) { return radToDeg(r.eta[kPitch]); })}};
-    ReportPlot heave{"Heave: z of Bo (keel at midship)", "time (s)", "z (m)",
-                     {series("simulation (model C)",
-                             [](const OutputRow& r) { return r.eta[kHeave]; })}};
-    if (compare) {
-      addModels(roll, 0);
-      addModels(pitch, 1);
-      // heave as the models see it: the hull point at G of t = 0, from the equilibrium
-      heave = {"Heave of the hull point at G(t = 0), from the equilibrium at t = 0", "time (s)",
-               "heave (m)", {PlotSeries{"simulation (model C)", time, {}}}};
-      for (const Vector3& m : comparison.simulation) heave.series[0].y.push_back(m[2]);
+    const Motion motions[] = {
+        {"Roll (heel)", "roll (deg)", 0},
+        {compare ? "Heave of the hull point at G(t = 0), from the equilibrium at t = 0"
+                 : "Heave: z of Bo (keel at midship)",
+         compare ? "heave (m)" : "z (m)", 2},
+        {"Pitch (trim)", "pitch (deg)", 1}};
+    std::vector<ReportBlock> motion_plots;
+    for (const Motion& motion : motions) {
+      const int c = motion.channel;
+      // roll and pitch absolute (the equilibrium added back), deg; heave as the models see
+      // it with compare (the hull point at G of t = 0), z of Bo without
+      const auto toPlotUnit = [&](double value) {
+        return c < 2 ? radToDeg(value + eq_motion[c]) : value;
+      };
+      std::vector<MotionCurve> curves = {{"simulation (model C)", {}, false}};
+      if (compare) {
+        for (const Vector3& m : comparison.simulation) curves[0].y.push_back(toPlotUnit(m[c]));
+      } else {
+        const int dof = c == 0 ? kRoll : c == 1 ? kPitch : kHeave;
+        for (const OutputRow& r : rows)
+          curves[0].y.push_back(dof == kHeave ? r.eta[kHeave] : radToDeg(r.eta[dof]));
+      }
       for (const ModelRun& run : comparison.models) {
         if (!run.error.empty()) continue;
-        PlotSeries s{run.label, time, {}};
-        for (const Vector3& m : run.motion) s.y.push_back(m[2]);
-        heave.series.push_back(s);
+        MotionCurve curve{run.label, {}, run.name == "paper"};
+        for (const Vector3& m : run.motion) curve.y.push_back(toPlotUnit(m[c]));
+        curves.push_back(curve);
       }
+      const double t_last = time.empty() ? 0.0 : time.back();
+      motion_plots.push_back(makeMotionPlot(motion.title, motion.y_label, time, curves, t_last, ""));
+      const bool has_model_a = std::any_of(curves.begin(), curves.end(),
+                                           [](const MotionCurve& m) { return m.grows; });
+      if (!has_model_a) continue;
+      // the early window: 10 % of the run or three natural periods, whichever is shorter
+      const double period = comparison.natural_periods[c];
+      double t_early = 0.1 * t_last;
+      std::string why = "10 % of the run";
+      if (std::isfinite(period) && 3.0 * period < t_early) {
+        t_early = 3.0 * period;
+        why = "three natural periods of model B, T = " + formatShort(period) + " s";
+      }
+      const long early_rows = std::count_if(time.begin(), time.end(),
+                                            [&](double t) { return t <= t_early + 1e-9; });
+      if (early_rows < 10) continue;
+      motion_plots.push_back(makeMotionPlot(
+          std::string(motion.title) + ", first " + formatShort(t_early) + " s", motion.y_label,
+          time, curves, t_early,
+          "The early times (" + why + "), where model A can hold: it has no restoring, so it "
+          "follows the simulation only for times well below the natural period after a load "
+          "change."));
     }
     ReportPlot drafts{"Drafts", "time (s)", "draft (m)",
                       {series("midship", [](const OutputRow& r) { return r.draft_mid; }),
@@ -465,7 +547,9 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
       loading_blocks.push_back(
           ReportText{"No equilibrium with all cargo on board: " + conditions.after_error, false});
     sections.push_back({"Loading condition", loading_blocks});
-    sections.push_back({"Time histories", {roll, heave, pitch, drafts, gm, mass}});
+    std::vector<ReportBlock> history_blocks = motion_plots;
+    history_blocks.insert(history_blocks.end(), {drafts, gm, mass});
+    sections.push_back({"Time histories", history_blocks});
 
     if (compare) {
       ReportTable errors{{"model", "channel", "window", "t (s)", "max |model - sim|", "RMS",

@@ -315,6 +315,17 @@ ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel
     result.simulation.emplace_back(row.eta[kRoll] - equilibrium.roll,
                                    row.eta[kPitch] - equilibrium.pitch, z_G - z_G0);
   }
+  try {
+    const LinearSegment& start = makeLinearModelInput(scenario, model).segments.front();
+    const Dof dofs[kComparedChannels] = {kRoll, kPitch, kHeave};
+    for (int c = 0; c < kComparedChannels; ++c) {
+      const double stiffness = start.stiffness[dofs[c]];
+      if (stiffness > 0.0)
+        result.natural_periods[c] = 2.0 * kPi * std::sqrt(start.inertia[dofs[c]] / stiffness);
+    }
+  } catch (const std::invalid_argument&) {
+    // no restoring to speak of (e.g. GM_T <= 0): the periods stay NaN
+  }
   const Vector3 offset = initialOffset(scenario);
   for (const std::string& name : scenario.compare) {
     ModelRun run;

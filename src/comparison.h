@@ -18,6 +18,7 @@
 // tanks' water is solid, as in C).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ struct ComparisonResult {
   std::vector<ModelRun> models;
   std::vector<ErrorMetric> metrics;
   std::string validity;  // the simulation's own statement (model C)
+  // undamped natural periods 2 pi sqrt((M + A) / C) of model B's coefficients at t = 0
+  // (s), [roll, pitch, heave]; NaN where there is no restoring or model B does not apply
+  Vector3 natural_periods = Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // inputs of model A and B for the scenario (throw std::invalid_argument when a model does

@@ -87,7 +87,8 @@ std::string renderPlotSvg(const ReportPlot& plot, const ReportOptions& options) 
       data += plotNumber(series.x[i]) + " " + plotNumber(series.y[i]) + "\n";
     data += "\n\n";
     plot_command += std::string(index ? ", " : "plot ") + gnuplotQuote(dir.file("data.dat")) +
-                    " index " + std::to_string(index) + " using 1:2 with lines lw 1.5 title " +
+                    " index " + std::to_string(index) + " using 1:2 with lines lw 1.5" +
+                    (series.dashed ? " dt 2" : "") + " title " +
                     gnuplotQuote(series.name);
     ++index;
   }
@@ -102,6 +103,14 @@ std::string renderPlotSvg(const ReportPlot& plot, const ReportOptions& options) 
   script += "set xlabel " + gnuplotQuote(plot.x_label) + "\n";
   script += "set ylabel " + gnuplotQuote(plot.y_label) + "\n";
   script += "set grid\nset key outside right top\nset datafile missing 'NaN'\n";
+  const auto range = [](const char* axis, const std::optional<AxisRange>& r) {
+    if (!r) return std::string();
+    if (!(std::isfinite(r->first) && std::isfinite(r->second) && r->first < r->second))
+      throw std::runtime_error(std::string("bad ") + axis + " range");
+    return std::string("set ") + axis + "range [" + formatNumber(r->first) + ":" +
+           formatNumber(r->second) + "]\n";
+  };
+  script += range("x", plot.x_range) + range("y", plot.y_range);
   script += plot_command + "\nset output\n";
   writeFileAtomic(dir.file("data.dat"), data);
   writeFileAtomic(dir.file("plot.gp"), script);
@@ -179,7 +188,9 @@ void renderBlock(std::string& html, const ReportBlock& block, const ReportOption
       ++status.plots_missing;
       status.warnings.push_back(why);
     }
-    html += "<figcaption>" + escapeHtml(plot.title) + "</figcaption>\n</figure>\n";
+    html += "<figcaption>" + escapeHtml(plot.title) +
+            (plot.caption.empty() ? "" : ". " + escapeHtml(plot.caption)) +
+            "</figcaption>\n</figure>\n";
   }
 }
 

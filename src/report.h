@@ -6,6 +6,7 @@
 // caller can warn (the CLI prints it on stderr).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -34,13 +35,21 @@ struct PlotSeries {
   std::string name;        // legend entry
   std::vector<double> x;   // same length as y; non-finite values leave a gap
   std::vector<double> y;
+  bool dashed = false;     // drawn dashed, so that a solid curve under it stays visible
 };
+
+// an axis range [first, second] in the data's unit, first < second
+using AxisRange = std::pair<double, double>;
 
 struct ReportPlot {
   std::string title;
   std::string x_label;  // with unit, e.g. "time (s)"
   std::string y_label;
   std::vector<PlotSeries> series;
+  // fixed axis ranges; a curve that leaves them is clipped at the border. Unset: autoscale
+  std::optional<AxisRange> x_range = std::nullopt;
+  std::optional<AxisRange> y_range = std::nullopt;
+  std::string caption = {};  // plain text under the figure, after the title
 };
 
 using ReportBlock = std::variant<ReportText, ReportKeyValues, ReportTable, ReportPlot>;

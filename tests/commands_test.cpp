@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "src/cli.h"
 #include "src/output_files.h"
@@ -154,16 +156,63 @@ simulation:
   EXPECT_LT(rows.getRowCount(), 241u);
 }
 
-TEST(Commands, InterruptedRunIsMarkedIncomplete) {
+TEST(Commands, InterruptedRunStopsAtTheFirstRowAndIsMarkedIncomplete) {
+  // the flag is up before the run starts: the observer stops it at the row of t = 0 (of 41)
   const std::atomic<bool> interrupted{true};
   RunOptions options;
   options.out_dir = freshDir("interrupted");
+  options.compare = true;
   options.interrupted = &interrupted;
   const RunOutcome outcome = runScenario(readScenario(kGolden + "/short_loading.yaml"), options);
   EXPECT_EQ(outcome.exit_code, kExitInterrupted);
   const std::string summary = readFile(options.out_dir + "/summary.json");
   EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u);
   EXPECT_TRUE(has(summary, "\"stop_reason\": \"interrupted\""));
+  EXPECT_TRUE(has(summary, "\"simulated_until_s\": 0\n")) << summary;
+  for (const char* file : {"timeseries.csv", "comparison.csv"}) {
+    const std::string path = options.out_dir + "/" + file;
+    EXPECT_EQ(CsvTable::parse(readFile(path), path).getRowCount(), 1u) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/report.html"));
+}
+
+TEST(Commands, InterruptDuringTheRunCutsItShort) {
+  // a 2 h roll decay (7201 rows); the flag goes up once the run has started (summary.json
+  // marked incomplete is written just before the simulation)
+  const std::string file = freshDir("long_decay_input") + ".yaml";
+  writeFileAtomic(file, R"(name: long-decay
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+  damping: {roll_damping_ratio: 0.01}
+simulation:
+  duration: 7200.0
+  output_interval: 1.0
+  initial_offset: {roll_deg: 5.0}
+)");
+  std::atomic<bool> interrupted{false};
+  RunOptions options;
+  options.out_dir = freshDir("interrupted_mid_run");
+  options.report = false;
+  options.interrupted = &interrupted;
+  std::thread user([&] {
+    const auto summary = std::filesystem::path(options.out_dir) / "summary.json";
+    while (!std::filesystem::exists(summary))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    interrupted = true;
+  });
+  const RunOutcome outcome = runScenario(readScenario(file), options);
+  user.join();
+  EXPECT_EQ(outcome.exit_code, kExitInterrupted);
+  const std::string summary = readFile(options.out_dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u);
+  const CsvTable rows = CsvTable::parse(readFile(options.out_dir + "/timeseries.csv"), "csv");
+  ASSERT_GE(rows.getRowCount(), 1u);
+  EXPECT_LT(rows.getRowCount(), 7201u);
+  const std::string last_time = rows.getRow(rows.getRowCount() - 1)[0];
+  EXPECT_TRUE(has(summary, "\"simulated_until_s\": " + last_time + "\n")) << last_time;
 }
 
 TEST(Commands, BadCombinationsExitTwoAndWriteNothing) {

@@ -79,6 +79,10 @@ TEST(Comparison, HeelingMomentSimulationAgainstModelsAAndB) {
   ASSERT_TRUE(b.error.empty()) << b.error;
   const double phi_static = 5.0e6 / kC44;  // 0.0157 rad, 0.90 deg
   const double omega = std::sqrt(kC44 / kI44);
+  // the natural periods the report's early-time window is made of: 2 pi sqrt(I / C)
+  EXPECT_NEAR(run.comparison.natural_periods[0], 2.0 * kPi / omega, 1e-6);
+  EXPECT_NEAR(run.comparison.natural_periods[2],
+              2.0 * kPi * std::sqrt((1.025e7 + 1.0e7) / (1025.0 * 9.81 * 2000.0)), 1e-6);
   const auto& time = run.comparison.time;
   for (size_t i = 0; i < time.size(); ++i) {
     const double sim = run.comparison.simulation[i][0];

@@ -61,5 +61,26 @@ TEST(Report, WithoutGnuplotStatesWhyThePlotIsMissing) {
                std::runtime_error);
 }
 
+TEST(Report, FixedRangesClipAndTheCaptionFollowsTheTitle) {
+  std::vector<ReportSection> sections = sampleSections();
+  ReportPlot& plot = std::get<ReportPlot>(sections[1].blocks[0]);
+  plot.series[1].dashed = true;
+  plot.x_range = AxisRange(0.0, 2.0);
+  plot.y_range = AxisRange(-0.5, 0.5);
+  plot.caption = "The cosine leaves the plot at t = 0 s.";
+  ReportStatus status;
+  const std::string html = renderReport("Ranges", sections, ReportOptions{}, &status);
+  EXPECT_EQ(status.plots_drawn, 1);
+  EXPECT_NE(html.find("<figcaption>Roll &lt;angle&gt;. The cosine leaves the plot at t = 0 s."),
+            std::string::npos);
+  EXPECT_NE(html.find("stroke-dasharray"), std::string::npos);
+  // a range that is no range is a missing plot, with the reason
+  plot.y_range = AxisRange(1.0, 1.0);
+  status = ReportStatus{};
+  const std::string bad = renderReport("Ranges", sections, ReportOptions{}, &status);
+  EXPECT_EQ(status.plots_missing, 1);
+  EXPECT_NE(bad.find("not drawn: bad y range"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace shipmotion
