@@ -24,4 +24,7 @@ transfers:
 simulation:
   duration: 300.0
   output_interval: 0.2
+  # cpodes (implicit, variable order) here so that the key is exercised; the default,
+  # rk_merson, was the fastest in bench/simulation_bench
+  integrator: cpodes
 compare: [linear]

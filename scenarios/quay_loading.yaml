@@ -34,7 +34,6 @@ cargo:
 simulation:
   duration: 200.0
   output_interval: 0.1
-  integrator: cpodes
   accuracy: 1.0e-6
   start_at_equilibrium: true
 compare: [paper, linear]

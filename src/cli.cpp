@@ -191,11 +191,14 @@ int runCommand(const std::string& command, const Arguments& args, std::ostream& 
     return code;
   }
 
-  if (command == "validate") {
-    // a sweep file (base + parameters) is validated case by case
+  if (command != "demo") {
+    // a sweep file (base + parameters) is validated case by case, and only `sweep` runs it
     const InputNode root = InputNode::parseFile(path);
     if (root.isMap() && root.has("base") && root.has("parameters")) {
       const SweepSpec spec = readSweep(path);
+      if (command != "validate")
+        throw ScenarioError(path + ": a sweep file (base and parameters), not a scenario; "
+                            "run it with `shipmotion sweep " + path + "`");
       out << path << ": ok (sweep of " << getCaseCount(spec) << " cases over "
           << spec.base_file << ")\n";
       return kExitOk;

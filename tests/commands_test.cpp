@@ -215,6 +215,16 @@ simulation:
   EXPECT_TRUE(has(summary, "\"simulated_until_s\": " + last_time + "\n")) << last_time;
 }
 
+TEST(Commands, ASweepFileIsRunBySweepOnly) {
+  const std::string dir = freshDir("sweep_as_scenario");
+  for (const char* command : {"run", "compare", "hydrostatics"}) {
+    const CliResult r = cli({command, kScenarios + "/cargo_sweep.yaml", "--out", dir});
+    EXPECT_EQ(r.code, 2) << command;
+    EXPECT_TRUE(has(r.err, "run it with `shipmotion sweep ")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir));
+  }
+}
+
 TEST(Commands, BadCombinationsExitTwoAndWriteNothing) {
   const std::string base = R"(name: bad
 vessel:
