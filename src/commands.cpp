@@ -466,7 +466,8 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
         curves.push_back(curve);
       }
       const double t_last = time.empty() ? 0.0 : time.back();
-      motion_plots.push_back(makeMotionPlot(motion.title, motion.y_label, time, curves, t_last, ""));
+      motion_plots.push_back(
+          makeMotionPlot(motion.title, motion.y_label, time, curves, t_last, ""));
       const bool has_model_a = std::any_of(curves.begin(), curves.end(),
                                            [](const MotionCurve& m) { return m.grows; });
       if (!has_model_a) continue;
