@@ -284,7 +284,7 @@ ReportPlot figurePlot(const std::string& title, const std::string& x_label, doub
   for (size_t i = 0; i < figure.study.curves.size(); ++i) {
     const StudyCurve& curve = figure.study.curves[i];
     const std::string tag =
-        curve_label + " = " + fmt(curve.parameter * parameter_scale) + parameter_unit;
+        curve_label + " = " + fmt(curve.parameter * parameter_scale, 4) + parameter_unit;
     PlotSeries a{"A, " + tag, {}, {}}, b{"B, " + tag, {}, {}}, c{"C, " + tag, {}, {}};
     PlotSeries written{"A as written, " + tag, {}, {}};
     for (size_t k = 0; k < curve.x.size(); ++k) {
@@ -492,16 +492,20 @@ std::vector<ReportSection> makePaperFiguresReport(const PaperStudyAssumptions& a
             fmt(cargo_moment) + " N m on the roll axis, " + fmt(cargo_moment / a.M_kr, 3) +
             " times M_kr = " + fmt(a.M_kr) +
             " N m. The cargo, not the external moment, dominates the roll, and the curves for "
-            "different P are further apart than M_kr moves them over its whole range. A cargo "
-            "on the centreline would leave only its inertia (and in B, C its loss of GM) and no "
-            "clear rise with P. What differs: B and C lie about " +
+            "different P are further apart than M_kr moves them over its whole range. On the "
+            "centreline (y = 0) the cargo would add no moment: in A theta would then fall "
+            "slightly with P (more inertia), in B and C change by a fraction of a percent "
+            "(inertia, sinkage and the loss of GM nearly cancel). What differs: B and C lie about " +
             fmt(100.0 * deficit, 2) +
             " % below A, the share that the restoring moment C44 theta and the roll damping, "
             "which eq. (3) lacks, have built up by t* (omega_n^2 t*^2 / 12 + 2 zeta omega_n t* "
             "/ 3 for omega_n = " +
             fmt(roll.omega_n, 3) + " rad/s, zeta = " + fmt(roll.zeta, 2) +
-            "). B and C agree closely: the same stiffness, inertia and damping; C's exact "
-            "hydrostatics differ from B's linear ones only at second order in the angle.",
+            "). B and C agree to about 2e-4: the same stiffness, inertia and damping; C's exact "
+            "hydrostatics differ from B's linear ones only at second order in the angle, and "
+            "the remaining difference is the moment arm: A and B take the cargo's lever about "
+            "the lightship G, while C turns about the combined G, P / (m + P) 10 m = 4.9 mm "
+            "nearer the cargo.",
         false});
     sections.push_back(sec);
   }
@@ -517,11 +521,11 @@ std::vector<ReportSection> makePaperFiguresReport(const PaperStudyAssumptions& a
         figurePlot("theta(t*) vs V", "V (m^3)", 1.0, f, "rho", 1.0, " kg/m^3"));
     ReportTable t = pointTable();
     for (size_t c = 0; c < f.study.curves.size(); ++c) {
-      t.rows.push_back(pointRow("rho = " + fmt(f.study.curves[c].parameter) + ", V = " +
-                                    fmt(f.study.curves[c].x[k]) + " m^3",
+      t.rows.push_back(pointRow("rho = " + fmt(f.study.curves[c].parameter, 6) + " kg/m^3, V = " +
+                                    fmt(f.study.curves[c].x[k], 6) + " m^3",
                                 f, c, k));
     }
-    t.rows.push_back(pointRow("rho = " + fmt(mid.parameter) + ", V = " + fmt(mid.x[last]) + " m^3",
+    t.rows.push_back(pointRow("rho = " + fmt(mid.parameter, 6) + " kg/m^3, V = " + fmt(mid.x[last], 6) + " m^3",
                               f, i, last));
     sec.blocks.push_back(t);
     sec.blocks.push_back(ReportText{
@@ -539,9 +543,9 @@ std::vector<ReportSection> makePaperFiguresReport(const PaperStudyAssumptions& a
             fmt(a.t_star) +
             " s, well inside the roll period, B and C still follow A's inertia trend, a few "
             "percent below it. Density: rho from " +
-            fmt(f.study.curves.front().parameter) + " to " +
-            fmt(f.study.curves.back().parameter) + " kg/m^3 changes theta(t*) at V = " +
-            fmt(mid.x[k]) + " m^3 by " +
+            fmt(f.study.curves.front().parameter, 6) + " to " +
+            fmt(f.study.curves.back().parameter, 6) + " kg/m^3 changes theta(t*) at V = " +
+            fmt(mid.x[k], 6) + " m^3 by " +
             fmt(100.0 * (f.study.curves.back().theta_a[k] / f.study.curves.front().theta_a[k] -
                          1.0),
                 2) +
