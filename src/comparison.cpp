@@ -316,7 +316,8 @@ ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel
                                    row.eta[kPitch] - equilibrium.pitch, z_G - z_G0);
   }
   try {
-    const LinearSegment& start = makeLinearModelInput(scenario, model).segments.front();
+    // a copy: the input is a temporary
+    const LinearSegment start = makeLinearModelInput(scenario, model).segments.front();
     const Dof dofs[kComparedChannels] = {kRoll, kPitch, kHeave};
     for (int c = 0; c < kComparedChannels; ++c) {
       const double stiffness = start.stiffness[dofs[c]];

@@ -12,6 +12,8 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
   endif()
   string(REGEX REPLACE "^// ctest-labels:[ ]*" "" labels "${label_line}")
   separate_arguments(labels)
+  # gtest_discover_tests flattens a list in PROPERTIES: escape it to keep every label
+  string(REPLACE ";" "\\;" labels "${labels}")
   add_executable(${test_name} ${test_source})
   target_compile_options(${test_name} PRIVATE ${SHIPMOTION_WARNINGS})
   target_link_libraries(${test_name} PRIVATE shipmotion GTest::gtest GTest::gtest_main)
