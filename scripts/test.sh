@@ -9,5 +9,6 @@ ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
 if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   BUILD_DIR="$SHIPMOTION_ROOT/build-asan" CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_SANITIZE=ON -DSHIPMOTION_BENCH=OFF" \
     source "$here/setup.sh"
-  ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs" -LE slow
+  # leak checking off: Simbody keeps process-lifetime singletons
+  ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs"
 fi
