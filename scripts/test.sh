@@ -9,6 +9,6 @@ ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
 if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   BUILD_DIR="$SHIPMOTION_ROOT/build-asan" CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_SANITIZE=ON -DSHIPMOTION_BENCH=OFF" \
     source "$here/setup.sh"
-  # leak checking off: Simbody keeps process-lifetime singletons
-  ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs"
+  # leaks inside Simbody's own libraries are suppressed (tests/lsan.supp); ours are errors
+  LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs"
 fi
