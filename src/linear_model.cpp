@@ -103,15 +103,6 @@ Motion harmonicResponse(double M, double c, double C, const TimeFunctionTerms::H
   return {P * sn + Q * cs, w * (P * cs - Q * sn)};
 }
 
-// piecewise-linear part at t: right-limit value and slope.
-std::pair<double, double> linearPart(const TimeFunctionTerms& terms, double t) {
-  const auto& p = terms.pieces;
-  const auto it = std::upper_bound(
-      p.begin(), p.end(), t, [](double x, const TimeFunctionTerms::Piece& q) { return x < q.t; });
-  if (it == p.begin()) return {terms.before, 0.0};
-  const TimeFunctionTerms::Piece& q = *(it - 1);
-  return {q.a + q.b * (t - q.t), q.b};
-}
 
 }  // namespace
 
@@ -185,7 +176,7 @@ LinearModel::State LinearModel::propagate(int dof, const LinearSegment& segment,
       p1.x += b.x;
       p1.v += b.v;
     }
-    const auto [a, b] = linearPart(terms, t0);
+    const auto [a, b] = evaluateLinearPart(terms, t0);
     const Motion free = homogeneous(M, c, C, s0.x - p0.x, s0.v - p0.v, h);
     const Motion forced = forcedByLinear(M, c, C, a, b, h);
     return {free.x + p1.x + forced.x, free.v + p1.v + forced.v};

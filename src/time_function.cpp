@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "src/conventions.h"
+#include "src/invalid_input.h"
 
 namespace shipmotion {
 
@@ -14,16 +15,8 @@ std::vector<double> TimeFunction::breakpoints() const { return {}; }
 
 namespace {
 
-[[noreturn]] void throwInvalid(const std::string& where, const std::string& name, double value,
-                               const std::string& range) {
-  std::ostringstream out;
-  out.precision(17);
-  out << where << ": " << name << " = " << value << " is invalid; valid range: " << range;
-  throw std::invalid_argument(out.str());
-}
-
 void requireFinite(const std::string& where, const std::string& name, double value) {
-  if (!std::isfinite(value)) throwInvalid(where, name, value, "finite");
+  if (!std::isfinite(value)) throwInvalidInput(where, name, value, "finite");
 }
 
 // x - sin(x) without cancellation for small x (series below |x| = 1).
@@ -241,7 +234,7 @@ double checkedOmega(const std::string& where, double amplitude, double period, d
   requireFinite(where, "period", period);
   requireFinite(where, "phase_rad", phase);
   requireFinite(where, "mean", mean);
-  if (period <= 0.0) throwInvalid(where, "period (s)", period, "> 0");
+  if (period <= 0.0) throwInvalidInput(where, "period (s)", period, "> 0");
   return 2.0 * kPi / period;
 }
 
@@ -261,15 +254,6 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return cells;
 }
 
-// piecewise-linear part of terms at t: right-limit value and slope.
-std::pair<double, double> evaluateLinearPart(const TimeFunctionTerms& terms, double t) {
-  const auto& p = terms.pieces;
-  const auto it = std::upper_bound(
-      p.begin(), p.end(), t, [](double x, const TimeFunctionTerms::Piece& q) { return x < q.t; });
-  if (it == p.begin()) return {terms.before, 0.0};
-  const TimeFunctionTerms::Piece& q = *(it - 1);
-  return {q.a + q.b * (t - q.t), q.b};
-}
 
 // terms of a + b.
 TimeFunctionTerms addTerms(const TimeFunctionTerms& x, const TimeFunctionTerms& y) {
@@ -346,7 +330,7 @@ TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms) {
     requireFinite("makeFromTerms", at + ".a", q.a);
     requireFinite("makeFromTerms", at + ".b", q.b);
     if (k > 0 && !(q.t > left_t)) {
-      throwInvalid("makeFromTerms", at + ".t (s)", q.t,
+      throwInvalidInput("makeFromTerms", at + ".t (s)", q.t,
                    "> the previous knot (strictly increasing)");
     }
     // a knot is a breakpoint where the value jumps or the slope changes
@@ -367,7 +351,7 @@ TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms) {
     requireFinite("makeFromTerms", at + ".sin_coefficient", h.sin_coefficient);
     requireFinite("makeFromTerms", at + ".cos_coefficient", h.cos_coefficient);
     if (!(h.omega > 0.0) || !std::isfinite(h.omega)) {
-      throwInvalid("makeFromTerms", at + ".omega (rad/s)", h.omega, "finite and > 0");
+      throwInvalidInput("makeFromTerms", at + ".omega (rad/s)", h.omega, "finite and > 0");
     }
     all.push_back(
         std::make_shared<Sinusoid>(0.0, 1.0, h.omega, h.sin_coefficient, h.cos_coefficient));
@@ -393,7 +377,7 @@ TimeFunctionPtr makeRamp(double start, double duration, double from, double to) 
   requireFinite("makeRamp", "duration (s)", duration);
   requireFinite("makeRamp", "from", from);
   requireFinite("makeRamp", "to", to);
-  if (duration < 0.0) throwInvalid("makeRamp", "duration (s)", duration, ">= 0");
+  if (duration < 0.0) throwInvalidInput("makeRamp", "duration (s)", duration, ">= 0");
   if (duration == 0.0) return makeStep(start, to, from);
   const double slope = (to - from) / duration;
   return std::make_shared<PiecewiseLinear>(
@@ -427,7 +411,7 @@ TimeFunctionPtr makeTable(std::vector<std::pair<double, double>> points) {
       range.precision(17);
       range << "> points[" << i - 1 << "].time = " << points[i - 1].first
             << " (times strictly increasing)";
-      throwInvalid("makeTable", at + ".time (s)", points[i].first, range.str());
+      throwInvalidInput("makeTable", at + ".time (s)", points[i].first, range.str());
     }
   }
   std::vector<PiecewiseLinear::Piece> pieces;
@@ -536,6 +520,15 @@ TimeFunctionPtr makeScaled(double factor, TimeFunctionPtr f) {
   requireFinite("makeScaled", "factor", factor);
   if (!f) throw std::invalid_argument("makeScaled: f is null; valid: a non-null TimeFunctionPtr");
   return std::make_shared<Scaled>(factor, std::move(f));
+}
+
+std::pair<double, double> evaluateLinearPart(const TimeFunctionTerms& terms, double t) {
+  const auto& p = terms.pieces;
+  const auto it = std::upper_bound(
+      p.begin(), p.end(), t, [](double x, const TimeFunctionTerms::Piece& q) { return x < q.t; });
+  if (it == p.begin()) return {terms.before, 0.0};
+  const TimeFunctionTerms::Piece& q = *(it - 1);
+  return {q.a + q.b * (t - q.t), q.b};
 }
 
 }  // namespace shipmotion

@@ -81,6 +81,9 @@ struct TimeFunctionTerms {
   std::vector<Harmonic> harmonics;
 };
 
+// the piecewise-linear part of terms at t: its right-limit value and slope (unit, unit/s).
+std::pair<double, double> evaluateLinearPart(const TimeFunctionTerms& terms, double t);
+
 // the terms of f, or nullopt when f (or one of its terms) is not built by the factories.
 std::optional<TimeFunctionTerms> decompose(const TimeFunction& f);
 

@@ -8,27 +8,21 @@
 #include <string>
 #include <utility>
 
+#include "src/invalid_input.h"
+
 namespace shipmotion {
 namespace {
 
-[[noreturn]] void throwInvalid(const std::string& where, const std::string& name, double value,
-                               const std::string& range) {
-  std::ostringstream out;
-  out.precision(17);
-  out << where << ": " << name << " = " << value << " is invalid; valid range: " << range;
-  throw std::invalid_argument(out.str());
-}
-
 void checkDepthAndGravity(const std::string& where, double depth, double gravity) {
-  if (!(depth > 0.0) || std::isnan(depth)) throwInvalid(where, "depth (m)", depth, "> 0 or deep");
+  if (!(depth > 0.0) || std::isnan(depth)) throwInvalidInput(where, "depth (m)", depth, "> 0 or deep");
   if (!(gravity > 0.0) || !std::isfinite(gravity)) {
-    throwInvalid(where, "gravity (m/s^2)", gravity, "finite, > 0");
+    throwInvalidInput(where, "gravity (m/s^2)", gravity, "finite, > 0");
   }
 }
 
 void checkSpectrumInput(const std::string& where, double Hs, double Tp) {
-  if (!(Hs >= 0.0) || !std::isfinite(Hs)) throwInvalid(where, "Hs (m)", Hs, ">= 0, finite");
-  if (!(Tp > 0.0) || !std::isfinite(Tp)) throwInvalid(where, "Tp (s)", Tp, "> 0, finite");
+  if (!(Hs >= 0.0) || !std::isfinite(Hs)) throwInvalidInput(where, "Hs (m)", Hs, ">= 0, finite");
+  if (!(Tp > 0.0) || !std::isfinite(Tp)) throwInvalidInput(where, "Tp (s)", Tp, "> 0, finite");
 }
 
 // a platform-independent uniform draw in (0, 1) from mt19937's 32-bit output
@@ -40,7 +34,7 @@ double drawUniform(std::mt19937& generator) {
 
 double solveWaveNumber(double omega, double depth, double gravity) {
   if (!(omega > 0.0) || !std::isfinite(omega)) {
-    throwInvalid("dispersion", "omega (rad/s)", omega, "finite, > 0");
+    throwInvalidInput("dispersion", "omega (rad/s)", omega, "finite, > 0");
   }
   checkDepthAndGravity("dispersion", depth, gravity);
   const double k_deep = omega * omega / gravity;
@@ -62,7 +56,7 @@ double solveWaveNumber(double omega, double depth, double gravity) {
 
 double waveFrequency(double wave_number, double depth, double gravity) {
   if (!(wave_number > 0.0) || !std::isfinite(wave_number)) {
-    throwInvalid("dispersion", "wave number (rad/m)", wave_number, "finite, > 0");
+    throwInvalidInput("dispersion", "wave number (rad/m)", wave_number, "finite, > 0");
   }
   checkDepthAndGravity("dispersion", depth, gravity);
   const double t = std::isinf(depth) ? 1.0 : std::tanh(wave_number * depth);
@@ -81,7 +75,7 @@ double piersonMoskowitzSpectrum(double omega, double Hs, double Tp) {
 double jonswapSpectrum(double omega, double Hs, double Tp, double gamma) {
   checkSpectrumInput("JONSWAP spectrum", Hs, Tp);
   if (!(gamma >= 1.0) || !std::isfinite(gamma)) {
-    throwInvalid("JONSWAP spectrum", "gamma", gamma, ">= 1, finite");
+    throwInvalidInput("JONSWAP spectrum", "gamma", gamma, ">= 1, finite");
   }
   if (!(omega > 0.0)) return 0.0;
   const double wp = 2.0 * kPi / Tp;
@@ -97,19 +91,19 @@ WaveField::WaveField(std::vector<WaveComponent> components, double depth, double
     : components_(std::move(components)), depth_(depth), gravity_(gravity), ramp_time_(ramp_time) {
   checkDepthAndGravity("wave field", depth_, gravity_);
   if (!(ramp_time_ >= 0.0) || !std::isfinite(ramp_time_)) {
-    throwInvalid("wave field", "ramp time (s)", ramp_time_, ">= 0, finite");
+    throwInvalidInput("wave field", "ramp time (s)", ramp_time_, ">= 0, finite");
   }
   for (size_t j = 0; j < components_.size(); ++j) {
     WaveComponent& c = components_[j];
     const std::string name = "component " + std::to_string(j);
     if (!(c.amplitude >= 0.0) || !std::isfinite(c.amplitude)) {
-      throwInvalid("wave field", name + " amplitude (m)", c.amplitude, ">= 0, finite");
+      throwInvalidInput("wave field", name + " amplitude (m)", c.amplitude, ">= 0, finite");
     }
     if (!(c.omega > 0.0) || !std::isfinite(c.omega)) {
-      throwInvalid("wave field", name + " omega (rad/s)", c.omega, "> 0, finite");
+      throwInvalidInput("wave field", name + " omega (rad/s)", c.omega, "> 0, finite");
     }
-    if (!std::isfinite(c.heading)) throwInvalid("wave field", name + " heading", c.heading, "finite");
-    if (!std::isfinite(c.phase)) throwInvalid("wave field", name + " phase", c.phase, "finite");
+    if (!std::isfinite(c.heading)) throwInvalidInput("wave field", name + " heading", c.heading, "finite");
+    if (!std::isfinite(c.phase)) throwInvalidInput("wave field", name + " phase", c.phase, "finite");
     c.wave_number = solveWaveNumber(c.omega, depth_, gravity_);
   }
 }
@@ -181,7 +175,7 @@ WaveField makeRegularWaveField(const RegularWave& wave, double depth, double gra
   const std::string where = "regular wave";
   checkDepthAndGravity(where, depth, gravity);
   if (!(wave.amplitude >= 0.0) || !std::isfinite(wave.amplitude)) {
-    throwInvalid(where, "amplitude (m)", wave.amplitude, ">= 0, finite");
+    throwInvalidInput(where, "amplitude (m)", wave.amplitude, ">= 0, finite");
   }
   WaveComponent c;
   c.amplitude = wave.amplitude;
@@ -189,12 +183,12 @@ WaveField makeRegularWaveField(const RegularWave& wave, double depth, double gra
   c.phase = wave.phase;
   if (wave.period != 0.0) {
     if (!(wave.period > 0.0) || !std::isfinite(wave.period)) {
-      throwInvalid(where, "period (s)", wave.period, "> 0, finite (or 0 with a length)");
+      throwInvalidInput(where, "period (s)", wave.period, "> 0, finite (or 0 with a length)");
     }
     c.omega = 2.0 * kPi / wave.period;
   } else {
     if (!(wave.length > 0.0) || !std::isfinite(wave.length)) {
-      throwInvalid(where, "length (m)", wave.length, "> 0, finite (when the period is 0)");
+      throwInvalidInput(where, "length (m)", wave.length, "> 0, finite (when the period is 0)");
     }
     c.omega = waveFrequency(2.0 * kPi / wave.length, depth, gravity);
   }
@@ -207,14 +201,14 @@ WaveField makeIrregularWaveField(const IrregularSea& sea, double depth, double g
                                                                    : "Pierson-Moskowitz sea";
   checkSpectrumInput(where, sea.Hs, sea.Tp);
   if (sea.spectrum == SpectrumType::kJonswap && (!(sea.gamma >= 1.0) || !std::isfinite(sea.gamma))) {
-    throwInvalid(where, "gamma", sea.gamma, ">= 1, finite");
+    throwInvalidInput(where, "gamma", sea.gamma, ">= 1, finite");
   }
-  if (sea.components < 1) throwInvalid(where, "components", sea.components, ">= 1");
+  if (sea.components < 1) throwInvalidInput(where, "components", sea.components, ">= 1");
   if (!(sea.omega_min_factor > 0.0) || !std::isfinite(sea.omega_min_factor)) {
-    throwInvalid(where, "omega_min_factor", sea.omega_min_factor, "> 0, finite");
+    throwInvalidInput(where, "omega_min_factor", sea.omega_min_factor, "> 0, finite");
   }
   if (!(sea.omega_max_factor > sea.omega_min_factor) || !std::isfinite(sea.omega_max_factor)) {
-    throwInvalid(where, "omega_max_factor", sea.omega_max_factor,
+    throwInvalidInput(where, "omega_max_factor", sea.omega_max_factor,
                  "> omega_min_factor (" + std::to_string(sea.omega_min_factor) + "), finite");
   }
   const double wp = 2.0 * kPi / sea.Tp;
