@@ -1,8 +1,9 @@
 include(GoogleTest)
 
-# One executable per tests/*_test.cpp. A test file states its ctest labels in a line
-#   // ctest-labels: unit analytic
-# (labels: unit, analytic, regression). Tests run from the build directory.
+# One executable per tests/*_test.cpp. A test file states its ctest label in a line
+#   // ctest-labels: analytic
+# (one of unit, analytic, regression: gtest_discover_tests cannot carry a list of labels
+# through to set_tests_properties). Tests run from the build directory.
 file(GLOB SHIPMOTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(test_source ${SHIPMOTION_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
@@ -10,10 +11,10 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
   if(NOT label_line)
     message(FATAL_ERROR "${test_source} has no '// ctest-labels:' line")
   endif()
-  string(REGEX REPLACE "^// ctest-labels:[ ]*" "" labels "${label_line}")
-  separate_arguments(labels)
-  # gtest_discover_tests flattens a list in PROPERTIES: escape it to keep every label
-  string(REPLACE ";" "\\;" labels "${labels}")
+  string(REGEX REPLACE "^// ctest-labels:[ ]*" "" label "${label_line}")
+  if(NOT label MATCHES "^(unit|analytic|regression)$")
+    message(FATAL_ERROR "${test_source}: ctest label '${label}' is not one of unit, analytic, regression")
+  endif()
   add_executable(${test_name} ${test_source})
   target_compile_options(${test_name} PRIVATE ${SHIPMOTION_WARNINGS})
   target_link_libraries(${test_name} PRIVATE shipmotion GTest::gtest GTest::gtest_main)
@@ -21,6 +22,6 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
       SHIPMOTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${test_name}
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-      PROPERTIES LABELS "${labels}"
+      PROPERTIES LABELS "${label}"
       DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -1,4 +1,4 @@
-// ctest-labels: unit analytic
+// ctest-labels: analytic
 #include "src/equilibrium.h"
 
 #include <cmath>

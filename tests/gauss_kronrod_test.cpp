@@ -1,4 +1,4 @@
-// ctest-labels: unit analytic
+// ctest-labels: analytic
 #include "src/gauss_kronrod.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// ctest-labels: unit analytic
+// ctest-labels: analytic
 #include "src/hydrostatic_table.h"
 
 #include <array>

@@ -1,4 +1,4 @@
-// ctest-labels: analytic regression
+// ctest-labels: analytic
 // The paper-figure reproduction (src/paper_figures.h): model C, the Simbody box
 // barge of the study case, against the free body of model A at early time and
 // against the static heel at late time; the Fig. 3 trend in all three models;

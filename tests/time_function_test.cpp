@@ -1,4 +1,4 @@
-// ctest-labels: unit analytic
+// ctest-labels: analytic
 #include "src/time_function.h"
 
 #include <gtest/gtest.h>
