@@ -23,7 +23,8 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
       "time_s",      "x_m",         "y_m",         "z_m",          "roll_deg",
       "pitch_deg",   "yaw_deg",     "u_m_s",       "v_m_s",        "w_m_s",
       "p_deg_s",     "q_deg_s",     "r_deg_s",     "mass_kg",      "xg_m",
-      "yg_m",        "zg_m",        "draft_mid_m", "draft_fwd_m",  "draft_aft_m",
+      "yg_m",        "zg_m",        "ixx_kg_m2",   "iyy_kg_m2",    "izz_kg_m2",
+      "draft_mid_m", "draft_fwd_m", "draft_aft_m",
       "gm_t_m",      "gm_l_m",      "gm_t_fluid_m", "free_surface_correction_m",
       "displacement_m3", "hook_load_N", "items_on_board"};
   if (model.vessel.cargo) {
@@ -47,6 +48,7 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
     for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.nu[i]));
     values.push_back(row.mass.mass);
     for (int i = 0; i < 3; ++i) values.push_back(row.mass.p_BG[i]);
+    for (int i = 0; i < 3; ++i) values.push_back(row.mass.I_G_B(i, i));
     values.insert(values.end(), {row.draft_mid, row.draft_fwd, row.draft_aft, row.GM_T,
                                  row.GM_L, row.GM_T - row.free_surface_correction,
                                  row.free_surface_correction, row.submerged_volume,

@@ -15,7 +15,8 @@ namespace shipmotion {
 
 // the documented columns of timeseries.csv, in order: time_s, x_m, y_m, z_m, roll_deg,
 // pitch_deg, yaw_deg, u_m_s, v_m_s, w_m_s, p_deg_s, q_deg_s, r_deg_s, mass_kg, xg_m, yg_m,
-// zg_m, draft_mid_m, draft_fwd_m, draft_aft_m, gm_t_m, gm_l_m, then gm_t_fluid_m,
+// zg_m, ixx_kg_m2, iyy_kg_m2, izz_kg_m2 (diagonal of the rigid inertia about the current G,
+// in B), draft_mid_m, draft_fwd_m, draft_aft_m, gm_t_m, gm_l_m, then gm_t_fluid_m,
 // free_surface_correction_m, displacement_m3, hook_load_N, items_on_board, one
 // on_board_<item> (0 or 1) per cargo item, one column per load (its value at that time),
 // and wave_elevation_m (the incident wave at the horizontal position of Bo) with waves.

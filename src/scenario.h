@@ -78,6 +78,7 @@ struct CargoSpec {
   bool ship_crane = false;  // hook on the hull (reaction on the hull) instead of ashore
   std::string crane;        // crane doing the hand-overs ("quay" or "ship" by default);
                             // the reader checks that one crane's hand-overs do not overlap
+  bool allow_outside_footprint = false;  // G may lie outside the hull's plan (an overhang)
 };
 
 struct TankSpec {

@@ -276,7 +276,7 @@ HandOverSpec readHandOver(const InputNode& node) {
 CargoSpec readCargo(const InputNode& node) {
   node.requireMap("cargo item");
   node.checkKeys({"name", "mass", "size", "inertia", "centre_of_gravity", "load", "unload",
-                  "ship_crane", "crane"});
+                  "ship_crane", "crane", "allow_outside_footprint"});
   CargoSpec c;
   const InputNode name = node.child("name", "cargo name");
   c.name = name.asString();
@@ -302,7 +302,29 @@ CargoSpec readCargo(const InputNode& node) {
     c.crane = crane->asString();
     checkName(*crane, c.crane, "a crane name");
   }
+  c.allow_outside_footprint = boolOr(node, "allow_outside_footprint", false);
   return c;
+}
+
+// the item's G over the hull's plan at the deck: box |x| <= L/2, |y| <= B/2; Wigley
+// |y| <= (B/2)(1 - (2x/L)^2) at that x. STL hulls: the plan is not known here, no check.
+void checkCargoOverHull(const InputNode& item_node, const CargoSpec& c, const HullSpec& h) {
+  if (h.type == HullSpec::Type::kStl || c.allow_outside_footprint) return;
+  const double x = c.centre_of_gravity.x(), y = c.centre_of_gravity.y();
+  const double half_length = h.length / 2;
+  double half_breadth = h.beam / 2;
+  std::string breadth_text = formatNumber(half_breadth) + " m";
+  if (h.type == HullSpec::Type::kWigley) {
+    const double xi = std::min(std::fabs(2.0 * x / h.length), 1.0);
+    half_breadth = h.beam / 2 * (1.0 - xi * xi);
+    breadth_text = "(B/2)(1 - (2x/L)^2) = " + formatNumber(half_breadth) + " m at this x";
+  }
+  if (std::fabs(x) <= half_length && std::fabs(y) <= half_breadth) return;
+  item_node.child("centre_of_gravity", "").fail(
+      "the centre of cargo item '" + c.name + "' lies outside the hull's footprint (|x| <= " +
+      formatNumber(half_length) + " m, |y| <= " + breadth_text + "); set " +
+      item_node.getPath() +
+      ".allow_outside_footprint: true for an item that overhangs on purpose");
 }
 
 TankSpec readTank(const InputNode& node, double default_density) {
@@ -545,6 +567,7 @@ Scenario readScenarioFromNode(const InputNode& root) {
       std::set<std::string> names;
       for (size_t i = 0; i < cargo->size(); ++i) {
         s.cargo.push_back(readCargo(cargo->element(i)));
+        checkCargoOverHull(cargo->element(i), s.cargo.back(), s.vessel.hull);
         if (!names.insert(s.cargo.back().name).second)
           cargo->element(i).child("name", "").fail("duplicate cargo name (names must be unique)");
       }
@@ -717,6 +740,7 @@ JsonValue scenarioToJson(const Scenario& s) {
     item.set("centre_of_gravity", vec(c.centre_of_gravity)).set("load", handOver(c.load));
     if (c.unload) item.set("unload", handOver(*c.unload));
     item.set("ship_crane", c.ship_crane).set("crane", c.crane);
+    item.set("allow_outside_footprint", c.allow_outside_footprint);
     cargo.push(item);
   }
   root.set("cargo", cargo);

@@ -65,14 +65,27 @@ TEST(Commands, DemoWritesAllFilesWithTheDocumentedHeaders) {
   const std::vector<std::string> documented = {
       "time_s",    "x_m",     "y_m",     "z_m",     "roll_deg",    "pitch_deg",   "yaw_deg",
       "u_m_s",     "v_m_s",   "w_m_s",   "p_deg_s", "q_deg_s",     "r_deg_s",     "mass_kg",
-      "xg_m",      "yg_m",    "zg_m",    "draft_mid_m", "draft_fwd_m", "draft_aft_m", "gm_t_m",
-      "gm_l_m"};
+      "xg_m",      "yg_m",    "zg_m",    "ixx_kg_m2",   "iyy_kg_m2",   "izz_kg_m2",   "draft_mid_m",
+      "draft_fwd_m", "draft_aft_m", "gm_t_m", "gm_l_m"};
   const std::vector<std::string> columns = header(dir + "/timeseries.csv");
   ASSERT_GE(columns.size(), documented.size());
   EXPECT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + documented.size()),
             documented);
   for (const char* extra : {"gm_t_fluid_m", "hook_load_N", "items_on_board", "on_board_c1"})
     EXPECT_NE(std::find(columns.begin(), columns.end(), extra), columns.end()) << extra;
+  // before the first lift only the lightship is on board: its inertia about G is
+  // m r^2 from quay_loading.yaml's radii of gyration [7, 25, 25] m, m = 1.025e7 kg
+  const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
+  ASSERT_GE(rows.getRowCount(), 1u);
+  const double mass = 1.025e7;
+  const double radii[3] = {7.0, 25.0, 25.0};
+  const size_t ixx = static_cast<size_t>(
+      std::find(columns.begin(), columns.end(), "ixx_kg_m2") - columns.begin());
+  for (size_t i = 0; i < 3; ++i) {
+    const size_t column = ixx + i;
+    const double expected = mass * radii[i] * radii[i];
+    EXPECT_NEAR(std::stod(rows.getRow(0)[column]), expected, 1e-9 * expected) << columns[column];
+  }
   const std::vector<std::string> comparison = header(dir + "/comparison.csv");
   for (const char* column : {"time_s", "roll_sim_deg", "roll_paper_deg", "roll_paper_diff_deg",
                              "roll_linear_deg", "roll_linear_diff_deg", "pitch_sim_deg",

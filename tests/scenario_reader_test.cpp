@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -176,6 +178,16 @@ TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
       {"  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}",
        "  hull: {type: stl, file: nowhere.stl}", {"vessel.hull.file = nowhere.stl", "no such file"}},
       {"name: base", "name: base/../x", {"name = base/../x", "letters, digits"}},
+      {"    centre_of_gravity: [10.0, 5.0, 11.3]", "    centre_of_gravity: [10.0, 12.0, 11.3]",
+       {"case.yaml:10:24: cargo[0].centre_of_gravity = [10.0, 12.0, 11.3]: ",
+        "'c1' lies outside the hull's footprint (|x| <= 50 m, |y| <= 10 m)",
+        "set cargo[0].allow_outside_footprint: true for an item that overhangs on purpose"}},
+      {"    centre_of_gravity: [-10.0, 5.0, 11.3]", "    centre_of_gravity: [-50.5, 5.0, 11.3]",
+       {"case.yaml:15:", "cargo[1].centre_of_gravity = [-50.5, 5.0, 11.3]",
+        "outside the hull's footprint (|x| <= 50 m", "cargo[1].allow_outside_footprint: true"}},
+      {"    load: {time: 10.0, duration: 20.0}",
+       "    load: {time: 10.0, duration: 20.0}\n    allow_outside_footprint: maybe",
+       {"cargo[0].allow_outside_footprint = maybe", "true or false"}},
   };
   for (const auto& c : cases) {
     const std::string message = errorOf(replaced(kBase, c.from, c.to));
@@ -183,6 +195,80 @@ TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
       EXPECT_NE(message.find(part), std::string::npos)
           << "expected '" << part << "' in: " << message << "\n(case: " << c.to << ")";
   }
+}
+
+TEST(ScenarioReader, CargoOutsideTheFootprintNeedsTheOverride) {
+  // on the 100 x 20 box: y = 12 overhangs the side by 2 m, x = 51 the bow by 1 m
+  for (const char* cog : {"[10.0, 12.0, 11.3]", "[51.0, 0.0, 11.3]", "[-10.0, -10.5, 11.3]"}) {
+    const std::string moved = replaced(kBase, "[10.0, 5.0, 11.3]", cog);
+    EXPECT_NE(errorOf(moved).find("outside the hull's footprint"), std::string::npos) << cog;
+    const Scenario s = readScenarioFromString(
+        replaced(moved, "    load: {time: 10.0, duration: 20.0}",
+                 "    load: {time: 10.0, duration: 20.0}\n    allow_outside_footprint: true"),
+        "case.yaml");
+    EXPECT_TRUE(s.cargo[0].allow_outside_footprint) << cog;
+    EXPECT_FALSE(s.cargo[1].allow_outside_footprint) << cog;
+  }
+  // on the edge is inside
+  EXPECT_NO_THROW(readScenarioFromString(
+      replaced(kBase, "[10.0, 5.0, 11.3]", "[50.0, -10.0, 11.3]"), "case.yaml"));
+}
+
+TEST(ScenarioReader, CargoOverAWigleyHullIsCheckedAgainstTheHalfBreadthAtItsX) {
+  // L = 100, B = 10: at x = 25 the deck half-breadth is 5 (1 - 0.5^2) = 3.75 m
+  const std::string wigley = replaced(
+      replaced(replaced(kBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+                        "{type: wigley, length: 100.0, beam: 10.0, draft: 4.0, depth: 6.0}"),
+               "  mass: 1.025e7", "  mass: 1.0e6"),
+      "[-10.0, 5.0, 11.3]", "[-10.0, 2.0, 8.0]");
+  const std::string outside = replaced(wigley, "[10.0, 5.0, 11.3]", "[25.0, 3.8, 8.0]");
+  const std::string message = errorOf(outside);
+  EXPECT_NE(message.find("case.yaml:10:24: cargo[0].centre_of_gravity = [25.0, 3.8, 8.0]: "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("(|x| <= 50 m, |y| <= (B/2)(1 - (2x/L)^2) = 3.75 m at this x)"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("cargo[0].allow_outside_footprint: true"), std::string::npos) << message;
+  EXPECT_NO_THROW(readScenarioFromString(
+      replaced(wigley, "[10.0, 5.0, 11.3]", "[25.0, -3.7, 8.0]"), "case.yaml"));
+  EXPECT_NO_THROW(readScenarioFromString(
+      replaced(outside, "    load: {time: 10.0, duration: 20.0}",
+               "    load: {time: 10.0, duration: 20.0}\n    allow_outside_footprint: true"),
+      "case.yaml"));
+}
+
+TEST(ScenarioReader, CargoOverAnStlHullIsNotChecked) {
+  // the reader does not know an STL hull's plan: any (x, y) is accepted
+  const auto stl = std::filesystem::temp_directory_path() / "shipmotion_reader_test_cube.stl";
+  {
+    std::ofstream out(stl);
+    out << "solid cube\n";
+    // the unit cube's 12 triangles, outward normals
+    const int faces[6][4][3] = {
+        {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+        {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+        {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+    const int triangles[2][3] = {{0, 1, 2}, {0, 2, 3}};  // of each face's quad
+    for (const auto& f : faces) {
+      for (const auto& tri : triangles) {
+        out << "facet normal 0 0 0\nouter loop\n";
+        for (int k : tri) out << "vertex " << f[k][0] << " " << f[k][1] << " " << f[k][2] << "\n";
+        out << "endloop\nendfacet\n";
+      }
+    }
+    out << "endsolid cube\n";
+  }
+  const std::string text = replaced(
+      replaced(kBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+               "{type: stl, file: " + stl.string() + "}"),
+      "  centre_of_gravity: [0.0, 0.0, 6.0]",
+      "  centre_of_gravity: [0.0, 0.0, 6.0]\n  radii_of_gyration: [7.0, 25.0, 25.0]");
+  const Scenario s = readScenarioFromString(
+      replaced(text, "[10.0, 5.0, 11.3]", "[10.0, 40.0, 11.3]"), "case.yaml");
+  EXPECT_EQ(s.cargo[0].centre_of_gravity.y(), 40.0);
+  EXPECT_FALSE(s.cargo[0].allow_outside_footprint);
+  std::filesystem::remove(stl);
 }
 
 TEST(ScenarioReader, SyntaxErrorHasLineAndColumn) {
@@ -261,6 +347,7 @@ TEST(ScenarioReader, IssueExampleMapsEveryKey) {
   EXPECT_EQ(c.unload->duration, 20.0);
   EXPECT_FALSE(c.ship_crane);
   EXPECT_EQ(c.crane, "quay");
+  EXPECT_FALSE(c.allow_outside_footprint);
   ASSERT_EQ(s.loads.size(), 1u);
   EXPECT_EQ(s.loads[0].type, LoadSpec::Type::kHeelingMoment);
   EXPECT_EQ(s.loads[0].name, "heeling_moment");
