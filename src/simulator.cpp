@@ -195,7 +195,9 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
 
   SimulationResult result;
   result.event_times = collectEventTimes(ship.getModel(), options);
-  SimTK::State state = ship.makeState(options.initial_pose, options.initial_nu);
+  // the slots hold what the plan says at t = 0, whatever an earlier run left in them
+  SimTK::State state =
+      ship.applyCargoPlan(ship.makeState(options.initial_pose, options.initial_nu));
   std::unique_ptr<SimTK::Integrator> integrator =
       makeIntegrator(options.integrator, ship.getSystem());
   integrator->setAccuracy(options.accuracy);

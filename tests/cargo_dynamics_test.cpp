@@ -302,6 +302,24 @@ TEST(CargoDynamics, AttachingAndDetachingCreatesNoHorizontalDrift) {
   }
 }
 
+TEST(CargoDynamics, ASecondRunOnTheSameShipStartsFromTheCargoPlanAtTimeZero) {
+  // the slots are reset to the plan at t = 0: a repeated run is the same run
+  const BoxBarge box;
+  auto plan = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{deckItem("a", 5e4, Vector3(10, 5, 11.3), 2.0)},
+      std::vector<BallastTank>{}, std::vector<BallastTransfer>{});
+  ShipSystem ship(dampedBarge(box, plan));
+  const SimulationOptions options = restOptions(box, 10);
+  const SimulationResult first = simulate(ship, options);
+  const SimulationResult second = simulate(ship, options);
+  ASSERT_EQ(first.rows.size(), second.rows.size());
+  EXPECT_EQ(second.rows.front().items_on_board, 0);
+  EXPECT_DOUBLE_EQ(second.rows.front().mass.mass, box.mass());
+  for (size_t i = 0; i < first.rows.size(); ++i) {
+    EXPECT_EQ(first.rows[i].eta, second.rows[i].eta) << "row " << i;
+  }
+}
+
 TEST(CargoDynamics, EventsAtAnOutputTimeAndAtTheSameTimeAreHandled) {
   const BoxBarge box;
   // two items at t = 2.0 (an output time), one more at 2.05 (between outputs)
