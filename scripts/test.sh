@@ -7,7 +7,10 @@ source "$here/setup.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
 if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
-  BUILD_DIR="$SHIPMOTION_ROOT/build-asan" CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_SANITIZE=ON -DSHIPMOTION_BENCH=OFF" \
+  # warnings are gated by the normal build: GCC 12 gives false -Wmaybe-uninitialized
+  # warnings inside <regex> and <functional> under the sanitizers
+  BUILD_DIR="$SHIPMOTION_ROOT/build-asan" \
+    CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_SANITIZE=ON -DSHIPMOTION_WERROR=OFF -DSHIPMOTION_BENCH=OFF" \
     source "$here/setup.sh"
   # leaks inside Simbody's own libraries are suppressed (tests/lsan.supp); ours are errors
   LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs"
