@@ -11,6 +11,7 @@
 
 #include "src/box_barge.h"
 #include "src/paper_model.h"
+#include "tests/expect_invalid.h"
 
 namespace shipmotion {
 namespace {
@@ -315,18 +316,7 @@ TEST(LinearModel, BoxBargeStaticLimitAfterLoading) {
   expectRel(h.eta[1][kPitch], w * 20.0 / (delta1 * GML1), 1e-9);
 }
 
-void expectThrowsMentioning(const std::function<void()>& call,
-                            const std::vector<std::string>& words) {
-  try {
-    call();
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const std::string& word : words) {
-      EXPECT_NE(message.find(word), std::string::npos) << "'" << word << "' not in: " << message;
-    }
-  }
-}
+using testing::expectThrowsMentioning;
 
 TEST(LinearModel, BadInputThrows) {
   const double nan = std::numeric_limits<double>::quiet_NaN();

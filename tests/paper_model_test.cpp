@@ -1,5 +1,6 @@
 // ctest-labels: analytic
 #include "src/paper_model.h"
+#include "tests/expect_invalid.h"
 
 #include <gtest/gtest.h>
 
@@ -252,18 +253,7 @@ TEST(PaperModel, ManyTimesCostLinear) {
   }
 }
 
-void expectThrowsMentioning(const std::function<void()>& call,
-                            const std::vector<std::string>& words) {
-  try {
-    call();
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const std::string& w : words) {
-      EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
-    }
-  }
-}
+using testing::expectThrowsMentioning;
 
 TEST(PaperModel, BadInputThrows) {
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "src/conventions.h"
+#include "tests/expect_invalid.h"
 
 namespace shipmotion {
 namespace {
@@ -271,18 +272,7 @@ TEST(TimeFunction, CsvTableByNameAndDefault) {
   expectRel(moment->secondIntegral(4.0), same->secondIntegral(4.0));
 }
 
-void expectThrowsMentioning(const std::function<void()>& call,
-                            const std::vector<std::string>& words) {
-  try {
-    call();
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const std::string& w : words) {
-      EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
-    }
-  }
-}
+using testing::expectThrowsMentioning;
 
 TEST(TimeFunction, BadParametersThrow) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
