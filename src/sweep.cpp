@@ -283,7 +283,8 @@ CsvTable mergeSweepShards(const SweepSpec& spec, const std::string& out_dir) {
   const size_t count = getCaseCount(spec);
   std::vector<std::vector<std::string>> rows(count);
   std::vector<bool> seen(count, false);
-  for (const auto& [k, file] : shards) {
+  for (const auto& shard : shards) {
+    const std::string& file = shard.second;  // C++17 lambdas cannot capture a binding
     CsvTable part = [&] {
       try {
         return CsvTable::parse(readFile(file), file);
