@@ -38,8 +38,6 @@ class AxisMomentLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return name_; }
-  // true: reads only the time.
-  bool dependsOnlyOnTimeAndPose() const { return true; }
   Dof getAxis() const { return axis_; }
   const TimeFunction& getMoment() const { return *moment_; }
 
@@ -69,8 +67,6 @@ class PointLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return name_; }
-  // true: reads the time and, in frame W, the attitude.
-  bool dependsOnlyOnTimeAndPose() const { return true; }
   LoadFrame getFrame() const { return frame_; }
   const Vector3& getPoint() const { return p_BoP_; }
   // F(t) and M(t) in the load's own frame (N, N m).

@@ -58,7 +58,6 @@ class ThrustLoad : public HullLoad {
   ThrustLoad(TimeFunctionPtr thrust, const Vector3& p_BoT, std::string name = "thrust");
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return name_; }
-  bool dependsOnlyOnTimeAndPose() const { return true; }
 
  private:
   TimeFunctionPtr thrust_;

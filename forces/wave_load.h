@@ -82,8 +82,6 @@ class FroudeKrylovLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return "froude_krylov"; }
-  // true: reads the time and the pose only.
-  bool dependsOnlyOnTimeAndPose() const { return true; }
 
   const WaveField& getWaveField() const { return *field_; }
   double getPanelSize() const { return panel_size_; }

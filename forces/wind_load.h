@@ -46,7 +46,6 @@ class WindHeelingLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return "wind_heeling"; }
-  bool dependsOnlyOnTimeAndPose() const { return true; }
   // P(t) A Z (N m): the upright heeling moment, sign as applied.
   double calcUprightMoment(double time) const;
   // lw1 = P A Z / (g Delta) (m) for a displacement mass Delta (kg) and gravity g (m/s^2).

@@ -35,10 +35,6 @@ class ShipSystem {
   // over to the new topology, realized to Velocity stage; the integrator must then be
   // initialized with it.
   SimTK::State applyCargoPlan(const SimTK::State& state);
-  // the rigid mass of the vessel the slots hold now.
-  const MassProperties& getRigidMassProperties() const {
-    return vessel_force_->getRigidMassProperties();
-  }
 
   // the hull's pose and nu in `state` (Position / Velocity stage).
   HullMotion getMotion(const SimTK::State& state) const;
@@ -46,7 +42,6 @@ class ShipSystem {
   double calcTotalEnergy(const SimTK::State& state) const;
 
   const SimTK::MultibodySystem& getSystem() const { return system_; }
-  SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
   const SimTK::MobilizedBody::Free& getHull() const { return hull_; }
   const VesselForce& getVesselForce() const { return *vessel_force_; }

@@ -67,7 +67,6 @@ TEST(ExternalLoad, AxisMomentsActAboutTheirBodyAxes) {
   EXPECT_EQ(heel->name(), "heeling_moment");
   EXPECT_EQ(trim->name(), "trimming_moment");
   EXPECT_EQ(yaw->name(), "yaw_moment");
-  EXPECT_TRUE(heel->dependsOnlyOnTimeAndPose());
   EXPECT_FALSE(heel->dependsOnlyOnPose());
 }
 
