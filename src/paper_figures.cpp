@@ -55,33 +55,9 @@ PaperCase makeStudyCase(const PaperStudyAssumptions &a) {
 
 BoxBargeInput makePaperBoxBargeInput(const PaperStudyAssumptions &a,
                                      const PaperCase &c) {
-  BoxBargeInput in;
-  in.L = hullLength(a, c.V);
-  in.B = a.B;
-  in.T = a.T;
-  in.KG = a.KG;
-  in.rho = c.rho;
-  in.g = a.g;
-  const double m = lightshipMass(c);
-  const double f = a.added_mass_fraction;
-  in.radius_of_gyration =
-      Vector3(a.k_xx_over_B * a.B, a.k_yy_over_L * in.L, a.k_yy_over_L * in.L);
-  double added_roll = a.added_inertia_fraction;
-  if (c.L_xx) {
-    in.radius_of_gyration[0] = std::sqrt(*c.L_xx / m);
-    added_roll = c.L_x.value_or(a.added_inertia_fraction * *c.L_xx) / *c.L_xx;
-  }
-  in.added_mass_fraction << 0.05, f, f, added_roll, f, f;
-  in.damping_ratio << 0.0, 0.0, a.heave_damping_ratio, a.roll_damping_ratio,
-      a.heave_damping_ratio, 0.0;
-  if (c.cargo_mass > 0.0) {
-    BoxBargeCargo item;
-    item.mass = c.cargo_mass;
-    item.p_BC = a.p_BC;
-    in.cargo.push_back(item);
-  }
-  in.external[kRoll] = makeConstant(c.M_kr);
-  return in;
+  PaperStudyAssumptions with_moment = a;
+  with_moment.M_kr = c.M_kr;
+  return makeStudyBoxBargeInput(with_moment, c.V, c.rho, c.cargo_mass, c.L_xx, c.L_x);
 }
 
 VesselModel makePaperVesselModel(const PaperStudyAssumptions &a,

@@ -66,32 +66,7 @@ PaperModelInput modelAInput(const PaperStudyAssumptions& a, const Case& c) {
 }
 
 BoxBargeInput modelBInput(const PaperStudyAssumptions& a, const Case& c) {
-  BoxBargeInput in;
-  in.L = hullLength(a, c.V);
-  in.B = a.B;
-  in.T = a.T;
-  in.KG = a.KG;
-  in.rho = c.rho;
-  in.g = a.g;
-  const double m = c.rho * c.V;
-  const double f = a.added_mass_fraction;
-  in.radius_of_gyration = Vector3(a.k_xx_over_B * a.B, a.k_yy_over_L * in.L, a.k_yy_over_L * in.L);
-  double added_roll = a.added_inertia_fraction;
-  if (c.L_xx) {
-    in.radius_of_gyration[0] = std::sqrt(*c.L_xx / m);
-    added_roll = c.L_x.value_or(a.added_inertia_fraction * *c.L_xx) / *c.L_xx;
-  }
-  in.added_mass_fraction << 0.05, f, f, added_roll, f, f;
-  in.damping_ratio << 0.0, 0.0, a.heave_damping_ratio, a.roll_damping_ratio, a.heave_damping_ratio,
-      0.0;
-  if (c.cargo_mass > 0.0) {
-    BoxBargeCargo item;
-    item.mass = c.cargo_mass;
-    item.p_BC = a.p_BC;
-    in.cargo.push_back(item);
-  }
-  in.external[kRoll] = makeConstant(a.M_kr);
-  return in;
+  return makeStudyBoxBargeInput(a, c.V, c.rho, c.cargo_mass, c.L_xx, c.L_x);
 }
 
 void addPoint(const PaperStudyAssumptions& a, const Case& c, double x, StudyCurve& curve) {
@@ -188,6 +163,38 @@ std::vector<double> defaultRollInertias(const PaperStudyAssumptions& assumptions
 std::vector<double> defaultAddedRollInertias(const PaperStudyAssumptions& assumptions) {
   const double I0 = referenceRollInertia(assumptions);
   return {0.1 * I0, 0.3 * I0, 0.5 * I0};
+}
+
+BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& a, double V, double rho,
+                                    double cargo_mass, std::optional<double> L_xx,
+                                    std::optional<double> L_x) {
+  const Case c{V, rho, cargo_mass, L_xx, L_x};
+  BoxBargeInput in;
+  in.L = hullLength(a, c.V);
+  in.B = a.B;
+  in.T = a.T;
+  in.KG = a.KG;
+  in.rho = c.rho;
+  in.g = a.g;
+  const double m = c.rho * c.V;
+  const double f = a.added_mass_fraction;
+  in.radius_of_gyration = Vector3(a.k_xx_over_B * a.B, a.k_yy_over_L * in.L, a.k_yy_over_L * in.L);
+  double added_roll = a.added_inertia_fraction;
+  if (c.L_xx) {
+    in.radius_of_gyration[0] = std::sqrt(*c.L_xx / m);
+    added_roll = c.L_x.value_or(a.added_inertia_fraction * *c.L_xx) / *c.L_xx;
+  }
+  in.added_mass_fraction << 0.05, f, f, added_roll, f, f;
+  in.damping_ratio << 0.0, 0.0, a.heave_damping_ratio, a.roll_damping_ratio, a.heave_damping_ratio,
+      0.0;
+  if (c.cargo_mass > 0.0) {
+    BoxBargeCargo item;
+    item.mass = c.cargo_mass;
+    item.p_BC = a.p_BC;
+    in.cargo.push_back(item);
+  }
+  in.external[kRoll] = makeConstant(a.M_kr);
+  return in;
 }
 
 }  // namespace shipmotion

@@ -5,10 +5,12 @@
 // PaperStudyAssumptions.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "src/conventions.h"
+#include "src/box_barge.h"
 #include "src/motion_history.h"
 
 namespace shipmotion {
@@ -78,6 +80,14 @@ struct StudyTimeHistories {
 };
 StudyTimeHistories studyTimeHistories(const PaperStudyAssumptions& assumptions,
                                       const std::vector<double>& times);
+
+// the box barge of model B for one point of a study: the assumptions' hull at volume V (m^3)
+// in water of density rho (kg/m^3), cargo_mass (kg) landed at t = 0 at p_BC, the roll
+// inertias L_xx, L_x (kg m^2) when given, and the constant heeling moment M_kr.
+BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& assumptions, double V,
+                                     double rho, double cargo_mass,
+                                     std::optional<double> L_xx = std::nullopt,
+                                     std::optional<double> L_x = std::nullopt);
 
 // the default grids of the figures.
 std::vector<double> defaultHeelingMoments();  // 0 .. 1e6 N m
