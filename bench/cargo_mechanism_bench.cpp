@@ -51,6 +51,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_barge.h"
 #include "forces/damping_force.h"
 #include "forces/hull_load_force.h"
 #include "forces/hydrostatic_force.h"
@@ -59,43 +60,20 @@
 namespace shipmotion {
 namespace {
 
-constexpr double kL = 100, kB = 20, kD = 10, kT = 5, kKG = 6, kRho = 1025, kG = 9.81;
+using bench::kD;
+using bench::kG;
+using bench::kKG;
+using bench::kRho;
+using bench::kT;
 constexpr double kDuration = 3600, kOutputInterval = 1.0, kAccuracy = 1e-6;
 constexpr std::size_t kItems = 3;
 constexpr double kLoadTimes[kItems] = {60.0, 180.0, 300.0};
 
 // the barge of simulation_bench, A = 0 (same damping coefficients, which there are sized
 // with the added roll inertia).
-VesselModel makeBargeWithoutAddedMass() {
-  VesselModel model;
-  model.mesh = std::make_shared<HullMesh>(makeBoxHull(kL, kB, kD));
-  const double mass = kRho * kL * kB * kT;
-  model.lightship.mass = mass;
-  model.lightship.p_BG = Vector3(0, 0, kKG);
-  model.lightship.I_G_B = Vector3(mass * 64, mass * 625, mass * 676).asDiagonal();
-  model.added_mass_Bo = Matrix6::Zero();
-  const double C44 = kRho * kG * kL * kB * kT * (kT / 2 + kB * kB / (12 * kT) - kKG);
-  model.damping.linear << 1e5, 1e6, 2e6, 2 * 0.05 * std::sqrt(C44 * 1.2 * mass * 64), 1e9, 1e8;
-  model.damping.p_BR = model.lightship.p_BG;
-  model.water_density = kRho;
-  model.gravity = kG;
-  return model;
-}
+VesselModel makeBargeWithoutAddedMass() { return bench::makeBenchBarge(false); }
 
-std::vector<CargoItem> makeItems() {
-  std::vector<CargoItem> items;
-  const double y[kItems] = {5.0, -3.0, 2.0};
-  for (std::size_t i = 0; i < kItems; ++i) {
-    CargoItem item;
-    item.name = "c" + std::to_string(i + 1);
-    item.properties.mass = 5e4;
-    item.properties.p_BG = Vector3(-30.0 + 30.0 * static_cast<double>(i), y[i], kD + 1.3);
-    item.properties.I_G_B = blockInertia(5e4, Vector3(12.2, 2.44, 2.59));
-    item.load = {kLoadTimes[i], 0.0};
-    items.push_back(item);
-  }
-  return items;
-}
+std::vector<CargoItem> makeItems() { return bench::makeBenchItems(kLoadTimes, 0.0); }
 
 // CPU time of this thread (s): the machine may be shared, so rtf_cpu is reported beside rtf
 double threadCpuTime() {

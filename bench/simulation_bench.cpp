@@ -7,30 +7,16 @@
 #include <cmath>
 #include <memory>
 
+#include "bench/bench_barge.h"
 #include "src/simulator.h"
 
 namespace shipmotion {
 namespace {
 
-constexpr double kL = 100, kB = 20, kD = 10, kT = 5, kKG = 6, kRho = 1025, kG = 9.81;
+using bench::kKG;
+using bench::kT;
 
-VesselModel makeBarge() {
-  VesselModel model;
-  model.mesh = std::make_shared<HullMesh>(makeBoxHull(kL, kB, kD));
-  const double mass = kRho * kL * kB * kT;
-  model.lightship.mass = mass;
-  model.lightship.p_BG = Vector3(0, 0, kKG);
-  model.lightship.I_G_B = Vector3(mass * 64, mass * 625, mass * 676).asDiagonal();
-  Vector6 added;
-  added << 0.05 * mass, mass, mass, 0.2 * mass * 64, mass * 625, mass * 676;
-  model.added_mass_Bo = shiftInertiaMatrix(Matrix6(added.asDiagonal()), model.lightship.p_BG);
-  const double C44 = kRho * kG * kL * kB * kT * (kT / 2 + kB * kB / (12 * kT) - kKG);
-  model.damping.linear << 1e5, 1e6, 2e6, 2 * 0.05 * std::sqrt(C44 * 1.2 * mass * 64), 1e9, 1e8;
-  model.damping.p_BR = model.lightship.p_BG;
-  model.water_density = kRho;
-  model.gravity = kG;
-  return model;
-}
+VesselModel makeBarge() { return bench::makeBenchBarge(true); }
 
 SimulationOptions hourLong(const std::string& integrator) {
   SimulationOptions options;
@@ -62,17 +48,7 @@ void BM_RollDecayOneHour(benchmark::State& state, const std::string& integrator)
 
 void BM_CraneLoadingAndBallastOneHour(benchmark::State& state, const std::string& integrator) {
   VesselModel model = makeBarge();
-  std::vector<CargoItem> items;
-  const double y[3] = {5.0, -3.0, 2.0};
-  for (int i = 0; i < 3; ++i) {
-    CargoItem item;
-    item.name = "c" + std::to_string(i + 1);
-    item.properties.mass = 5e4;
-    item.properties.p_BG = Vector3(-30 + 30 * i, y[i], kD + 1.3);
-    item.properties.I_G_B = blockInertia(5e4, Vector3(12.2, 2.44, 2.59));
-    item.load = {60.0 + 120 * i, 30.0};
-    items.push_back(item);
-  }
+  const std::vector<CargoItem> items = bench::makeBenchItems({60.0, 180.0, 300.0}, 30.0);
   BallastTank port{"wing_port", Vector3(0, 7, 2), Vector3(10, 4, 4), 120.0, 1025.0};
   BallastTank starboard{"wing_starboard", Vector3(0, -7, 2), Vector3(10, 4, 4), 40.0, 1025.0};
   model.cargo = std::make_shared<CargoPlan>(items, std::vector<BallastTank>{port, starboard},
