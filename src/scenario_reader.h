@@ -1,5 +1,5 @@
 // The scenario file (YAML) -> Scenario: every key checked, degrees turned into radians,
-// defaults filled. The key reference is docs/scenario_reference.md.
+// defaults filled. The key reference is the README, section "Scenario files".
 #pragma once
 
 #include <string>
