@@ -7,6 +7,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, where installed, makes rebuilds of unchanged files free
+find_program(SHIPMOTION_CCACHE ccache)
+if(SHIPMOTION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SHIPMOTION_CCACHE})
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -41,18 +47,34 @@ if(SHIPMOTION_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: model core (src/) and Simbody force elements (forces/).
-file(GLOB SHIPMOTION_SOURCES CONFIGURE_DEPENDS src/*.cpp forces/*.cpp)
-list(FILTER SHIPMOTION_SOURCES EXCLUDE REGEX ".*/src/main\\.cpp$")
-add_library(shipmotion STATIC ${SHIPMOTION_SOURCES})
-target_include_directories(shipmotion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(shipmotion PRIVATE ${SHIPMOTION_WARNINGS})
-# Imported targets: their headers count as system headers, so our warnings stay strict.
-target_link_libraries(shipmotion PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen yaml-cpp)
-target_compile_definitions(shipmotion PUBLIC SHIPMOTION_VERSION="${PROJECT_VERSION}"
-                                              SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The library, one static library per layer (cmake/layers.cmake), each linking the layer
+# below it: shipmotion_core ... shipmotion_app. `shipmotion` is all of them.
+include(cmake/layers.cmake)
+set(previous_layer "")
+foreach(layer IN LISTS SHIPMOTION_LAYERS)
+  shipmotion_layer_dir(${layer} layer_dir)
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${layer_dir}/*.cpp)
+  list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+  add_library(shipmotion_${layer} STATIC ${layer_sources})
+  target_include_directories(shipmotion_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(shipmotion_${layer} PRIVATE ${SHIPMOTION_WARNINGS})
+  if(previous_layer)
+    target_link_libraries(shipmotion_${layer} PUBLIC shipmotion_${previous_layer})
+  else()
+    # imported targets: their headers count as system headers, so our warnings stay strict
+    target_link_libraries(shipmotion_${layer} PUBLIC SimTKsimbody SimTKmath SimTKcommon
+                                                     Eigen3::Eigen yaml-cpp)
+  endif()
+  set(previous_layer ${layer})
+endforeach()
+# the version and the source tree (where the demo finds its scenario) for the command alone,
+# so that no other object depends on where the tree is checked out
+target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_VERSION="${PROJECT_VERSION}"
+                                                 SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_library(shipmotion INTERFACE)
+target_link_libraries(shipmotion INTERFACE shipmotion_${previous_layer})
 
-add_executable(shipmotion_cli src/main.cpp)
+add_executable(shipmotion_cli src/app/main.cpp)
 set_target_properties(shipmotion_cli PROPERTIES OUTPUT_NAME shipmotion)
 target_compile_options(shipmotion_cli PRIVATE ${SHIPMOTION_WARNINGS})
 target_link_libraries(shipmotion_cli PRIVATE shipmotion)

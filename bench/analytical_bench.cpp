@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "src/box_barge.h"
-#include "src/linear_model.h"
-#include "src/paper_model.h"
-#include "src/time_function.h"
+#include "src/analytic/box_barge.h"
+#include "src/analytic/linear_model.h"
+#include "src/analytic/paper_model.h"
+#include "src/core/time_function.h"
 
 namespace shipmotion {
 namespace {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "forces/added_mass.h"
-#include "src/cargo_plan.h"
-#include "src/vessel_model.h"
+#include "src/loading/cargo_plan.h"
+#include "src/simulation/vessel_model.h"
 
 namespace shipmotion::bench {
 

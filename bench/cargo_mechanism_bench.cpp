@@ -55,7 +55,7 @@
 #include "forces/damping_force.h"
 #include "forces/hull_load_force.h"
 #include "forces/hydrostatic_force.h"
-#include "src/simulator.h"
+#include "src/simulation/simulator.h"
 
 namespace shipmotion {
 namespace {

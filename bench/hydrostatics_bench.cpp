@@ -2,9 +2,9 @@
 // the hull through the waterline.
 #include <benchmark/benchmark.h>
 
-#include "src/equilibrium.h"
-#include "src/hull_mesh.h"
-#include "src/hydrostatics.h"
+#include "src/hydrostatics/equilibrium.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/hydrostatics/hydrostatics.h"
 
 namespace shipmotion {
 namespace {

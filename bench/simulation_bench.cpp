@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "bench/bench_barge.h"
-#include "src/simulator.h"
+#include "src/simulation/simulator.h"
 
 namespace shipmotion {
 namespace {

@@ -13,8 +13,8 @@
 // independent); the added mass does not weigh anything.
 #pragma once
 
-#include "src/conventions.h"
-#include "src/mass_properties.h"
+#include "src/core/conventions.h"
+#include "src/core/mass_properties.h"
 
 namespace shipmotion {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "forces/hull_load.h"
-#include "src/cargo_plan.h"
+#include "src/loading/cargo_plan.h"
 
 namespace shipmotion {
 

@@ -22,7 +22,7 @@
 #include <Simbody.h>
 
 #include "forces/hull_load.h"
-#include "src/time_function.h"
+#include "src/core/time_function.h"
 
 namespace shipmotion {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "src/conventions.h"
+#include "src/core/conventions.h"
 
 namespace SimTK {
 class State;

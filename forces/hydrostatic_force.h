@@ -14,8 +14,8 @@
 #include <Simbody.h>
 
 #include "forces/hull_load.h"
-#include "src/hull_mesh.h"
-#include "src/hydrostatics.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/hydrostatics/hydrostatics.h"
 
 namespace shipmotion {
 

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "forces/hull_load_force.h"
-#include "src/hydrostatics.h"
+#include "src/hydrostatics/hydrostatics.h"
 
 namespace shipmotion {
 namespace {

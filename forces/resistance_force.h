@@ -18,8 +18,8 @@
 #include <Simbody.h>
 
 #include "forces/hull_load.h"
-#include "src/hull_mesh.h"
-#include "src/time_function.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/core/time_function.h"
 
 namespace shipmotion {
 

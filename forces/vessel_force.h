@@ -14,7 +14,7 @@
 
 #include "forces/added_mass.h"
 #include "forces/hull_load.h"
-#include "src/mass_properties.h"
+#include "src/core/mass_properties.h"
 
 namespace shipmotion {
 

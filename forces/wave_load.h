@@ -51,8 +51,8 @@
 #include <Simbody.h>
 
 #include "forces/hull_load.h"
-#include "src/hull_mesh.h"
-#include "src/wave_field.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/waves/wave_field.h"
 
 namespace shipmotion {
 

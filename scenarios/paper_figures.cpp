@@ -1,12 +1,12 @@
 // The paper's Figs. 1-4 with models A, B and C side by side
-// (src/paper_figures.h): one CSV per figure and report.html in
+// (src/paper/paper_figures.h): one CSV per figure and report.html in
 // out/paper-figures/ (or --out DIR).
 #include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
 
-#include "src/paper_figures.h"
+#include "src/paper/paper_figures.h"
 
 namespace {
 

@@ -1,10 +1,10 @@
 include(GoogleTest)
 
-# One executable per tests/*_test.cpp. A test file states its ctest label in a line
+# One executable per tests/<layer>/*_test.cpp (tests/ mirrors src/ and forces/). A test file states its ctest label in a line
 #   // ctest-labels: analytic
 # (one of unit, analytic, regression: gtest_discover_tests cannot carry a list of labels
 # through to set_tests_properties). Tests run from the build directory.
-file(GLOB SHIPMOTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB SHIPMOTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 foreach(test_source ${SHIPMOTION_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   file(STRINGS ${test_source} label_line REGEX "^// ctest-labels:" LIMIT_COUNT 1)
@@ -25,3 +25,9 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
       PROPERTIES LABELS "${label}"
       DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# No include points up the layers (cmake/layers.cmake).
+add_test(NAME Layering.NoIncludePointsUp
+         COMMAND ${CMAKE_COMMAND} -DSHIPMOTION_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(Layering.NoIncludePointsUp PROPERTIES LABELS unit)

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "src/scenario_reader.h"
-#include "src/yaml_input.h"
+#include "src/scenario/scenario_reader.h"
+#include "src/scenario/yaml_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,0 +1,14 @@
+# The library's layers, bottom up. A layer may use the layers before it in this list, never
+# one after it (cmake/check_layers.cmake checks every include; README "Layout" says what
+# each holds). Every layer is src/<layer>/ except forces/, which stays at the top level.
+set(SHIPMOTION_LAYERS
+    core geometry hydrostatics loading waves forces simulation analytic scenario output paper
+    app)
+
+function(shipmotion_layer_dir layer out_var)
+  if(layer STREQUAL "forces")
+    set(${out_var} forces PARENT_SCOPE)
+  else()
+    set(${out_var} src/${layer} PARENT_SCOPE)
+  endif()
+endfunction()

@@ -1,0 +1,53 @@
+// The work behind the subcommands of `shipmotion`, one function each, so that the CLI only
+// parses arguments and the simulation side fills these in (src/app/commands.cpp).
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "src/scenario/scenario.h"
+
+namespace shipmotion {
+
+// exit codes of the command and of these functions
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;      // could not write results, internal error
+constexpr int kExitBadInput = 2;     // bad scenario or arguments; nothing written
+constexpr int kExitPhysicalStop = 3; // sinking, capsize or NaN; partial results written
+constexpr int kExitInterrupted = 130;  // Ctrl-C; files written so far marked incomplete
+
+struct RunOptions {
+  std::string out_dir;          // results directory (created; files replaced atomically)
+  bool compare = false;         // also run the scenario's analytical models (`compare`)
+  bool progress = false;        // draw a ProgressBar on stderr
+  bool report = true;           // write report.html
+  // set by the SIGINT handler: stop at the next output time, write what there is with
+  // "complete": false in summary.json, return kExitInterrupted. May be null.
+  const std::atomic<bool>* interrupted = nullptr;
+};
+
+struct RunOutcome {
+  int exit_code = kExitOk;
+  std::string message;  // the physical stop reason, or a note for the user
+  // one value per summaryColumns() entry, in that order (NaN when not available)
+  std::vector<double> summary;
+  std::vector<std::string> files;  // files written, report.html last when written
+  std::vector<std::string> warnings;
+};
+
+// names (with units) of RunOutcome::summary: the columns of a sweep table. Fixed, so that
+// sweep shards always have the same columns.
+std::vector<std::string> summaryColumns();
+
+// `run` and `compare`: simulate (and compare) the validated scenario into options.out_dir:
+// timeseries.csv, comparison.csv (compare), summary.json, report.html. Must be safe to
+// call from several threads at once on different scenarios (sweeps run cases in parallel).
+RunOutcome runScenario(const Scenario& scenario, const RunOptions& options);
+
+// `hydrostatics`: hydrostatics.json and gz_curve.csv of the loading condition at t = 0
+// and after all cargo is on board.
+RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace shipmotion

@@ -1,0 +1,76 @@
+// Parametric studies: a sweep file names a base scenario and lists of values for scenario
+// keys; the cases are the cartesian product (the first key varies slowest), run in
+// parallel, optionally one shard of a cluster job array, and summarised in one table.
+//
+//   name: cargo-sweep
+//   base: quay_loading.yaml              # relative to the sweep file
+//   parameters:
+//     cargo[0].mass: [20000, 50000, 80000]
+//     simulation.accuracy: [1.0e-6, 1.0e-7]
+//   reports: false                        # write report.html per case (default false)
+//
+// Results in DIR: cases/case_NNNN/ (one run each), and sweep.csv (unsharded or merged) or
+// sweep.shard-K-of-N.csv (shard K of N, K = 0 .. N-1, runs cases K, K + N, K + 2N, ...).
+// Table columns: case, one per parameter (as written), exit_code, then summaryColumns().
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "src/core/output_files.h"
+#include "src/scenario/scenario.h"
+
+namespace shipmotion {
+
+struct SweepParameter {
+  std::string key;                 // scenario key path, e.g. "cargo[0].mass"
+  std::vector<YAML::Node> values;
+  std::vector<std::string> cells;  // the values as table cells
+};
+
+struct SweepSpec {
+  std::string file;       // the sweep file
+  std::string name;
+  std::string base_file;  // the base scenario, resolved
+  YAML::Node base;        // its parsed document
+  std::vector<SweepParameter> parameters;
+  bool reports = false;
+};
+
+// reads the sweep file and checks that every case is a valid scenario; throws
+// ScenarioError (naming the sweep file, the parameter and the case) otherwise.
+SweepSpec readSweep(const std::string& path);
+
+size_t getCaseCount(const SweepSpec& spec);
+
+// the scenario of case index, with the parameter cells of that case.
+Scenario buildSweepCase(const SweepSpec& spec, size_t index, std::vector<std::string>* cells);
+
+// the cases of shard (0-based) of shards: shard, shard + shards, ...
+std::vector<size_t> getShardCases(size_t case_count, int shard, int shards);
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 1;    // parallel runs, >= 1
+  int shard = 0;   // 0 .. shards - 1
+  int shards = 1;  // 1: unsharded
+  bool progress = false;
+  const std::atomic<bool>* interrupted = nullptr;
+};
+
+std::string getSweepTablePath(const std::string& out_dir, int shard, int shards);
+std::vector<std::string> getSweepColumns(const SweepSpec& spec);
+
+// runs this shard's cases and writes its table; returns kExitOk, kExitInterrupted (table
+// not written), or kExitFailure when a case could not write its results. A case that stops
+// on a physical event is recorded with its exit code and does not fail the sweep.
+int runSweep(const SweepSpec& spec, const SweepOptions& options);
+
+// joins DIR/sweep.shard-K-of-N.csv (all K) into DIR/sweep.csv, identical to the
+// unsharded table; throws ScenarioError when shards are missing, repeated or disagree.
+CsvTable mergeSweepShards(const SweepSpec& spec, const std::string& out_dir);
+
+}  // namespace shipmotion

@@ -1,0 +1,430 @@
+#include "src/output/comparison.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace shipmotion {
+
+namespace {
+
+const char* const kChannelNames[kComparedChannels] = {"roll", "pitch", "heave"};
+const char* const kChannelUnits[kComparedChannels] = {"deg", "deg", "m"};
+
+// a compared channel in output units (deg or m)
+double toOutputUnit(int channel, double value) {
+  return channel < 2 ? radToDeg(value) : value;
+}
+
+// the weight the hull supports of item n over time (N): the crane ramps, all of it from the
+// attach on a ship's crane
+TimeFunctionPtr makeSupportedWeight(const CargoItem& item, double g) {
+  const double weight = item.properties.mass * g;
+  const bool ship = item.crane == CargoItem::Crane::kShip;
+  const TimeFunctionPtr load = makeRamp(item.load.time, ship ? 0.0 : item.load.duration, 0.0, weight);
+  if (!item.unload) return load;
+  return makeSum({load, makeRamp(ship ? item.unload->end() : item.unload->time,
+                                 ship ? 0.0 : item.unload->duration, 0.0, -weight)});
+}
+
+// m_n(t) (kg): attached from the start of the load to the end of the unload
+TimeFunctionPtr makeAttachedMass(const CargoItem& item) {
+  const TimeFunctionPtr load = makeStep(item.load.time, item.properties.mass);
+  if (!item.unload) return load;
+  return makeSum({load, makeStep(item.unload->end(), -item.properties.mass)});
+}
+
+// the change of a tank's water weight from t = 0 (N, piecewise linear: exact as a table),
+// acting at the tank's centre (a vertical weight's moments do not depend on its height)
+struct TankWeightChange {
+  TimeFunctionPtr weight;
+  Vector3 p_B = Vector3::Zero();
+};
+
+std::vector<TankWeightChange> listTankWeightChanges(const CargoPlan& plan, double g) {
+  std::vector<double> knots = {0.0};
+  for (const BallastTransfer& transfer : plan.getTransfers()) {
+    knots.push_back(transfer.start);
+    knots.push_back(transfer.end());
+  }
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  knots.erase(std::remove_if(knots.begin(), knots.end(), [](double t) { return t < 0.0; }),
+              knots.end());
+  std::vector<TankWeightChange> changes;
+  for (int i = 0; i < static_cast<int>(plan.getTanks().size()); ++i) {
+    const BallastTank& tank = plan.getTanks()[i];
+    const double v0 = plan.getTankVolume(i, 0.0);
+    std::vector<std::pair<double, double>> points;
+    bool changes_at_all = false;
+    for (double t : knots) {
+      const double dw = tank.water_density * (plan.getTankVolume(i, t) - v0) * g;
+      changes_at_all = changes_at_all || dw != 0.0;
+      points.emplace_back(t, dw);
+    }
+    if (!changes_at_all) continue;
+    if (points.size() == 1) points.emplace_back(points.front().first + 1.0, points.front().second);
+    changes.push_back({makeTable(points), tank.centre});
+  }
+  return changes;
+}
+
+// the external loads per dof as [force; moment about p_BG0] (N, N m), each a sum
+std::array<TimeFunctionPtr, 6> makeExternalForcing(const Scenario& scenario,
+                                                   const Vector3& p_BG0) {
+  std::array<std::vector<TimeFunctionPtr>, 6> terms;
+  for (const LoadSpec& load : scenario.loads) {
+    switch (load.type) {
+      case LoadSpec::Type::kHeelingMoment: terms[kRoll].push_back(load.value); break;
+      case LoadSpec::Type::kTrimmingMoment: terms[kPitch].push_back(load.value); break;
+      case LoadSpec::Type::kYawMoment: terms[kYaw].push_back(load.value); break;
+      case LoadSpec::Type::kForce:
+      case LoadSpec::Type::kThrust: {
+        const Vector3 r_x_d = (load.point - p_BG0).cross(load.direction);
+        for (int i = 0; i < 3; ++i) {
+          if (load.direction[i] != 0.0) terms[i].push_back(makeScaled(load.direction[i], load.value));
+          if (r_x_d[i] != 0.0) terms[3 + i].push_back(makeScaled(r_x_d[i], load.value));
+        }
+        break;
+      }
+      case LoadSpec::Type::kMoment:
+        for (int i = 0; i < 3; ++i) {
+          if (load.direction[i] != 0.0)
+            terms[3 + i].push_back(makeScaled(load.direction[i], load.value));
+        }
+        break;
+      case LoadSpec::Type::kWind:  // the upright heeling moment (no cos^2 fall-off)
+        terms[kRoll].push_back(calcLoadValue(load));
+        break;
+    }
+  }
+  std::array<TimeFunctionPtr, 6> out;
+  for (int i = 0; i < 6; ++i) out[i] = makeSum(terms[i]);
+  return out;
+}
+
+// inertia of loading about the point p_BP, B axes (parallel-axis theorem)
+Matrix3 inertiaAbout(const MassProperties& loading, const Vector3& p_BP) {
+  const Vector3 d = loading.p_BG - p_BP;
+  return loading.I_G_B + loading.mass * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose());
+}
+
+// lightship and the tank water at t = 0 (the part of the vessel that is not a cargo item)
+MassProperties baseLoading(const ScenarioModel& model) {
+  const CargoPlan& plan = *model.plan;
+  MassProperties base = model.vessel.lightship;
+  for (int i = 0; i < static_cast<int>(plan.getTanks().size()); ++i) {
+    const MassProperties water = plan.calcTankWater(i, plan.getTankVolume(i, 0.0));
+    if (water.mass > 0.0) base = combine(base, water);
+  }
+  return base;
+}
+
+// the start's offset from the equilibrium at t = 0: [roll rad, pitch rad, heave m]
+Vector3 initialOffset(const Scenario& scenario) { return scenario.simulation.initial_offset; }
+
+void addMetrics(ComparisonResult& result, const ModelRun& run) {
+  const double t_end = result.time.empty() ? 0.0 : result.time.back();
+  const struct {
+    const char* name;
+    double from, to;
+  } windows[] = {{"first_10_percent", 0.0, 0.1 * t_end},
+                 {"last_50_percent", 0.5 * t_end, t_end},
+                 {"whole_run", 0.0, t_end}};
+  for (int c = 0; c < kComparedChannels; ++c) {
+    for (const auto& window : windows) {
+      ErrorMetric metric;
+      metric.model = run.name;
+      metric.channel = std::string(kChannelNames[c]) + "_" + kChannelUnits[c];
+      metric.window = window.name;
+      metric.t_start = window.from;
+      metric.t_end = window.to;
+      double sum = 0.0;
+      int count = 0;
+      for (size_t i = 0; i < result.time.size(); ++i) {
+        if (result.time[i] < window.from - 1e-9 || result.time[i] > window.to + 1e-9) continue;
+        const double sim = toOutputUnit(c, result.simulation[i][c]);
+        const double diff = toOutputUnit(c, run.motion[i][c]) - sim;
+        metric.max_abs = std::max(metric.max_abs, std::abs(diff));
+        metric.sim_max_abs = std::max(metric.sim_max_abs, std::abs(sim));
+        sum += diff * diff;
+        ++count;
+      }
+      metric.rms = count > 0 ? std::sqrt(sum / count) : 0.0;
+      result.metrics.push_back(metric);
+    }
+  }
+}
+
+}  // namespace
+
+PaperModelInput makePaperModelInput(const Scenario& scenario, const ScenarioModel& model) {
+  const VesselSpec& vessel = scenario.vessel;
+  const HydrostaticTable& table = model.initial_table;
+  const Vector3 p_BG0 = model.initial_loading.p_BG;
+  const MassProperties base = baseLoading(model);
+  const Matrix3 I0 = inertiaAbout(base, p_BG0);
+  const double rho = scenario.environment.water_density;
+  const double g = scenario.environment.gravity;
+  const Vector3 offset = initialOffset(scenario);
+
+  PaperModelInput in;
+  in.m = base.mass;
+  in.m_x = vessel.added_mass[kSurge];
+  in.m_y = vessel.added_mass[kSway];
+  in.m_z = vessel.added_mass[kHeave];
+  in.L_xx = I0(0, 0);
+  in.L_yy = I0(1, 1);
+  in.L_zz = I0(2, 2);
+  in.L_x = vessel.added_mass[kRoll];
+  in.L_y = vessel.added_mass[kPitch];
+  in.L_z = vessel.added_mass[kYaw];
+  in.rho = rho;
+  in.g = g;
+  // a start raised by the heave offset displaces A_wp dz less
+  in.V = std::max(0.0, table.volume - table.waterplane_area * offset[2]);
+  double roll_moment = 0.0, pitch_moment = 0.0;
+  for (const CargoItem& item : model.plan->getItems()) {
+    PaperCargoItem cargo;
+    cargo.weight = makeSupportedWeight(item, g);
+    cargo.mass = makeAttachedMass(item);
+    cargo.p_GC = item.properties.p_BG - p_BG0;
+    cargo.lever = leverArmsFromPosition(cargo.p_GC);
+    const auto spec = std::find_if(scenario.cargo.begin(), scenario.cargo.end(),
+                                   [&](const CargoSpec& c) { return c.name == item.name; });
+    if (spec != scenario.cargo.end() && !spec->inertia) cargo.size = spec->size;
+    roll_moment += cargo.weight->value(0.0) * cargo.lever.x2n;
+    pitch_moment += cargo.weight->value(0.0) * cargo.lever.y2n;
+    in.cargo.push_back(cargo);
+  }
+  for (const TankWeightChange& change : listTankWeightChanges(*model.plan, g)) {
+    PaperCargoItem water;
+    water.weight = change.weight;
+    water.mass = makeScaled(1.0 / g, change.weight);
+    water.p_GC = change.p_B - p_BG0;
+    water.lever = leverArmsFromPosition(water.p_GC);
+    in.cargo.push_back(water);
+  }
+  // the restoring levers held at their initial values: they balance the cargo on board at
+  // t = 0 (the loading condition is at equilibrium) and right the initial offset
+  const double rho_g_V = rho * g * table.volume;
+  if (rho_g_V > 0.0) {
+    in.x1 = roll_moment / rho_g_V + table.GM_T * std::sin(offset[0]);
+    in.y1 = pitch_moment / rho_g_V + table.GM_L * std::sin(offset[1]);
+  }
+  const std::array<TimeFunctionPtr, 6> external = makeExternalForcing(scenario, p_BG0);
+  in.F_x2 = external[kSurge];
+  in.F_y2 = external[kSway];
+  in.F_z2 = external[kHeave];
+  in.M_kr = external[kRoll];
+  in.M_diff = external[kPitch];
+  in.M_z = external[kYaw];
+  return in;
+}
+
+LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioModel& model) {
+  const VesselSpec& vessel = scenario.vessel;
+  const CargoPlan& plan = *model.plan;
+  const double rho = scenario.environment.water_density;
+  const double g = scenario.environment.gravity;
+  const double duration = scenario.simulation.duration;
+  const Vector3 p_BG0 = model.initial_loading.p_BG;
+  const Vector3 offset = initialOffset(scenario);
+
+  // coefficients change when an item is fully on board or fully off
+  std::vector<double> starts = {0.0};
+  for (const CargoItem& item : plan.getItems()) {
+    starts.push_back(item.load.end());
+    if (item.unload) starts.push_back(item.unload->end());
+  }
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  starts.erase(std::remove_if(starts.begin() + 1, starts.end(),
+                              [&](double t) { return t <= 0.0 || t >= duration; }),
+               starts.end());
+
+  LinearModelInput in;
+  std::array<std::vector<TimeFunctionPtr>, 6> forcing;
+  Vector6 previous_stiffness = Vector6::Zero();
+  for (double start : starts) {
+    const MassProperties loading = calcSupportedLoading(plan, model.vessel.lightship, start, 0.0);
+    const HydrostaticTable table =
+        computeHydrostaticTable(*model.vessel.mesh, loading, rho, g, 0.0);
+    LinearSegment segment;
+    segment.start = start;
+    segment.inertia << loading.mass, loading.mass, loading.mass, loading.I_G_B(0, 0),
+        loading.I_G_B(1, 1), loading.I_G_B(2, 2);
+    segment.inertia += vessel.added_mass;
+    segment.damping = model.vessel.damping.linear;
+    segment.stiffness << 0.0, 0.0, table.C33, table.C44, table.C55, 0.0;
+    if (!(table.C44 > 0.0) || !(table.C55 > 0.0)) {
+      throw std::invalid_argument("model B needs GM_T > 0 and GM_L > 0; at t = " +
+                                  std::to_string(start) + " s GM_T = " +
+                                  std::to_string(table.GM_T) + " m");
+    }
+    // the start's offset x0 enters as the forcing -C x0 on y = x - x0 (zero initial state)
+    const int offset_dof[3] = {kRoll, kPitch, kHeave};
+    const double offset_value[3] = {offset[0], offset[1], offset[2]};
+    for (int k = 0; k < 3; ++k) {
+      const int dof = offset_dof[k];
+      const double change = segment.stiffness[dof] - previous_stiffness[dof];
+      if (offset_value[k] != 0.0 && change != 0.0)
+        forcing[dof].push_back(makeStep(start, -change * offset_value[k]));
+    }
+    previous_stiffness = segment.stiffness;
+    in.segments.push_back(segment);
+  }
+  // cargo weight supported beyond that at t = 0, with its moments about G at t = 0
+  for (const CargoItem& item : plan.getItems()) {
+    const TimeFunctionPtr weight = makeSupportedWeight(item, g);
+    const TimeFunctionPtr extra = makeSum({weight, makeConstant(-weight->value(0.0))});
+    const PaperLeverArms lever = leverArmsFromPosition(item.properties.p_BG - p_BG0);
+    forcing[kHeave].push_back(makeScaled(-1.0, extra));
+    if (lever.x2n != 0.0) forcing[kRoll].push_back(makeScaled(lever.x2n, extra));
+    if (lever.y2n != 0.0) forcing[kPitch].push_back(makeScaled(lever.y2n, extra));
+  }
+  for (const TankWeightChange& change : listTankWeightChanges(plan, g)) {
+    const PaperLeverArms lever = leverArmsFromPosition(change.p_B - p_BG0);
+    forcing[kHeave].push_back(makeScaled(-1.0, change.weight));
+    if (lever.x2n != 0.0) forcing[kRoll].push_back(makeScaled(lever.x2n, change.weight));
+    if (lever.y2n != 0.0) forcing[kPitch].push_back(makeScaled(lever.y2n, change.weight));
+  }
+  const std::array<TimeFunctionPtr, 6> external = makeExternalForcing(scenario, p_BG0);
+  for (int i = 0; i < 6; ++i) {
+    forcing[i].push_back(external[i]);
+    in.forcing[i] = makeSum(forcing[i]);
+  }
+  return in;
+}
+
+ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel& model,
+                                   const std::vector<OutputRow>& rows) {
+  ComparisonResult result;
+  result.validity =
+      "Model C (the simulation) is the reference: nonlinear 6-DOF rigid-body dynamics with "
+      "the exact hydrostatics of the hull below the calm water plane, cargo as bodies.";
+  const FloatingEquilibrium& equilibrium = model.initial_table.equilibrium;
+  const Vector3& p_BG0 = model.initial_loading.p_BG;
+  const double z_G0 = equilibrium.p_WG.z();
+  for (const OutputRow& row : rows) {
+    result.time.push_back(row.time);
+    const SimTK::Rotation R_WB =
+        rotationFromRollPitchYaw(row.eta[kRoll], row.eta[kPitch], row.eta[kYaw]);
+    const double z_G = row.eta[kHeave] + toEigen(R_WB).row(2).dot(p_BG0);
+    result.simulation.emplace_back(row.eta[kRoll] - equilibrium.roll,
+                                   row.eta[kPitch] - equilibrium.pitch, z_G - z_G0);
+  }
+  try {
+    // a copy: the input is a temporary
+    const LinearSegment start = makeLinearModelInput(scenario, model).segments.front();
+    const Dof dofs[kComparedChannels] = {kRoll, kPitch, kHeave};
+    for (int c = 0; c < kComparedChannels; ++c) {
+      const double stiffness = start.stiffness[dofs[c]];
+      if (stiffness > 0.0)
+        result.natural_periods[c] = 2.0 * kPi * std::sqrt(start.inertia[dofs[c]] / stiffness);
+    }
+  } catch (const std::invalid_argument&) {
+    // no restoring to speak of (e.g. GM_T <= 0): the periods stay NaN
+  }
+  const Vector3 offset = initialOffset(scenario);
+  for (const std::string& name : scenario.compare) {
+    ModelRun run;
+    run.name = name;
+    MotionHistory history;
+    try {
+      if (name == "paper") {
+        run.label = "model A (paper)";
+        run.validity =
+            "Model A (the paper's eqs. 2-3) holds at early times, t much shorter than the "
+            "natural periods, while restoring and damping stay near their initial values; "
+            "later it drifts without bound.";
+        history = PaperModel(makePaperModelInput(scenario, model)).calcMotion(result.time).history;
+      } else if (name == "linear") {
+        run.label = "model B (linear)";
+        run.validity =
+            "Model B (linearised restoring) holds for small motions at all times: small heel "
+            "and trim, no deck edge immersion, linear damping.";
+        history = LinearModel(makeLinearModelInput(scenario, model)).calcMotion(result.time);
+      } else {
+        throw std::invalid_argument("unknown model '" + name + "'");
+      }
+    } catch (const std::exception& error) {
+      run.error = error.what();
+      result.models.push_back(run);
+      continue;
+    }
+    for (const Vector6& eta : history.eta)
+      run.motion.emplace_back(offset[0] + eta[kRoll], offset[1] + eta[kPitch],
+                              offset[2] + eta[kHeave]);
+    addMetrics(result, run);
+    result.models.push_back(run);
+  }
+  return result;
+}
+
+CsvTable makeComparisonTable(const ComparisonResult& comparison) {
+  std::vector<const ModelRun*> runs;
+  for (const ModelRun& run : comparison.models) {
+    if (run.error.empty()) runs.push_back(&run);
+  }
+  std::vector<std::string> columns = {"time_s"};
+  for (int c = 0; c < kComparedChannels; ++c) {
+    const std::string channel = kChannelNames[c], unit = kChannelUnits[c];
+    columns.push_back(channel + "_sim_" + unit);
+    for (const ModelRun* run : runs) {
+      columns.push_back(channel + "_" + run->name + "_" + unit);
+      columns.push_back(channel + "_" + run->name + "_diff_" + unit);
+    }
+  }
+  CsvTable table(columns);
+  std::vector<double> values;
+  for (size_t i = 0; i < comparison.time.size(); ++i) {
+    values.clear();
+    values.push_back(comparison.time[i]);
+    for (int c = 0; c < kComparedChannels; ++c) {
+      const double sim = toOutputUnit(c, comparison.simulation[i][c]);
+      values.push_back(sim);
+      for (const ModelRun* run : runs) {
+        const double value = toOutputUnit(c, run->motion[i][c]);
+        values.push_back(value);
+        values.push_back(value - sim);
+      }
+    }
+    table.addRow(values);
+  }
+  return table;
+}
+
+JsonValue comparisonToJson(const ComparisonResult& comparison) {
+  JsonValue out = JsonValue::object();
+  JsonValue models = JsonValue::array();
+  for (const ModelRun& run : comparison.models) {
+    JsonValue item = JsonValue::object();
+    item.set("name", run.name).set("label", run.label).set("holds", run.validity);
+    if (!run.error.empty()) item.set("error", run.error);
+    models.push(item);
+  }
+  out.set("models", models);
+  out.set("reference", comparison.validity);
+  out.set("motions",
+          "roll, pitch, and heave of the hull point at G of t = 0, relative to the equilibrium "
+          "at t = 0");
+  JsonValue metrics = JsonValue::array();
+  for (const ErrorMetric& m : comparison.metrics) {
+    JsonValue item = JsonValue::object();
+    item.set("model", m.model)
+        .set("channel", m.channel)
+        .set("window", m.window)
+        .set("t_start_s", m.t_start)
+        .set("t_end_s", m.t_end)
+        .set("max_abs", m.max_abs)
+        .set("rms", m.rms)
+        .set("sim_max_abs", m.sim_max_abs);
+    metrics.push(item);
+  }
+  out.set("error_metrics", metrics);
+  return out;
+}
+
+}  // namespace shipmotion

@@ -1,0 +1,84 @@
+// The simulation (model C) beside the analytical models on the same vessel and loads:
+// model A, the paper's eqs. (2)-(3) ("paper"), and model B, linearised restoring ("linear")
+// (PHYSICS.md section 3). Roll, pitch and heave relative to the equilibrium at t = 0, joined
+// on the simulation's output times, with error metrics over stated windows.
+//
+// What the models are given (the same numbers the simulation starts from):
+// - mass, G and inertia of the loading condition at t = 0 (lightship, tank water, items on
+//   board), the added mass about G, the displacement V and GM from the hydrostatic table;
+// - each cargo item's supported weight P_n(t) (crane hand-over ramps) with its lever arms
+//   from G at t = 0, and its mass m_n(t) (a step when it is attached);
+// - the external loads as moments about G at t = 0 (small angles: a load fixed in W is
+//   taken as fixed in B);
+// - the initial offset: model A as the restoring moment held at its initial value, model B
+//   as the initial displacement of its oscillators.
+// - ballast transfers as the change of each tank's water weight at the tank's centre
+//   (coefficients of model B stay those of the tank levels at t = 0).
+// Not given to them: quadratic damping (model B is linear), the free-surface correction (the
+// tanks' water is solid, as in C).
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "src/analytic/linear_model.h"
+#include "src/core/output_files.h"
+#include "src/analytic/paper_model.h"
+#include "src/scenario/scenario.h"
+#include "src/scenario/scenario_model.h"
+#include "src/simulation/simulator.h"
+
+namespace shipmotion {
+
+// compared channels, in this order: roll (rad), pitch (rad), heave (m: z of the hull point at
+// the centre of gravity of t = 0, so that a rotation about G is no heave)
+constexpr int kComparedChannels = 3;
+
+struct ModelRun {
+  std::string name;      // "paper" or "linear"
+  std::string label;     // "model A (paper)", "model B (linear)"
+  std::string validity;  // where the model holds, in one plain sentence
+  std::string error;     // why it could not be run on this scenario, empty when it ran
+  // [roll, pitch, heave] relative to the equilibrium at t = 0, at ComparisonResult::time
+  std::vector<Vector3> motion;
+};
+
+struct ErrorMetric {
+  std::string model;    // "paper", "linear"
+  std::string channel;  // "roll_deg", "pitch_deg", "heave_m"
+  std::string window;   // "first_10_percent", "last_50_percent", "whole_run"
+  double t_start = 0.0, t_end = 0.0;  // s
+  double max_abs = 0.0;      // max |model - simulation| (deg or m)
+  double rms = 0.0;          // root mean square of model - simulation (deg or m)
+  double sim_max_abs = 0.0;  // max |simulation| in the window, for scale (deg or m)
+};
+
+struct ComparisonResult {
+  std::vector<double> time;        // s
+  std::vector<Vector3> simulation; // [roll, pitch, heave] relative to the equilibrium at t = 0
+  std::vector<ModelRun> models;
+  std::vector<ErrorMetric> metrics;
+  std::string validity;  // the simulation's own statement (model C)
+  // undamped natural periods 2 pi sqrt((M + A) / C) of model B's coefficients at t = 0
+  // (s), [roll, pitch, heave]; NaN where there is no restoring or model B does not apply
+  Vector3 natural_periods = Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
+// inputs of model A and B for the scenario (throw std::invalid_argument when a model does
+// not apply, e.g. a loading condition with GM_T <= 0 for model B).
+PaperModelInput makePaperModelInput(const Scenario& scenario, const ScenarioModel& model);
+LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioModel& model);
+
+// runs the scenario's compare models on the times of rows (the simulation's output).
+ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel& model,
+                                   const std::vector<OutputRow>& rows);
+
+// comparison.csv: time_s, then for roll (deg), pitch (deg), heave (m): <ch>_sim, and per
+// model <ch>_<model>, <ch>_<model>_diff (model - simulation), e.g. roll_sim_deg,
+// roll_paper_deg, roll_paper_diff_deg, ..., heave_linear_diff_m.
+CsvTable makeComparisonTable(const ComparisonResult& comparison);
+
+JsonValue comparisonToJson(const ComparisonResult& comparison);
+
+}  // namespace shipmotion

@@ -1,0 +1,40 @@
+// Result tables and JSON blocks of a run: the time series (timeseries.csv), the loading
+// condition of a hydrostatic table, the GZ curve. Units in every column and key name;
+// angles in degrees at this edge only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "src/hydrostatics/hydrostatic_table.h"
+#include "src/core/output_files.h"
+#include "src/scenario/scenario_model.h"
+#include "src/simulation/simulator.h"
+
+namespace shipmotion {
+
+// the documented columns of timeseries.csv, in order: time_s, x_m, y_m, z_m, roll_deg,
+// pitch_deg, yaw_deg, u_m_s, v_m_s, w_m_s, p_deg_s, q_deg_s, r_deg_s, mass_kg, xg_m, yg_m,
+// zg_m, ixx_kg_m2, iyy_kg_m2, izz_kg_m2 (diagonal of the rigid inertia about the current G,
+// in B), draft_mid_m, draft_fwd_m, draft_aft_m, gm_t_m, gm_l_m, then gm_t_fluid_m,
+// free_surface_correction_m, displacement_m3, hook_load_N, items_on_board, one
+// on_board_<item> (0 or 1) per cargo item, one column per load (its value at that time),
+// and wave_elevation_m (the incident wave at the horizontal position of Bo) with waves.
+std::vector<std::string> timeSeriesColumns(const ScenarioModel& model);
+
+CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<OutputRow>& rows);
+
+// heels 0, 1, ..., 80 deg (rad) of gz_curve.csv.
+std::vector<double> gzCurveHeels();
+
+// the GZ curve of a loading condition (heels from gzCurveHeels()), free trim.
+std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loading,
+                                 double rho, double g);
+
+// a loading condition and its hydrostatics: displacement_m3, mass_kg, draft_m, ...,
+// gm_t_m, gm_l_m, km_t_m, tpc_t_cm, mct1cm_t_m_cm, waterplane_area_m2, lcf_m, lcb_m and, if
+// curve is not empty, the IMO 2008 IS Code 2.2 criteria on GM_T fluid.
+JsonValue hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties& loading,
+                                 const std::vector<GzPoint>& curve);
+
+}  // namespace shipmotion

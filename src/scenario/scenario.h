@@ -1,0 +1,140 @@
+// A scenario as plain input data: SI units, defaults filled, validated by the reader.
+// Everything downstream (vessel model, Simbody builder, analytical models, report) reads
+// this, never the YAML file.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/core/conventions.h"
+#include "src/core/time_function.h"
+
+namespace shipmotion {
+
+struct WaveSpec {
+  enum class Type { kNone, kRegular, kJonswap, kPiersonMoskowitz };
+  Type type = Type::kNone;
+  double amplitude = 0.0;          // m (regular)
+  double period = 0.0;             // s (regular)
+  double heading = kPi;            // rad, direction the waves travel to (PHYSICS.md 1)
+  double phase = 0.0;              // rad (regular)
+  double significant_height = 0.0; // m, Hs (spectra)
+  double peak_period = 0.0;        // s, Tp (spectra)
+  double gamma = 3.3;              // JONSWAP peak enhancement, >= 1
+  int components = 100;            // spectral components, >= 1
+  unsigned seed = 1;               // random phases and frequencies
+  double water_depth = 0.0;        // m; 0 = deep water
+  double ramp_time = 0.0;          // s, smooth start of the wave loads
+};
+
+struct EnvironmentSpec {
+  double water_density = kDefaultWaterDensity;  // kg/m^3
+  double gravity = kDefaultGravity;             // m/s^2
+  WaveSpec waves;
+};
+
+struct HullSpec {
+  enum class Type { kBox, kWigley, kStl };
+  Type type = Type::kBox;
+  double length = 0.0;  // m
+  double beam = 0.0;    // m
+  double depth = 0.0;   // m, keel to deck
+  double draft = 0.0;   // m, Wigley design draft
+  int resolution = 0;   // mesh panels along the length (0 = generator default)
+  std::string file;     // STL path (resolved relative to the scenario file)
+};
+
+// per-degree-of-freedom 6-vectors are ordered [surge, sway, heave, roll, pitch, yaw].
+struct DampingSpec {
+  Vector6 linear = Vector6::Zero();     // N s/m and N m s/rad
+  Vector6 quadratic = Vector6::Zero();  // N s^2/m^2 and N m s^2/rad^2
+  std::optional<double> roll_damping_ratio;  // zeta, adds 2 zeta sqrt(C44 (Ixx + A44))
+};
+
+struct VesselSpec {
+  HullSpec hull;
+  double mass = 0.0;                            // kg, lightship
+  Vector3 centre_of_gravity = Vector3::Zero();  // m in B
+  Matrix3 inertia = Matrix3::Zero();            // kg m^2 about G in B (from radii if given)
+  Vector6 added_mass = Vector6::Zero();         // A11..A66 (kg, kg m^2), about G, in B
+  DampingSpec damping;
+  double surge_form_factor = 0.0;  // k in (1 + k) C_F for calm-water resistance; < 0: off
+};
+
+struct HandOverSpec {
+  double time = 0.0;      // s
+  double duration = 0.0;  // s; 0 = instant
+};
+
+struct CargoSpec {
+  std::string name;
+  double mass = 0.0;                            // kg
+  Vector3 size = Vector3::Zero();               // m, block for the inertia
+  std::optional<Matrix3> inertia;               // kg m^2 about its own G, overrides the block
+  Vector3 centre_of_gravity = Vector3::Zero();  // m in B when on board
+  HandOverSpec load;
+  std::optional<HandOverSpec> unload;
+  bool ship_crane = false;  // hook on the hull (reaction on the hull) instead of ashore
+  std::string crane;        // crane doing the hand-overs ("quay" or "ship" by default);
+                            // the reader checks that one crane's hand-overs do not overlap
+  bool allow_outside_footprint = false;  // G may lie outside the hull's plan (an overhang)
+};
+
+struct TankSpec {
+  std::string name;
+  Vector3 centre = Vector3::Zero();  // m in B, centre of the box
+  Vector3 size = Vector3::Zero();    // m, box
+  double initial_fill = 0.0;         // m^3
+  double water_density = kDefaultWaterDensity;  // kg/m^3
+};
+
+struct TransferSpec {
+  std::string from;   // tank name, or "sea"
+  std::string to;     // tank name, or "sea"
+  double start = 0.0; // s
+  double volume = 0.0;     // m^3
+  double flow_rate = 0.0;  // m^3/s
+};
+
+struct LoadSpec {
+  enum class Type { kHeelingMoment, kTrimmingMoment, kYawMoment, kForce, kMoment, kWind, kThrust };
+  Type type = Type::kHeelingMoment;
+  std::string name;                   // column name in the outputs
+  TimeFunctionPtr value;              // N m or N (or a scale factor for kForce/kMoment);
+                                      // kWind: a dimensionless gust factor, default 1
+  std::string value_input;            // value as written in the file (compact JSON), for echoes
+  Vector3 direction = Vector3::UnitX();  // kForce/kMoment: unit direction
+  bool world_frame = false;           // kForce/kMoment: direction fixed in W instead of B
+  Vector3 point = Vector3::Zero();    // kForce: point of application in B (m)
+  // kWind: steady wind pressure on a lateral area with a lever (IMO weather criterion)
+  double wind_speed = 0.0;      // m/s
+  double lateral_area = 0.0;    // m^2
+  double lever = 0.0;           // m, centre of the lateral area above the half draft
+};
+
+struct SimulationSpec {
+  double duration = 60.0;         // s
+  double output_interval = 0.1;   // s
+  std::string integrator = "rk_merson";  // cpodes, rk_merson, rk_feldberg, rk3, verlet (default by benchmark)
+  double accuracy = 1e-6;
+  bool start_at_equilibrium = true;
+  Vector3 initial_offset = Vector3::Zero();  // [roll rad, pitch rad, heave m] from equilibrium
+  double capsize_heel = kPi / 2;  // rad, stop when |heel| exceeds it
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;  // the scenario file it was read from (for messages), may be empty
+  std::string description;  // free text for the report
+  EnvironmentSpec environment;
+  VesselSpec vessel;
+  std::vector<CargoSpec> cargo;
+  std::vector<TankSpec> tanks;
+  std::vector<TransferSpec> transfers;
+  std::vector<LoadSpec> loads;
+  SimulationSpec simulation;
+  std::vector<std::string> compare;  // "paper", "linear"
+};
+
+}  // namespace shipmotion

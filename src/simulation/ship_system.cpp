@@ -1,0 +1,120 @@
+#include "src/simulation/ship_system.h"
+
+#include <stdexcept>
+
+#include "forces/hull_load_force.h"
+#include "forces/hydrostatic_force.h"
+
+namespace shipmotion {
+
+SimTK::MassProperties toSimbodyMassProperties(const MassProperties& properties) {
+  const Vector3& r = properties.p_BG;
+  const Matrix3 I_Bo = properties.I_G_B + properties.mass * (r.squaredNorm() * Matrix3::Identity() -
+                                                             r * r.transpose());
+  const SimTK::Inertia inertia(SimTK::Vec3(I_Bo(0, 0), I_Bo(1, 1), I_Bo(2, 2)),
+                               SimTK::Vec3(I_Bo(0, 1), I_Bo(0, 2), I_Bo(1, 2)));
+  return {properties.mass, toSimTK(r), inertia};
+}
+
+namespace {
+
+const VesselModel& validated(const VesselModel& model) {
+  if (!model.mesh) throw std::invalid_argument("vessel: no hull mesh");
+  validateMassProperties(model.lightship, "vessel lightship");
+  validateAddedMass(model.added_mass_Bo);
+  return model;
+}
+
+}  // namespace
+
+ShipSystem::ShipSystem(const VesselModel& model)
+    : model_(validated(model)),
+      matter_(system_),
+      forces_(system_),
+      gravity_(forces_, matter_, -SimTK::ZAxis, model.gravity),
+      hull_(matter_.Ground(), SimTK::Transform(),
+            SimTK::Body::Rigid(toSimbodyMassProperties(model.lightship)), SimTK::Transform()),
+      vessel_force_(new VesselForce(hull_, model.added_mass_Bo, model.gravity)),
+      vessel_force_handle_(forces_, vessel_force_) {
+  vessel_force_->setRigidMassProperties(model.lightship);
+  vessel_force_->addLoad(
+      std::make_shared<HydrostaticLoad>(model.mesh, model.water_density, model.gravity));
+  if (!model.damping.linear.isZero(0.0) || !model.damping.quadratic.isZero(0.0)) {
+    vessel_force_->addLoad(std::make_shared<DampingLoad>(model.damping));
+  }
+  for (const auto& load : model.loads) vessel_force_->addLoad(load);
+  if (model.cargo && !model.cargo->empty()) {
+    const SimTK::Body::Rigid empty_slot(SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
+    for (const auto& item : model.cargo->getItems()) {
+      item_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(item.properties.p_BG)), empty_slot,
+                               SimTK::Transform());
+    }
+    for (const auto& tank : model.cargo->getTanks()) {
+      tank_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(tank.centre)), empty_slot,
+                               SimTK::Transform());
+    }
+    cargo_load_ = std::make_shared<CargoLoad>(model.cargo, model.gravity);
+    vessel_force_->addLoad(cargo_load_);
+    setSlotMasses(0.0);
+  }
+  system_.realizeTopology();
+}
+
+void ShipSystem::setSlotMasses(double t) {
+  const CargoPlan& plan = *model_.cargo;
+  for (size_t i = 0; i < item_slots_.size(); ++i) {
+    const CargoItem& item = plan.getItems()[i];
+    MassProperties in_slot;  // about the slot frame at the item's G
+    if (CargoPlan::isAttached(item, t)) {
+      in_slot.mass = item.properties.mass;
+      in_slot.I_G_B = item.properties.I_G_B;
+    }
+    item_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
+  }
+  std::vector<MassProperties> folded(tank_slots_.size());
+  for (size_t i = 0; i < tank_slots_.size(); ++i) {
+    const int tank = static_cast<int>(i);
+    folded[i] = plan.calcTankWater(tank, plan.getTankVolume(tank, t));
+    MassProperties in_slot = folded[i];  // about the slot frame at the tank centre
+    in_slot.p_BG -= plan.getTanks()[i].centre;
+    tank_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
+  }
+  cargo_load_->setFoldedWater(std::move(folded));
+  vessel_force_->setRigidMassProperties(plan.calcMassProperties(model_.lightship, t));
+}
+
+SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {
+  if (!cargo_load_) return state;
+  setSlotMasses(state.getTime());
+  system_.realizeTopology();
+  SimTK::State carried = system_.getDefaultState();
+  carried.setTime(state.getTime());
+  carried.updQ() = state.getQ();
+  carried.updU() = state.getU();
+  carried.updZ() = state.getZ();
+  system_.realize(carried, SimTK::Stage::Velocity);
+  return carried;
+}
+
+SimTK::State ShipSystem::makeState(const HullPose& pose, const Vector6& nu) const {
+  SimTK::State state = system_.getDefaultState();
+  const SimTK::Rotation R_WB = toSimTKRotation(pose.R_WB);
+  hull_.setQToFitTransform(state, SimTK::Transform(R_WB, toSimTK(pose.p_WBo)));
+  system_.realize(state, SimTK::Stage::Position);
+  const SimTK::SpatialVec speeds = freeSpeedsFromNu(nu, R_WB);
+  hull_.setUToFitAngularVelocity(state, speeds[0]);
+  hull_.setUToFitLinearVelocity(state, speeds[1]);
+  system_.realize(state, SimTK::Stage::Velocity);
+  return state;
+}
+
+HullMotion ShipSystem::getMotion(const SimTK::State& state) const {
+  return calcHullMotion(state, hull_);
+}
+
+double ShipSystem::calcTotalEnergy(const SimTK::State& state) const {
+  system_.realize(state, SimTK::Stage::Dynamics);
+  return system_.calcEnergy(state) + vessel_force_->calcAddedMassKineticEnergy(state);
+}
+
+}  // namespace shipmotion

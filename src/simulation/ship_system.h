@@ -1,0 +1,69 @@
+// Builds the Simbody model of a vessel: the hull as a Free body from Ground, Simbody's
+// gravity on the rigid masses, and one VesselForce carrying hydrostatics, damping, the
+// other loads and the added-mass correction.
+//
+// Cargo items and ballast water are bodies of their own: one MobilizedBody::Weld slot on
+// the hull per item (frame at its centre of gravity) and per tank (frame at the tank
+// centre). Simbody fixes mass properties at Topology stage, so the cargo plan is applied
+// at events: the slots' masses are set (zero when an item is not on board), the topology
+// realized again and the state (t, q, u, z) carried over. Velocities are unchanged, as the
+// item arrives moving with the hull (m dv/dt = F).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "forces/cargo_load.h"
+#include "forces/vessel_force.h"
+#include "src/hydrostatics/hydrostatics.h"
+#include "src/simulation/vessel_model.h"
+
+namespace shipmotion {
+
+class ShipSystem {
+ public:
+  explicit ShipSystem(const VesselModel& model);
+  ShipSystem(const ShipSystem&) = delete;
+  ShipSystem& operator=(const ShipSystem&) = delete;
+
+  // a realized (Velocity stage) state with Bo at `pose` and the hull moving with nu.
+  SimTK::State makeState(const HullPose& pose, const Vector6& nu = Vector6::Zero()) const;
+
+  // sets the slots' masses to the cargo plan at state's time and returns the state carried
+  // over to the new topology, realized to Velocity stage; the integrator must then be
+  // initialized with it.
+  SimTK::State applyCargoPlan(const SimTK::State& state);
+
+  // the hull's pose and nu in `state` (Position / Velocity stage).
+  HullMotion getMotion(const SimTK::State& state) const;
+  // kinetic (rigid + added mass) and potential (gravity + hydrostatics) energy, J.
+  double calcTotalEnergy(const SimTK::State& state) const;
+
+  const SimTK::MultibodySystem& getSystem() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
+  const SimTK::MobilizedBody::Free& getHull() const { return hull_; }
+  const VesselForce& getVesselForce() const { return *vessel_force_; }
+  const VesselModel& getModel() const { return model_; }
+
+ private:
+  VesselModel model_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::Force::Gravity gravity_;
+  SimTK::MobilizedBody::Free hull_;
+  VesselForce* vessel_force_;  // owned by the Force::Custom below
+  SimTK::Force::Custom vessel_force_handle_;
+  std::vector<SimTK::MobilizedBody::Weld> item_slots_;
+  std::vector<SimTK::MobilizedBody::Weld> tank_slots_;
+  std::shared_ptr<CargoLoad> cargo_load_;
+
+  void setSlotMasses(double t);
+};
+
+// Simbody mass properties (inertia about the body origin) from ours (inertia about G).
+SimTK::MassProperties toSimbodyMassProperties(const MassProperties& properties);
+
+}  // namespace shipmotion

@@ -1,0 +1,29 @@
+// The vessel as the Simbody builder and the simulator see it: hull geometry, rigid mass
+// properties, added mass, damping and the loads acting on it. No Simbody types here.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "forces/damping_force.h"
+#include "forces/hull_load.h"
+#include "src/loading/cargo_plan.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/core/mass_properties.h"
+
+namespace shipmotion {
+
+struct VesselModel {
+  std::shared_ptr<const HullMesh> mesh;
+  MassProperties lightship;                  // the hull's own rigid mass, in B
+  Matrix6 added_mass_Bo = Matrix6::Zero();   // about Bo, in B (see forces/added_mass.h)
+  DampingCoefficients damping;
+  double water_density = kDefaultWaterDensity;  // kg/m^3
+  double gravity = kDefaultGravity;             // m/s^2
+  // every load besides hydrostatics and damping (external moments, waves, resistance)
+  std::vector<std::shared_ptr<const HullLoad>> loads;
+  // cargo items and ballast tanks; may be null (no cargo)
+  std::shared_ptr<const CargoPlan> cargo;
+};
+
+}  // namespace shipmotion

@@ -1,0 +1,291 @@
+// ctest-labels: regression
+// run, compare and hydrostatics end to end: the files and their documented headers and
+// keys, determinism, physical stops, interruption, and bad input that writes nothing.
+#include "src/app/commands.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "src/app/cli.h"
+#include "src/core/output_files.h"
+#include "src/scenario/scenario_reader.h"
+
+namespace shipmotion {
+namespace {
+
+const std::string kScenarios = SHIPMOTION_SOURCE_DIR "/scenarios";
+const std::string kGolden = SHIPMOTION_TEST_DATA_DIR "/golden";
+
+std::string freshDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("shipmotion_commands_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+struct CliResult {
+  int code;
+  std::string out, err;
+};
+
+CliResult cli(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = runCli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::vector<std::string> header(const std::string& path) {
+  return CsvTable::parse(readFile(path), path).getColumns();
+}
+
+// the text without the lines that contain `word` (run-info timing)
+std::string without(const std::string& text, const std::string& word) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.find(word) == std::string::npos) out += line + "\n";
+  }
+  return out;
+}
+
+bool has(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+TEST(Commands, DemoWritesAllFilesWithTheDocumentedHeaders) {
+  const std::string dir = freshDir("demo");
+  const CliResult r = cli({"demo", "--out", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<std::string> documented = {
+      "time_s",    "x_m",     "y_m",     "z_m",     "roll_deg",    "pitch_deg",   "yaw_deg",
+      "u_m_s",     "v_m_s",   "w_m_s",   "p_deg_s", "q_deg_s",     "r_deg_s",     "mass_kg",
+      "xg_m",      "yg_m",    "zg_m",    "ixx_kg_m2",   "iyy_kg_m2",   "izz_kg_m2",   "draft_mid_m",
+      "draft_fwd_m", "draft_aft_m", "gm_t_m", "gm_l_m"};
+  const std::vector<std::string> columns = header(dir + "/timeseries.csv");
+  ASSERT_GE(columns.size(), documented.size());
+  EXPECT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + documented.size()),
+            documented);
+  for (const char* extra : {"gm_t_fluid_m", "hook_load_N", "items_on_board", "on_board_c1"})
+    EXPECT_NE(std::find(columns.begin(), columns.end(), extra), columns.end()) << extra;
+  // before the first lift only the lightship is on board: its inertia about G is
+  // m r^2 from quay_loading.yaml's radii of gyration [7, 25, 25] m, m = 1.025e7 kg
+  const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
+  ASSERT_GE(rows.getRowCount(), 1u);
+  const double mass = 1.025e7;
+  const double radii[3] = {7.0, 25.0, 25.0};
+  const size_t ixx = static_cast<size_t>(
+      std::find(columns.begin(), columns.end(), "ixx_kg_m2") - columns.begin());
+  for (size_t i = 0; i < 3; ++i) {
+    const size_t column = ixx + i;
+    const double expected = mass * radii[i] * radii[i];
+    EXPECT_NEAR(std::stod(rows.getRow(0)[column]), expected, 1e-9 * expected) << columns[column];
+  }
+  const std::vector<std::string> comparison = header(dir + "/comparison.csv");
+  for (const char* column : {"time_s", "roll_sim_deg", "roll_paper_deg", "roll_paper_diff_deg",
+                             "roll_linear_deg", "roll_linear_diff_deg", "pitch_sim_deg",
+                             "heave_sim_m", "heave_linear_diff_m"})
+    EXPECT_NE(std::find(comparison.begin(), comparison.end(), column), comparison.end()) << column;
+  const std::string summary = readFile(dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": true,", 0), 0u);
+  for (const char* key : {"\"scenario\"", "\"events\"", "\"final\"", "\"extremes\"",
+                          "\"max_heel\"", "\"static_equilibrium\"", "\"before_loading\"",
+                          "\"after_loading\"", "\"error_metrics\"", "\"first_10_percent\"",
+                          "\"whole_run\"", "\"run_info\"", "\"version\"", "\"integrator\"",
+                          "\"steps\"", "\"wall_time_s\"", "\"stop_reason\": \"completed\""})
+    EXPECT_TRUE(has(summary, key)) << key;
+  const std::string report = readFile(dir + "/report.html");
+  EXPECT_TRUE(has(report, "<svg"));
+  EXPECT_TRUE(has(report, "model B (linear)"));
+  EXPECT_TRUE(has(report, "holds for small motions at all times"));
+}
+
+TEST(Commands, HydrostaticsWritesTablesAndGzCurve) {
+  const std::string dir = freshDir("hydrostatics");
+  const CliResult r = cli({"hydrostatics", kScenarios + "/quay_loading.yaml", "--out", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string json = readFile(dir + "/hydrostatics.json");
+  for (const char* key : {"displacement_m3", "draft_m", "kb_m", "bm_t_m", "bm_l_m", "gm_t_m",
+                          "gm_l_m", "km_t_m", "tpc_t_cm", "mct1cm_t_m_cm", "waterplane_area_m2",
+                          "lcf_m", "lcb_m", "imo_criteria", "after_loading"})
+    EXPECT_TRUE(has(json, std::string("\"") + key + "\"")) << key;
+  // the box of PHYSICS.md section 4: V = 10000 m^3, GM_T = 3.1667 m
+  EXPECT_TRUE(has(json, "\"displacement_m3\": 10000,")) << json;
+  const CsvTable curve = CsvTable::parse(readFile(dir + "/gz_curve.csv"), "gz_curve.csv");
+  EXPECT_EQ(curve.getColumns()[0], "heel_deg");
+  EXPECT_EQ(curve.getColumns()[1], "gz_m");
+  EXPECT_EQ(curve.getRowCount(), 81u);
+  EXPECT_EQ(curve.getRow(80)[0], "80");
+  // GZ at 5 deg: wall-sided sin(phi) (GM + BM tan^2(phi) / 2)
+  const double phi = degToRad(5.0);
+  const double gz = std::sin(phi) * (3.0 + 1.0 / 6.0 + 20.0 / 3.0 * std::tan(phi) * std::tan(phi) / 2.0);
+  EXPECT_NEAR(std::stod(curve.getRow(5)[1]), gz, 1e-6);
+}
+
+TEST(Commands, IdenticalInputsGiveIdenticalFiles) {
+  const std::string a = freshDir("determinism_a"), b = freshDir("determinism_b");
+  for (const std::string& dir : {a, b})
+    ASSERT_EQ(cli({"compare", kGolden + "/short_loading.yaml", "--out", dir}).code, 0);
+  for (const char* file : {"timeseries.csv", "comparison.csv"})
+    EXPECT_EQ(readFile(a + "/" + file), readFile(b + "/" + file)) << file;
+  // apart from the run-info timing
+  EXPECT_EQ(without(readFile(a + "/summary.json"), "wall_time_s"),
+            without(readFile(b + "/summary.json"), "wall_time_s"));
+  EXPECT_EQ(without(readFile(a + "/report.html"), "wall time"),
+            without(readFile(b + "/report.html"), "wall time"));
+}
+
+TEST(Commands, PhysicalStopWritesPartialResultsAndExitsThree) {
+  // KG 12 m: GM_T = -2.83 m, no angle of loll below the deck edge (26.6 deg): from 5 deg
+  // the barge falls over and the run stops at the 30 deg limit
+  const std::string file = freshDir("capsize_input") + ".yaml";
+  writeFileAtomic(file, R"(name: capsize
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 12.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+simulation:
+  duration: 120.0
+  output_interval: 0.5
+  capsize_heel_deg: 30.0
+  initial_offset: {roll_deg: 5.0}
+)");
+  const std::string dir = freshDir("capsize");
+  const CliResult r = cli({"run", file, "--out", dir});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(has(r.err, "capsized")) << r.err;
+  const std::string summary = readFile(dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": true,", 0), 0u);
+  EXPECT_TRUE(has(summary, "\"stop_reason\": \"capsize\""));
+  EXPECT_TRUE(has(summary, "\"exit_code\": 3"));
+  const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
+  EXPECT_GT(rows.getRowCount(), 2u);
+  EXPECT_LT(rows.getRowCount(), 241u);
+}
+
+TEST(Commands, InterruptedRunStopsAtTheFirstRowAndIsMarkedIncomplete) {
+  // the flag is up before the run starts: the observer stops it at the row of t = 0 (of 41)
+  const std::atomic<bool> interrupted{true};
+  RunOptions options;
+  options.out_dir = freshDir("interrupted");
+  options.compare = true;
+  options.interrupted = &interrupted;
+  const RunOutcome outcome = runScenario(readScenario(kGolden + "/short_loading.yaml"), options);
+  EXPECT_EQ(outcome.exit_code, kExitInterrupted);
+  const std::string summary = readFile(options.out_dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u);
+  EXPECT_TRUE(has(summary, "\"stop_reason\": \"interrupted\""));
+  EXPECT_TRUE(has(summary, "\"simulated_until_s\": 0\n")) << summary;
+  for (const char* file : {"timeseries.csv", "comparison.csv"}) {
+    const std::string path = options.out_dir + "/" + file;
+    EXPECT_EQ(CsvTable::parse(readFile(path), path).getRowCount(), 1u) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/report.html"));
+}
+
+TEST(Commands, InterruptDuringTheRunCutsItShort) {
+  // a 2 h roll decay (7201 rows); the flag goes up once the run has started (summary.json
+  // marked incomplete is written just before the simulation)
+  const std::string file = freshDir("long_decay_input") + ".yaml";
+  writeFileAtomic(file, R"(name: long-decay
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+  damping: {roll_damping_ratio: 0.01}
+simulation:
+  duration: 7200.0
+  output_interval: 1.0
+  initial_offset: {roll_deg: 5.0}
+)");
+  std::atomic<bool> interrupted{false};
+  RunOptions options;
+  options.out_dir = freshDir("interrupted_mid_run");
+  options.report = false;
+  options.interrupted = &interrupted;
+  std::thread user([&] {
+    const auto summary = std::filesystem::path(options.out_dir) / "summary.json";
+    while (!std::filesystem::exists(summary))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    interrupted = true;
+  });
+  const RunOutcome outcome = runScenario(readScenario(file), options);
+  user.join();
+  EXPECT_EQ(outcome.exit_code, kExitInterrupted);
+  const std::string summary = readFile(options.out_dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u);
+  const CsvTable rows = CsvTable::parse(readFile(options.out_dir + "/timeseries.csv"), "csv");
+  ASSERT_GE(rows.getRowCount(), 1u);
+  EXPECT_LT(rows.getRowCount(), 7201u);
+  const std::string last_time = rows.getRow(rows.getRowCount() - 1)[0];
+  EXPECT_TRUE(has(summary, "\"simulated_until_s\": " + last_time + "\n")) << last_time;
+}
+
+TEST(Commands, ASweepFileIsRunBySweepOnly) {
+  const std::string dir = freshDir("sweep_as_scenario");
+  for (const char* command : {"run", "compare", "hydrostatics"}) {
+    const CliResult r = cli({command, kScenarios + "/cargo_sweep.yaml", "--out", dir});
+    EXPECT_EQ(r.code, 2) << command;
+    EXPECT_TRUE(has(r.err, "run it with `shipmotion sweep ")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir));
+  }
+}
+
+TEST(Commands, BadCombinationsExitTwoAndWriteNothing) {
+  const std::string base = R"(name: bad
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+)";
+  // one triangle: an open surface, which the mesh validation rejects
+  const std::string kOpenStl = freshDir("open") + ".stl";
+  writeFileAtomic(kOpenStl,
+                  "solid open\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                  "vertex 0 1 0\nendloop\nendfacet\nendsolid open\n");
+  struct Case {
+    std::string name, text, message;
+  };
+  const std::vector<Case> cases = {
+      {"sinks",
+       R"(name: bad
+vessel:
+  hull: {type: wigley, length: 50.0, beam: 5.0, draft: 2.0, depth: 3.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 1.0]
+  radii_of_gyration: [2.0, 12.0, 12.0]
+)",
+       "no floating equilibrium"},
+      {"tender_damped",
+       base.substr(0, base.find("[0.0, 0.0, 6.0]")) + "[0.0, 0.0, 9.5]\n" +
+           "  radii_of_gyration: [7.0, 25.0, 25.0]\n  damping: {roll_damping_ratio: 0.1}\n",
+       "roll_damping_ratio = 0.1"},
+      {"open_stl",
+       base.substr(0, base.find("{type: box")) + "{type: stl, file: " + kOpenStl + "}\n" +
+           base.substr(base.find("  mass:")),
+       "vessel.hull"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = freshDir("bad_input_" + c.name) + ".yaml";
+    writeFileAtomic(file, c.text);
+    const std::string dir = freshDir("bad_" + c.name);
+    for (const char* command : {"run", "compare"}) {
+      const CliResult r = cli({command, file, "--out", dir});
+      EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
+      EXPECT_TRUE(has(r.err, file)) << r.err;
+      EXPECT_TRUE(has(r.err, c.message)) << c.name << ": " << r.err;
+      EXPECT_FALSE(std::filesystem::exists(dir)) << c.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shipmotion

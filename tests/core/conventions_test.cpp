@@ -1,0 +1,57 @@
+// ctest-labels: unit
+#include "src/core/conventions.h"
+
+#include <gtest/gtest.h>
+
+namespace shipmotion {
+namespace {
+
+TEST(Conventions, PositiveRollPutsStarboardDown) {
+  const SimTK::Rotation R_WB = rotationFromRollPitchYaw(degToRad(10.0), 0.0, 0.0);
+  const SimTK::Vec3 p_W_starboard = R_WB * SimTK::Vec3(0, -1, 0);  // y_B to port
+  EXPECT_LT(p_W_starboard[2], 0.0);
+}
+
+TEST(Conventions, PositivePitchPutsBowDown) {
+  const SimTK::Rotation R_WB = rotationFromRollPitchYaw(0.0, degToRad(5.0), 0.0);
+  EXPECT_LT((R_WB * SimTK::Vec3(1, 0, 0))[2], 0.0);
+}
+
+TEST(Conventions, PositiveYawTurnsBowToPort) {
+  const SimTK::Rotation R_WB = rotationFromRollPitchYaw(0.0, 0.0, degToRad(30.0));
+  EXPECT_GT((R_WB * SimTK::Vec3(1, 0, 0))[1], 0.0);
+}
+
+TEST(Conventions, RollPitchYawRoundTrip) {
+  const double roll = 0.3, pitch = -0.2, yaw = 1.1;
+  const SimTK::Rotation R_WB = rotationFromRollPitchYaw(roll, pitch, yaw);
+  // R_WB = Rz(yaw) Ry(pitch) Rx(roll), composed by hand.
+  const SimTK::Rotation Rz(yaw, SimTK::ZAxis), Ry(pitch, SimTK::YAxis), Rx(roll, SimTK::XAxis);
+  const SimTK::Rotation R_expected = Rz * Ry * Rx;
+  EXPECT_NEAR((R_WB.asMat33() - R_expected.asMat33()).norm(), 0.0, 1e-14);
+  const Vector3 rpy = rollPitchYawFromRotation(R_WB);
+  EXPECT_NEAR(rpy[0], roll, 1e-14);
+  EXPECT_NEAR(rpy[1], pitch, 1e-14);
+  EXPECT_NEAR(rpy[2], yaw, 1e-14);
+}
+
+TEST(Conventions, LoadAndSpeedConversionsInvert) {
+  const SimTK::Rotation R_WB = rotationFromRollPitchYaw(0.1, 0.2, 0.3);
+  Vector6 tau;
+  tau << 1, 2, 3, 4, 5, 6;
+  const SimTK::SpatialVec F = spatialForceInGround(tau, R_WB);
+  // torque first in Simbody's order
+  EXPECT_NEAR((F[0] - R_WB * SimTK::Vec3(4, 5, 6)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((shipLoadInBody(F, R_WB) - tau).norm(), 0.0, 1e-14);
+  const SimTK::SpatialVec u = freeSpeedsFromNu(tau, R_WB);
+  EXPECT_NEAR((u[0] - R_WB * SimTK::Vec3(4, 5, 6)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((nuFromFreeSpeeds(u[0], u[1], R_WB) - tau).norm(), 0.0, 1e-14);
+}
+
+TEST(Conventions, SkewIsCrossProduct) {
+  const Vector3 a(1, -2, 3), b(0.5, 4, -1);
+  EXPECT_NEAR((skew(a) * b - a.cross(b)).norm(), 0.0, 1e-14);
+}
+
+}  // namespace
+}  // namespace shipmotion
