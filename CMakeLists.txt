@@ -64,13 +64,13 @@ foreach(layer IN LISTS SHIPMOTION_LAYERS)
     # imported targets: their headers count as system headers, so our warnings stay strict
     target_link_libraries(shipmotion_${layer} PUBLIC SimTKsimbody SimTKmath SimTKcommon
                                                      Eigen3::Eigen yaml-cpp)
+    target_compile_definitions(shipmotion_${layer} PUBLIC SHIPMOTION_VERSION="${PROJECT_VERSION}")
   endif()
   set(previous_layer ${layer})
 endforeach()
-# the version and the source tree (where the demo finds its scenario) for the command alone,
-# so that no other object depends on where the tree is checked out
-target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_VERSION="${PROJECT_VERSION}"
-                                                 SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# the source tree (where the demo finds its scenario) for the command alone, so that no other
+# object depends on where the tree is checked out
+target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_library(shipmotion INTERFACE)
 target_link_libraries(shipmotion INTERFACE shipmotion_${previous_layer})
 

@@ -31,15 +31,11 @@ struct RunOptions {
 struct RunOutcome {
   int exit_code = kExitOk;
   std::string message;  // the physical stop reason, or a note for the user
-  // one value per summaryColumns() entry, in that order (NaN when not available)
+  // one value per summaryColumns() (src/output/run_summary.h) entry, in that order
   std::vector<double> summary;
   std::vector<std::string> files;  // files written, report.html last when written
   std::vector<std::string> warnings;
 };
-
-// names (with units) of RunOutcome::summary: the columns of a sweep table. Fixed, so that
-// sweep shards always have the same columns.
-std::vector<std::string> summaryColumns();
 
 // `run` and `compare`: simulate (and compare) the validated scenario into options.out_dir:
 // timeseries.csv, comparison.csv (compare), summary.json, report.html. Must be safe to

@@ -10,6 +10,7 @@
 
 #include "src/app/commands.h"
 #include "src/output/progress_bar.h"
+#include "src/output/run_summary.h"
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
 

@@ -1,0 +1,95 @@
+#include "src/output/static_conditions.h"
+
+#include <algorithm>
+#include <exception>
+
+#include "src/core/conventions.h"
+#include "src/output/results_writer.h"
+#include "src/scenario/scenario_model.h"
+#include "src/scenario/yaml_input.h"
+
+namespace shipmotion {
+
+StaticConditions computeStaticConditions(const Scenario& scenario, const HullMesh& mesh,
+                                         const CargoPlan& plan, const MassProperties& lightship) {
+  const double rho = scenario.environment.water_density;
+  const double g = scenario.environment.gravity;
+  StaticConditions out;
+  const MassProperties before = calcSupportedLoading(plan, lightship, 0.0, 0.0);
+  try {
+    out.before = computeHydrostaticTable(mesh, before, rho, g, plan.calcFreeSurfaceMoment(0.0));
+    out.before_curve = calcGzCurve(mesh, before, rho, g);
+  } catch (const std::exception& error) {
+    throw ScenarioError(scenario.file + ": the loading condition at t = 0: " + error.what());
+  }
+  out.after_loading = calcAllOnBoardLoading(plan, lightship, &out.after_time);
+  double t_tanks = out.after_time;
+  for (const BallastTransfer& transfer : plan.getTransfers())
+    t_tanks = std::max(t_tanks, transfer.end());
+  try {
+    out.after = computeHydrostaticTable(mesh, out.after_loading, rho, g,
+                                        plan.calcFreeSurfaceMoment(t_tanks));
+    out.after_curve = calcGzCurve(mesh, out.after_loading, rho, g);
+  } catch (const std::exception& error) {
+    out.after_error = error.what();
+  }
+  JsonValue before_json = hydrostaticTableToJson(out.before, before, out.before_curve);
+  before_json.setFirst("time_s", 0.0);
+  JsonValue after_json = JsonValue::object();
+  if (out.after_error.empty()) {
+    after_json = hydrostaticTableToJson(out.after, out.after_loading, out.after_curve);
+  } else {
+    after_json.set("error", out.after_error);
+  }
+  after_json.setFirst("time_s", std::max(out.after_time, t_tanks));
+  after_json.set("note",
+                 "every cargo item on board (unloads ignored), tank water after the last "
+                 "transfer");
+  out.json = JsonValue::object();
+  out.json.set("before_loading", before_json).set("after_loading", after_json);
+  return out;
+}
+
+ReportPlot makeGzPlot(const StaticConditions& conditions) {
+  ReportPlot plot{"Righting lever (GZ) at constant displacement", "heel (deg)", "GZ (m)", {}};
+  PlotSeries before{"t = 0", {}, {}};
+  for (const GzPoint& p : conditions.before_curve) {
+    before.x.push_back(radToDeg(p.heel));
+    before.y.push_back(p.GZ);
+  }
+  plot.series.push_back(before);
+  if (!conditions.after_curve.empty()) {
+    PlotSeries after{"all cargo on board", {}, {}};
+    for (const GzPoint& p : conditions.after_curve) {
+      after.x.push_back(radToDeg(p.heel));
+      after.y.push_back(p.GZ);
+    }
+    plot.series.push_back(after);
+  }
+  return plot;
+}
+
+ReportTable makeLoadingTable(const StaticConditions& conditions) {
+  ReportTable table{{"quantity", "t = 0", "all cargo on board"}, {}};
+  const auto row = [&](const std::string& name, double before, double after) {
+    table.rows.push_back({name, formatNumber(before),
+                          conditions.after_error.empty() ? formatNumber(after) : "-"});
+  };
+  const HydrostaticTable& b = conditions.before;
+  const HydrostaticTable& a = conditions.after;
+  row("displacement (t)", b.displacement / 1000.0, a.displacement / 1000.0);
+  row("draft at midship (m)", b.draft_mid, a.draft_mid);
+  row("heel (deg)", radToDeg(b.heel), radToDeg(a.heel));
+  row("trim (deg)", radToDeg(b.trim), radToDeg(a.trim));
+  row("KG (m)", b.KG, a.KG);
+  row("KB (m)", b.KB, a.KB);
+  row("BM_T (m)", b.BM_T, a.BM_T);
+  row("GM_T solid (m)", b.GM_T, a.GM_T);
+  row("GM_T fluid (m)", b.GM_T_fluid, a.GM_T_fluid);
+  row("GM_L (m)", b.GM_L, a.GM_L);
+  row("TPC (t/cm)", b.TPC, a.TPC);
+  row("MCT1cm (t m/cm)", b.MCT1cm, a.MCT1cm);
+  return table;
+}
+
+}  // namespace shipmotion
