@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -238,23 +237,6 @@ double checkedOmega(const std::string& where, double amplitude, double period, d
   return 2.0 * kPi / period;
 }
 
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.push_back("");
-  return cells;
-}
-
-
 // terms of a + b.
 TimeFunctionTerms addTerms(const TimeFunctionTerms& x, const TimeFunctionTerms& y) {
   TimeFunctionTerms sum;
@@ -425,85 +407,6 @@ TimeFunctionPtr makeTable(std::vector<std::pair<double, double>> points) {
   }
   return std::make_shared<PiecewiseLinear>(points.front().second, std::move(pieces),
                                            std::move(breaks));
-}
-
-TimeFunctionPtr makeTableFromCsv(const std::string& path, const std::string& column) {
-  const auto fail = [&](int line, const std::string& message) {
-    std::ostringstream out;
-    out << "makeTableFromCsv: " << path;
-    if (line > 0) out << ":" << line;
-    out << ": " << message;
-    throw std::invalid_argument(out.str());
-  };
-  std::ifstream in(path);
-  if (!in) fail(0, "cannot open the file; valid: a readable CSV file with a header row");
-  std::string line;
-  int line_number = 0;
-  std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!trim(line).empty()) {
-      header = splitCsv(line);
-      break;
-    }
-  }
-  if (header.empty()) fail(line_number, "no header row; valid: 'time, <name>, ...' then rows");
-  if (header.size() < 2) {
-    fail(line_number, "header '" + trim(line) + "' has " + std::to_string(header.size()) +
-                          " column; valid: at least 2 (time, value)");
-  }
-  for (const std::string& name : header) {
-    double number = 0.0;
-    std::istringstream probe(name);
-    if (name.empty() || (probe >> number && probe.eof())) {
-      fail(line_number, "header '" + trim(line) +
-                            "' has an empty or numeric column name; valid: a header row of names");
-    }
-  }
-  size_t value_column = 1;
-  if (!column.empty()) {
-    const auto it = std::find(header.begin(), header.end(), column);
-    if (it == header.end()) {
-      fail(line_number, "column '" + column + "' not in header '" + trim(line) +
-                            "'; valid: one of the header names after the first");
-    }
-    value_column = static_cast<size_t>(it - header.begin());
-    if (value_column == 0) {
-      fail(line_number, "column '" + column + "' is the time column; valid: a later column");
-    }
-  }
-  std::vector<std::pair<double, double>> points;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = splitCsv(line);
-    if (cells.size() != header.size()) {
-      fail(line_number, "row has " + std::to_string(cells.size()) + " values, header has " +
-                            std::to_string(header.size()) + "; valid: one value per column");
-    }
-    double row[2] = {0.0, 0.0};
-    const size_t columns[2] = {0, value_column};
-    for (int j = 0; j < 2; ++j) {
-      const std::string& cell = cells[columns[j]];
-      std::istringstream parse(cell);
-      double number = 0.0;
-      if (cell.empty() || !(parse >> number) || !parse.eof() || !std::isfinite(number)) {
-        fail(line_number,
-             "column '" + header[columns[j]] + "' value '" + cell + "' is not a finite number");
-      }
-      row[j] = number;
-    }
-    if (!points.empty() && !(row[0] > points.back().first)) {
-      std::ostringstream message;
-      message.precision(17);
-      message << "time " << row[0] << " s is not after the previous time " << points.back().first
-              << " s; valid: strictly increasing times";
-      fail(line_number, message.str());
-    }
-    points.emplace_back(row[0], row[1]);
-  }
-  if (points.empty()) fail(line_number, "no data rows after the header; valid: at least one");
-  return makeTable(std::move(points));
 }
 
 TimeFunctionPtr makeSum(std::vector<TimeFunctionPtr> terms) {
