@@ -84,8 +84,8 @@ double threadCpuTime() {
 
 SimTK::Transform initialHullPose() { return SimTK::Transform(SimTK::Vec3(0, 0, -kT)); }
 
-void reportCommon(benchmark::State& state, double wall, double cpu, long steps,
-                  long evaluations, double final_heel) {
+void reportCommon(benchmark::State& state, double wall, double cpu, long steps, long evaluations,
+                  double final_heel) {
   state.counters["rtf"] = kDuration / wall;
   state.counters["rtf_cpu"] = kDuration / cpu;
   state.counters["steps"] = static_cast<double>(steps);
@@ -149,8 +149,8 @@ void BM_WeldSlots(benchmark::State& state) {
     state.SkipWithError(run.result.stop_message.c_str());
     return;
   }
-  reportCommon(state, run.result.wall_time, run.cpu, run.result.steps,
-               run.result.force_evaluations, run.heel.back());
+  reportCommon(state, run.result.wall_time, run.cpu, run.result.steps, run.result.force_evaluations,
+               run.heel.back());
 }
 
 // ---- (b) free item bodies held by Constraint::Weld --------------------------------------
@@ -174,8 +174,7 @@ class FreeItemSystem {
       MassProperties about_G = item.properties;
       about_G.p_BG = Vector3::Zero();  // the item's body frame is at its G, axes as B
       items_.emplace_back(matter_.Ground(), SimTK::Transform(),
-                          SimTK::Body::Rigid(toSimbodyMassProperties(about_G)),
-                          SimTK::Transform());
+                          SimTK::Body::Rigid(toSimbodyMassProperties(about_G)), SimTK::Transform());
       p_B_items_.push_back(toSimTK(item.properties.p_BG));
       const SimTK::Transform X_BF(p_B_items_.back());
       on_hull_.emplace_back(hull_, X_BF, items_.back(), SimTK::Transform());
@@ -327,8 +326,10 @@ void BM_FreeBodies(benchmark::State& state, Attach how) {
 
 BENCHMARK(BM_WeldSlots)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeBodies, matched, Attach::kMatched)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FreeBodies, catch_project, Attach::kCatchProject)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FreeBodies, catch_impulse, Attach::kCatchImpulse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeBodies, catch_project, Attach::kCatchProject)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeBodies, catch_impulse, Attach::kCatchImpulse)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shipmotion

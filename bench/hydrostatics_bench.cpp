@@ -2,8 +2,8 @@
 // the hull through the waterline.
 #include <benchmark/benchmark.h>
 
-#include "src/hydrostatics/equilibrium.h"
 #include "src/geometry/hull_mesh.h"
+#include "src/hydrostatics/equilibrium.h"
 #include "src/hydrostatics/hydrostatics.h"
 
 namespace shipmotion {
@@ -20,9 +20,9 @@ void runSubmerged(benchmark::State& state, const HullMesh& mesh, double draft) {
   const double triangles = static_cast<double>(mesh.triangles.size());
   state.counters["triangles"] = triangles;
   // seconds per triangle, shown by the library in ns
-  state.counters["per_triangle"] = benchmark::Counter(
-      triangles * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_triangle"] =
+      benchmark::Counter(triangles * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_SubmergedBox12(benchmark::State& state) {

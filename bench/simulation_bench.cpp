@@ -61,13 +61,19 @@ void BM_CraneLoadingAndBallastOneHour(benchmark::State& state, const std::string
   state.counters["events"] = static_cast<double>(result.event_times.size());
 }
 
-BENCHMARK_CAPTURE(BM_RollDecayOneHour, cpodes, std::string("cpodes"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_merson, std::string("rk_merson"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_feldberg, std::string("rk_feldberg"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, cpodes, std::string("cpodes"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_merson, std::string("rk_merson"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_feldberg, std::string("rk_feldberg"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk3, std::string("rk3"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, cpodes, std::string("cpodes"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_merson, std::string("rk_merson"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_feldberg, std::string("rk_feldberg"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, cpodes, std::string("cpodes"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_merson, std::string("rk_merson"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_feldberg, std::string("rk_feldberg"))
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shipmotion

@@ -24,7 +24,8 @@ Vector6 CargoLoad::calcLoad(const HullMotion& motion) const {
   const double t = motion.time;
   for (const auto& item : plan_->getItems()) {
     if (!CargoPlan::isAttached(item, t)) continue;
-    const double hoist = (1.0 - CargoPlan::supportedFraction(item, t)) * item.properties.mass * gravity_;
+    const double hoist =
+        (1.0 - CargoPlan::supportedFraction(item, t)) * item.properties.mass * gravity_;
     if (hoist == 0.0) continue;
     tau += verticalForceAt(hoist, item.properties.p_BG, motion.R_WB);
     if (item.crane == CargoItem::Crane::kShip) {

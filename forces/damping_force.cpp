@@ -31,9 +31,8 @@ Vector6 DampingLoad::calcLoad(const HullMotion& motion) const {
   const Vector3 w = motion.nu.tail<3>();
   Vector6 nu_R;
   nu_R << motion.nu.head<3>() + w.cross(r), w;
-  const Vector6 tau_R =
-      -(coefficients_.linear.cwiseProduct(nu_R) +
-        coefficients_.quadratic.cwiseProduct(nu_R.cwiseProduct(nu_R.cwiseAbs())));
+  const Vector6 tau_R = -(coefficients_.linear.cwiseProduct(nu_R) +
+                          coefficients_.quadratic.cwiseProduct(nu_R.cwiseProduct(nu_R.cwiseAbs())));
   // move the moment from R to Bo
   Vector6 tau_Bo = tau_R;
   tau_Bo.tail<3>() += r.cross(Vector3(tau_R.head<3>()));

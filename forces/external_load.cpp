@@ -63,8 +63,7 @@ PointLoad::PointLoad(std::string name, LoadFrame frame, const Vector3& p_BoP, Ti
 }
 
 Vector3 PointLoad::calcForce(double time) const {
-  return {valueOrZero(force_[0], time), valueOrZero(force_[1], time),
-          valueOrZero(force_[2], time)};
+  return {valueOrZero(force_[0], time), valueOrZero(force_[1], time), valueOrZero(force_[2], time)};
 }
 
 Vector3 PointLoad::calcMoment(double time) const {

@@ -276,8 +276,8 @@ double calcPointExp(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* 
   return zeta;
 }
 
-DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3],
-                                const Complex* const E[3], const Complex* const E2[3]) {
+DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
+                                const Complex* const E2[3]) {
   DynamicHeadIntegral out;
   const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
   const double A = 0.5 * e1.cross(e2).norm();
@@ -314,8 +314,7 @@ void addDynamicHead(const DynamicHeadIntegral& I, const Vector3 q[3], double rho
   sum.M_Bo_W -= rho_g * (I.head_moment - I.head * p_WBo).cross(n);
 }
 
-void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_WBo,
-                 LoadSum& sum) {
+void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_WBo, LoadSum& sum) {
   bool all_wet = true, all_dry = true;
   for (int i = 0; i < n; ++i) {
     const double z = cell[i].q.z(), d = z - cell[i].zeta;
@@ -332,9 +331,11 @@ void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_W
                         rho_g * (c.zeta - c.q.z()), p_WBo, to);
     }
   };
-  int m = clipPolygon(cell, n, [](const CellVertex& v) { return v.q.z() - v.zeta; }, part);
+  int m = clipPolygon(
+      cell, n, [](const CellVertex& v) { return v.q.z() - v.zeta; }, part);
   addFan(part, m, wave);
-  m = clipPolygon(cell, n, [](const CellVertex& v) { return v.q.z(); }, part);
+  m = clipPolygon(
+      cell, n, [](const CellVertex& v) { return v.q.z(); }, part);
   addFan(part, m, calm);
   sum.F_W += wave.F_W - calm.F_W;
   sum.M_Bo_W += wave.M_Bo_W - calm.M_Bo_W;
@@ -351,13 +352,17 @@ void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, doub
   CellVertex strip[kMaxPolygon], square[kMaxPolygon], tmp[kMaxPolygon];
   for (int a = 0; a < g.n1; ++a) {
     const double lo = g.a_lo + a * g.d1, hi = g.a_lo + (a + 1) * g.d1;
-    int m = clipPolygon(tri, 3, [&](const CellVertex& v) { return lo - g.alpha(v.q); }, tmp);
-    m = clipPolygon(tmp, m, [&](const CellVertex& v) { return g.alpha(v.q) - hi; }, strip);
+    int m = clipPolygon(
+        tri, 3, [&](const CellVertex& v) { return lo - g.alpha(v.q); }, tmp);
+    m = clipPolygon(
+        tmp, m, [&](const CellVertex& v) { return g.alpha(v.q) - hi; }, strip);
     if (m < 3) continue;
     for (int b = 0; b < g.n2; ++b) {
       const double blo = g.b_lo + b * g.d2, bhi = g.b_lo + (b + 1) * g.d2;
-      int k = clipPolygon(strip, m, [&](const CellVertex& v) { return blo - g.beta(v.q); }, tmp);
-      k = clipPolygon(tmp, k, [&](const CellVertex& v) { return g.beta(v.q) - bhi; }, square);
+      int k = clipPolygon(
+          strip, m, [&](const CellVertex& v) { return blo - g.beta(v.q); }, tmp);
+      k = clipPolygon(
+          tmp, k, [&](const CellVertex& v) { return g.beta(v.q) - bhi; }, square);
       if (k < 3) continue;
       double z_lo = square[0].q.z(), z_hi = z_lo;
       for (int i = 1; i < k; ++i) {

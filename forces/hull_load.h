@@ -17,11 +17,11 @@ namespace shipmotion {
 
 // the hull's motion at one evaluation: time, pose and velocity of B.
 struct HullMotion {
-  double time = 0.0;                        // s
-  Matrix3 R_WB = Matrix3::Identity();       // attitude
-  Vector3 p_WBo = Vector3::Zero();          // position of Bo in W (m)
-  Vector6 nu = Vector6::Zero();             // [u v w p q r] in B (m/s, rad/s)
-  const SimTK::State* state = nullptr;      // for loads that own state variables
+  double time = 0.0;                    // s
+  Matrix3 R_WB = Matrix3::Identity();   // attitude
+  Vector3 p_WBo = Vector3::Zero();      // position of Bo in W (m)
+  Vector6 nu = Vector6::Zero();         // [u v w p q r] in B (m/s, rad/s)
+  const SimTK::State* state = nullptr;  // for loads that own state variables
 };
 
 class HullLoad {

@@ -18,8 +18,7 @@ HullMotion calcHullMotion(const SimTK::State& state, const SimTK::MobilizedBody&
   return motion;
 }
 
-HullLoadForce::HullLoadForce(const SimTK::MobilizedBody& hull,
-                             std::shared_ptr<const HullLoad> load)
+HullLoadForce::HullLoadForce(const SimTK::MobilizedBody& hull, std::shared_ptr<const HullLoad> load)
     : hull_(hull), load_(std::move(load)) {}
 
 void HullLoadForce::calcForce(const SimTK::State& state,

@@ -16,8 +16,8 @@ HydrostaticLoad::HydrostaticLoad(std::shared_ptr<const HullMesh> mesh, double wa
   if (!(water_density > 0.0) || !std::isfinite(water_density) || !(gravity > 0.0) ||
       !std::isfinite(gravity)) {
     std::ostringstream out;
-    out << "hydrostatics: water density " << water_density << " kg/m^3 and gravity "
-        << gravity << " m/s^2 must both be finite and > 0";
+    out << "hydrostatics: water density " << water_density << " kg/m^3 and gravity " << gravity
+        << " m/s^2 must both be finite and > 0";
     throw std::invalid_argument(out.str());
   }
 }
@@ -46,8 +46,8 @@ double HydrostaticLoad::calcPotentialEnergy(const HullMotion& motion) const {
 
 SimTK::Force::Custom addHydrostaticForce(SimTK::GeneralForceSubsystem& forces,
                                          const SimTK::MobilizedBody& hull,
-                                         std::shared_ptr<const HullMesh> mesh,
-                                         double water_density, double gravity) {
+                                         std::shared_ptr<const HullMesh> mesh, double water_density,
+                                         double gravity) {
   return addHullLoadForce(
       forces, hull, std::make_shared<HydrostaticLoad>(std::move(mesh), water_density, gravity));
 }

@@ -39,7 +39,7 @@ class HydrostaticLoad : public HullLoad {
 
 SimTK::Force::Custom addHydrostaticForce(SimTK::GeneralForceSubsystem& forces,
                                          const SimTK::MobilizedBody& hull,
-                                         std::shared_ptr<const HullMesh> mesh,
-                                         double water_density, double gravity);
+                                         std::shared_ptr<const HullMesh> mesh, double water_density,
+                                         double gravity);
 
 }  // namespace shipmotion

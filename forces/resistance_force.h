@@ -18,8 +18,8 @@
 #include <Simbody.h>
 
 #include "forces/hull_load.h"
-#include "src/geometry/hull_mesh.h"
 #include "src/core/time_function.h"
+#include "src/geometry/hull_mesh.h"
 
 namespace shipmotion {
 
@@ -27,12 +27,12 @@ namespace shipmotion {
 double ittc1957FrictionCoefficient(double reynolds_number);
 
 struct ResistanceParameters {
-  double length = 0.0;                  // L for Re (m), > 0 (e.g. the waterline length)
-  double form_factor = 0.0;             // k in (1 + k), >= 0
-  double correlation_allowance = 0.0;   // C_A, >= 0
-  double kinematic_viscosity = 1.188e-6;  // nu (m^2/s), > 0 (sea water, 15 deg C)
+  double length = 0.0;                          // L for Re (m), > 0 (e.g. the waterline length)
+  double form_factor = 0.0;                     // k in (1 + k), >= 0
+  double correlation_allowance = 0.0;           // C_A, >= 0
+  double kinematic_viscosity = 1.188e-6;        // nu (m^2/s), > 0 (sea water, 15 deg C)
   double water_density = kDefaultWaterDensity;  // kg/m^3, > 0
-  Vector3 p_BoR = Vector3::Zero();      // point of action in B (m)
+  Vector3 p_BoR = Vector3::Zero();              // point of action in B (m)
 };
 
 class ResistanceLoad : public HullLoad {

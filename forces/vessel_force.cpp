@@ -13,7 +13,9 @@ VesselForce::VesselForce(const SimTK::MobilizedBody& hull, const Matrix6& A_Bo, 
   validateAddedMass(A_Bo_);
 }
 
-void VesselForce::addLoad(std::shared_ptr<const HullLoad> load) { loads_.push_back(std::move(load)); }
+void VesselForce::addLoad(std::shared_ptr<const HullLoad> load) {
+  loads_.push_back(std::move(load));
+}
 
 void VesselForce::setRigidMassProperties(const MassProperties& composite) {
   validateMassProperties(composite, "vessel");

@@ -4,10 +4,10 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <vector>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "forces/froude_krylov_integrals.h"
 #include "forces/hull_load_force.h"

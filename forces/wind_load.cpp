@@ -21,8 +21,8 @@ void check(bool ok, const std::string& name, double value, const std::string& ra
 WindHeelingLoad::WindHeelingLoad(const WindHeelingParameters& parameters)
     : parameters_(parameters) {
   const WindHeelingParameters& p = parameters_;
-  check(p.lateral_area > 0.0 && std::isfinite(p.lateral_area), "lateral area (m^2)",
-        p.lateral_area, "> 0, finite");
+  check(p.lateral_area > 0.0 && std::isfinite(p.lateral_area), "lateral area (m^2)", p.lateral_area,
+        "> 0, finite");
   check(p.lever > 0.0 && std::isfinite(p.lever), "lever Z (m)", p.lever, "> 0, finite");
   check(p.reference_wind_speed > 0.0 && std::isfinite(p.reference_wind_speed),
         "reference wind speed (m/s)", p.reference_wind_speed, "> 0, finite");

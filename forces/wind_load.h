@@ -28,15 +28,15 @@ namespace shipmotion {
 constexpr double kImoWindPressure = 504.0;  // N/m^2, IS Code 2008 Part A 2.3
 
 struct WindHeelingParameters {
-  double lateral_area = 0.0;          // A: projected lateral area above the waterline (m^2), > 0
-  double lever = 0.0;                 // Z: from the centre of A to the centre of the
-                                      // underwater lateral area (or T/2) (m), > 0
-  TimeFunctionPtr wind_speed;         // U(t) (m/s); null: U_ref
-  double reference_wind_speed = 26.0; // U_ref (m/s), > 0, at which P = P_ref
+  double lateral_area = 0.0;           // A: projected lateral area above the waterline (m^2), > 0
+  double lever = 0.0;                  // Z: from the centre of A to the centre of the
+                                       // underwater lateral area (or T/2) (m), > 0
+  TimeFunctionPtr wind_speed;          // U(t) (m/s); null: U_ref
+  double reference_wind_speed = 26.0;  // U_ref (m/s), > 0, at which P = P_ref
   double reference_pressure = kImoWindPressure;  // P_ref (N/m^2), > 0
-  TimeFunctionPtr gust_factor;        // G(t) (-), null: 1
-  bool from_port = true;              // true: heels starboard down (positive roll)
-  bool constant_with_heel = false;    // true: no cos^2(phi) fall-off
+  TimeFunctionPtr gust_factor;                   // G(t) (-), null: 1
+  bool from_port = true;                         // true: heels starboard down (positive roll)
+  bool constant_with_heel = false;               // true: no cos^2(phi) fall-off
 };
 
 class WindHeelingLoad : public HullLoad {

@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kBadArguments = 2;
 
-void printUsage(std::ostream &out) {
+void printUsage(std::ostream& out) {
   out << "usage: paper_figures [--out DIR] [--fig4-duration SECONDS]\n"
          "\n"
          "Reproduces the paper's Figs. 1-4 (roll vs heeling moment, vs "
@@ -38,14 +38,14 @@ void printUsage(std::ostream &out) {
          "report's path. Exit codes: 0 success, 1 failure, 2 bad arguments.\n";
 }
 
-int badArguments(const std::string &message) {
+int badArguments(const std::string& message) {
   std::cerr << "paper_figures: " << message << "\n(try paper_figures --help)\n";
   return kBadArguments;
 }
 
-} // namespace
+}  // namespace
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   std::string out_dir = "out/paper-figures";
   shipmotion::PaperSimulationAssumptions simulation;
   for (int i = 1; i < argc; ++i) {
@@ -55,21 +55,17 @@ int main(int argc, char **argv) {
       return 0;
     }
     if (arg == "--out" || arg == "--fig4-duration") {
-      if (i + 1 >= argc)
-        return badArguments(arg + " needs a value");
+      if (i + 1 >= argc) return badArguments(arg + " needs a value");
       const std::string value = argv[++i];
       if (arg == "--out") {
-        if (value.empty())
-          return badArguments("--out needs a non-empty directory");
+        if (value.empty()) return badArguments("--out needs a non-empty directory");
         out_dir = value;
       } else {
-        char *end = nullptr;
+        char* end = nullptr;
         const double seconds = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end != '\0' || !(seconds > 0.0) ||
-            seconds > 1e5) {
-          return badArguments(
-              "--fig4-duration '" + value +
-              "' is invalid; allowed: a number of seconds in (0, 1e5]");
+        if (value.empty() || *end != '\0' || !(seconds > 0.0) || seconds > 1e5) {
+          return badArguments("--fig4-duration '" + value +
+                              "' is invalid; allowed: a number of seconds in (0, 1e5]");
         }
         simulation.fig4_duration = seconds;
       }
@@ -84,13 +80,13 @@ int main(int argc, char **argv) {
     const shipmotion::PaperFiguresResult result =
         shipmotion::computePaperFigures(assumptions, simulation);
     shipmotion::ReportStatus status;
-    const std::string report = shipmotion::writePaperFigures(
-        out_dir, assumptions, simulation, result, &status);
-    for (const std::string &warning : status.warnings) {
+    const std::string report =
+        shipmotion::writePaperFigures(out_dir, assumptions, simulation, result, &status);
+    for (const std::string& warning : status.warnings) {
       std::cerr << "paper_figures: warning: " << warning << "\n";
     }
     std::cout << report << "\n";
-  } catch (const std::exception &error) {
+  } catch (const std::exception& error) {
     std::cerr << "paper_figures: error: " << error.what() << "\n";
     return 1;
   }

@@ -7,8 +7,8 @@
 #include <array>
 #include <vector>
 
-#include "src/core/conventions.h"
 #include "src/analytic/linear_model.h"
+#include "src/core/conventions.h"
 #include "src/core/time_function.h"
 
 namespace shipmotion {

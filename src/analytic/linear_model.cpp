@@ -103,7 +103,6 @@ Motion harmonicResponse(double M, double c, double C, const TimeFunctionTerms::H
   return {P * sn + Q * cs, w * (P * cs - Q * sn)};
 }
 
-
 }  // namespace
 
 LinearModel::LinearModel(LinearModelInput input, LinearModelOptions options)

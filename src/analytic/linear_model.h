@@ -14,8 +14,8 @@
 #include <optional>
 #include <vector>
 
-#include "src/core/conventions.h"
 #include "src/analytic/motion_history.h"
+#include "src/core/conventions.h"
 #include "src/core/time_function.h"
 
 namespace shipmotion {

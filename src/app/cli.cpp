@@ -1,19 +1,19 @@
 #include "src/app/cli.h"
 
+#include <algorithm>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <thread>
-#include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 #include "src/app/commands.h"
+#include "src/app/sweep.h"
 #include "src/core/output_files.h"
 #include "src/output/progress_bar.h"
 #include "src/scenario/scenario_reader.h"
-#include "src/app/sweep.h"
 #include "src/scenario/yaml_input.h"
 
 namespace shipmotion {
@@ -35,22 +35,34 @@ struct Usage {
 
 const std::vector<Usage>& usages() {
   static const std::vector<Usage> list = {
-      {"run", "shipmotion run SCENARIO [--out DIR] [--no-report]",
+      {"run",
+       "shipmotion run SCENARIO [--out DIR] [--no-report]",
        "Simulates the scenario and writes timeseries.csv, summary.json and report.html to\n"
        "DIR (default out/<scenario name>/).",
-       {"--no-report"}, {"--out"}, 1},
-      {"compare", "shipmotion compare SCENARIO [--out DIR] [--no-report]",
+       {"--no-report"},
+       {"--out"},
+       1},
+      {"compare",
+       "shipmotion compare SCENARIO [--out DIR] [--no-report]",
        "Simulates the scenario and runs its analytical models (compare: [paper, linear]);\n"
        "adds comparison.csv and error metrics to the results.",
-       {"--no-report"}, {"--out"}, 1},
-      {"hydrostatics", "shipmotion hydrostatics SCENARIO [--out DIR]",
+       {"--no-report"},
+       {"--out"},
+       1},
+      {"hydrostatics",
+       "shipmotion hydrostatics SCENARIO [--out DIR]",
        "Writes hydrostatics.json and gz_curve.csv of the loading condition at t = 0 and\n"
        "after all cargo is on board.",
-       {}, {"--out"}, 1},
-      {"validate", "shipmotion validate SCENARIO [--echo]",
+       {},
+       {"--out"},
+       1},
+      {"validate",
+       "shipmotion validate SCENARIO [--echo]",
        "Checks the scenario file only; writes nothing. --echo prints the scenario with its\n"
        "defaults filled in, as JSON.",
-       {"--echo"}, {}, 1},
+       {"--echo"},
+       {},
+       1},
       {"sweep",
        "shipmotion sweep SWEEP.yaml [--jobs N] [--shard K/N] [--out DIR]\n"
        "       shipmotion sweep --merge SWEEP.yaml [--out DIR]",
@@ -60,11 +72,16 @@ const std::vector<Usage>& usages() {
        "writes sweep.shard-K-of-N.csv; --merge joins all shard tables into sweep.csv,\n"
        "identical to the unsharded run. For a Slurm job array:\n"
        "  shipmotion sweep S.yaml --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT",
-       {"--merge"}, {"--jobs", "--shard", "--out"}, 1},
-      {"demo", "shipmotion demo [--out DIR]",
+       {"--merge"},
+       {"--jobs", "--shard", "--out"},
+       1},
+      {"demo",
+       "shipmotion demo [--out DIR]",
        "Runs the default scenario (scenarios/quay_loading.yaml) with its comparison and\n"
        "prints the path of its report.",
-       {}, {"--out"}, 0},
+       {},
+       {"--out"},
+       0},
   };
   return list;
 }
@@ -72,8 +89,9 @@ const std::vector<Usage>& usages() {
 std::string mainUsage() {
   std::string text = "usage: shipmotion COMMAND [ARGS]  (shipmotion COMMAND --help)\n\ncommands:\n";
   for (const auto& u : usages()) text += std::string("  ") + u.synopsis + "\n";
-  text += "  shipmotion --version\n\nexit codes: 0 ok, 1 failure, 2 bad input (nothing written), "
-          "3 physical stop (sinking, capsize, NaN), 130 interrupted\n";
+  text +=
+      "  shipmotion --version\n\nexit codes: 0 ok, 1 failure, 2 bad input (nothing written), "
+      "3 physical stop (sinking, capsize, NaN), 130 interrupted\n";
   return text;
 }
 
@@ -136,7 +154,8 @@ std::string defaultOutDir(const std::string& name) {
 
 int reportOutcome(const RunOutcome& outcome, std::ostream& out, std::ostream& err,
                   const char* command) {
-  for (const auto& w : outcome.warnings) err << "shipmotion " << command << ": warning: " << w << "\n";
+  for (const auto& w : outcome.warnings)
+    err << "shipmotion " << command << ": warning: " << w << "\n";
   for (const auto& f : outcome.files) out << "wrote " << f << "\n";
   if (!outcome.message.empty()) {
     std::ostream& stream = outcome.exit_code == kExitOk ? out : err;
@@ -147,8 +166,7 @@ int reportOutcome(const RunOutcome& outcome, std::ostream& out, std::ostream& er
 
 int runCommand(const std::string& command, const Arguments& args, std::ostream& out,
                std::ostream& err) {
-  const std::string path =
-      command == "demo" ? getDemoScenarioPath() : args.positionals.at(0);
+  const std::string path = command == "demo" ? getDemoScenarioPath() : args.positionals.at(0);
   if (command == "sweep") {
     const SweepSpec spec = readSweep(path);
     const std::string dir =
@@ -197,18 +215,20 @@ int runCommand(const std::string& command, const Arguments& args, std::ostream& 
     if (root.isMap() && root.has("base") && root.has("parameters")) {
       const SweepSpec spec = readSweep(path);
       if (command != "validate")
-        throw ScenarioError(path + ": a sweep file (base and parameters), not a scenario; "
-                            "run it with `shipmotion sweep " + path + "`");
-      out << path << ": ok (sweep of " << getCaseCount(spec) << " cases over "
-          << spec.base_file << ")\n";
+        throw ScenarioError(path +
+                            ": a sweep file (base and parameters), not a scenario; "
+                            "run it with `shipmotion sweep " +
+                            path + "`");
+      out << path << ": ok (sweep of " << getCaseCount(spec) << " cases over " << spec.base_file
+          << ")\n";
       return kExitOk;
     }
   }
   const Scenario scenario = readScenario(path);
   if (command == "validate") {
     if (args.flags.count("--echo")) out << scenarioToJson(scenario).dump();
-    out << path << ": ok (" << scenario.cargo.size() << " cargo items, "
-        << scenario.loads.size() << " loads, " << scenario.simulation.duration << " s)\n";
+    out << path << ": ok (" << scenario.cargo.size() << " cargo items, " << scenario.loads.size()
+        << " loads, " << scenario.simulation.duration << " s)\n";
     return kExitOk;
   }
   RunOptions options;

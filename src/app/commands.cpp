@@ -100,8 +100,9 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   outcome.exit_code = exitCode(result, interrupted);
   outcome.message = outcomeMessage(result, interrupted);
   outcome.summary = summaryValues(result.rows);
-  const RunRecord record{scenario,    model,       result, conditions, compare ? &comparison : nullptr,
-                         interrupted, outcome.exit_code};
+  const RunRecord record{
+      scenario,         model, result, conditions, compare ? &comparison : nullptr, interrupted,
+      outcome.exit_code};
   writeSummary(files.summary, makeRunSummary(record), !interrupted);
   outcome.files.push_back(files.summary);
 
@@ -109,8 +110,7 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   if (options.report && !interrupted) {
     const ReportStatus status =
         writeReport(files.report, "shipmotion: " + scenario.name, makeRunReport(record));
-    outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(),
-                            status.warnings.end());
+    outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(), status.warnings.end());
     outcome.files.push_back(files.report);
   }
   return outcome;

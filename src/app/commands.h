@@ -13,16 +13,16 @@ namespace shipmotion {
 
 // exit codes of the command and of these functions
 constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;      // could not write results, internal error
-constexpr int kExitBadInput = 2;     // bad scenario or arguments; nothing written
-constexpr int kExitPhysicalStop = 3; // sinking, capsize or NaN; partial results written
+constexpr int kExitFailure = 1;        // could not write results, internal error
+constexpr int kExitBadInput = 2;       // bad scenario or arguments; nothing written
+constexpr int kExitPhysicalStop = 3;   // sinking, capsize or NaN; partial results written
 constexpr int kExitInterrupted = 130;  // Ctrl-C; files written so far marked incomplete
 
 struct RunOptions {
-  std::string out_dir;          // results directory (created; files replaced atomically)
-  bool compare = false;         // also run the scenario's analytical models (`compare`)
-  bool progress = false;        // draw a ProgressBar on stderr
-  bool report = true;           // write report.html
+  std::string out_dir;    // results directory (created; files replaced atomically)
+  bool compare = false;   // also run the scenario's analytical models (`compare`)
+  bool progress = false;  // draw a ProgressBar on stderr
+  bool report = true;     // write report.html
   // set by the SIGINT handler: stop at the next output time, write what there is with
   // "complete": false in summary.json, return kExitInterrupted. May be null.
   const std::atomic<bool>* interrupted = nullptr;

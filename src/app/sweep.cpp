@@ -135,7 +135,8 @@ SweepSpec readSweep(const std::string& path) {
   if (const auto name = root.optionalChild("name")) spec.name = name->asString();
   const InputNode base = root.child("base", "base scenario file, relative to the sweep file");
   std::filesystem::path base_path(base.asString());
-  if (base_path.is_relative()) base_path = std::filesystem::path(root.getBaseDirectory()) / base_path;
+  if (base_path.is_relative())
+    base_path = std::filesystem::path(root.getBaseDirectory()) / base_path;
   spec.base_file = base_path.lexically_normal().string();
   if (!std::filesystem::is_regular_file(spec.base_file))
     base.fail("no such file: " + spec.base_file);

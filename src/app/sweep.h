@@ -26,13 +26,13 @@
 namespace shipmotion {
 
 struct SweepParameter {
-  std::string key;                 // scenario key path, e.g. "cargo[0].mass"
+  std::string key;  // scenario key path, e.g. "cargo[0].mass"
   std::vector<YAML::Node> values;
   std::vector<std::string> cells;  // the values as table cells
 };
 
 struct SweepSpec {
-  std::string file;       // the sweep file
+  std::string file;  // the sweep file
   std::string name;
   std::string base_file;  // the base scenario, resolved
   YAML::Node base;        // its parsed document

@@ -18,9 +18,9 @@
 //   [w_WB; v_WBo] in Ground. This header holds the only conversions between the two.
 #pragma once
 
+#include <SimTKcommon.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <SimTKcommon.h>
 
 namespace shipmotion {
 
@@ -57,15 +57,14 @@ inline SimTK::Rotation toSimTKRotation(const Matrix3& R) {
 
 // attitude R_WB from roll, pitch, yaw (rad): R_WB = Rz(yaw) Ry(pitch) Rx(roll).
 inline SimTK::Rotation rotationFromRollPitchYaw(double roll, double pitch, double yaw) {
-  return SimTK::Rotation(SimTK::BodyRotationSequence, yaw, SimTK::ZAxis, pitch, SimTK::YAxis,
-                         roll, SimTK::XAxis);
+  return SimTK::Rotation(SimTK::BodyRotationSequence, yaw, SimTK::ZAxis, pitch, SimTK::YAxis, roll,
+                         SimTK::XAxis);
 }
 
 // [roll, pitch, yaw] (rad) of R_WB; pitch in [-pi/2, pi/2].
 inline Vector3 rollPitchYawFromRotation(const SimTK::Rotation& R_WB) {
-  const SimTK::Vec3 zyx =
-      R_WB.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::ZAxis,
-                                                 SimTK::YAxis, SimTK::XAxis);
+  const SimTK::Vec3 zyx = R_WB.convertThreeAxesRotationToThreeAngles(
+      SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
   return {zyx[2], zyx[1], zyx[0]};
 }
 

@@ -32,8 +32,8 @@ void validateMassProperties(const MassProperties& properties, const std::string&
   const double slack = 1e-9 * principal.sum();
   if (principal[0] + principal[1] < principal[2] - slack) {
     std::ostringstream out;
-    out << "inertia violates the triangle inequality (principal moments "
-        << principal.transpose() << " kg m^2): no rigid body has it";
+    out << "inertia violates the triangle inequality (principal moments " << principal.transpose()
+        << " kg m^2): no rigid body has it";
     fail(out.str());
   }
 }

@@ -8,9 +8,9 @@
 namespace shipmotion {
 
 struct MassProperties {
-  double mass = 0.0;                          // kg
-  Vector3 p_BG = Vector3::Zero();             // centre of gravity in B (m)
-  Matrix3 I_G_B = Matrix3::Zero();            // inertia about G, in B axes (kg m^2)
+  double mass = 0.0;                // kg
+  Vector3 p_BG = Vector3::Zero();   // centre of gravity in B (m)
+  Matrix3 I_G_B = Matrix3::Zero();  // inertia about G, in B axes (kg m^2)
 };
 
 // throws std::invalid_argument naming `what` unless mass is finite and > 0, p_BG is finite

@@ -125,8 +125,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& what) {
 JsonValue::JsonValue(bool value) : kind_(Kind::kBool), bool_(value) {}
 JsonValue::JsonValue(int value) : kind_(Kind::kNumber), number_(value) {}
 JsonValue::JsonValue(long value) : kind_(Kind::kNumber), number_(static_cast<double>(value)) {}
-JsonValue::JsonValue(long long value)
-    : kind_(Kind::kNumber), number_(static_cast<double>(value)) {}
+JsonValue::JsonValue(long long value) : kind_(Kind::kNumber), number_(static_cast<double>(value)) {}
 JsonValue::JsonValue(unsigned value) : kind_(Kind::kNumber), number_(value) {}
 JsonValue::JsonValue(unsigned long value)
     : kind_(Kind::kNumber), number_(static_cast<double>(value)) {}
@@ -304,8 +303,7 @@ void JsonValue::dumpCompactTo(std::string& out) const {
       }
       out += '}';
       break;
-    default:
-      dumpTo(out, 0);
+    default: dumpTo(out, 0);
   }
 }
 

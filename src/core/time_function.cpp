@@ -313,7 +313,7 @@ TimeFunctionPtr makeFromTerms(const TimeFunctionTerms& terms) {
     requireFinite("makeFromTerms", at + ".b", q.b);
     if (k > 0 && !(q.t > left_t)) {
       throwInvalidInput("makeFromTerms", at + ".t (s)", q.t,
-                   "> the previous knot (strictly increasing)");
+                        "> the previous knot (strictly increasing)");
     }
     // a knot is a breakpoint where the value jumps or the slope changes
     const double left_limit = k == 0 ? left_value : left_value + left_slope * (q.t - left_t);

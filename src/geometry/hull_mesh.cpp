@@ -113,9 +113,8 @@ HullMesh makeWigleyHull(double length, double beam, double draft, double depth, 
   }
   // panel levels: n_draft over the draft, proportionally many over the freeboard
   const int n_above =
-      depth > draft
-          ? std::max(1, static_cast<int>(std::lround(n_draft * (depth - draft) / draft)))
-          : 0;
+      depth > draft ? std::max(1, static_cast<int>(std::lround(n_draft * (depth - draft) / draft)))
+                    : 0;
   const int n_z = n_draft + n_above;
   const auto z_of = [&](int j) {
     if (j <= n_draft) return j == n_draft ? draft : draft * j / n_draft;
@@ -234,9 +233,9 @@ void validateHullMesh(const HullMesh& mesh) {
     if (!(area >= min_area)) {
       std::ostringstream out;
       out << "triangle " << f << " is degenerate: area " << area << " m^2 is below the tolerance "
-          << min_area << " m^2 (1e-12 times the squared bounding-box diagonal); vertices "
-          << t[0] << " " << formatPoint(p0) << ", " << t[1] << " " << formatPoint(p1) << ", "
-          << t[2] << " " << formatPoint(p2);
+          << min_area << " m^2 (1e-12 times the squared bounding-box diagonal); vertices " << t[0]
+          << " " << formatPoint(p0) << ", " << t[1] << " " << formatPoint(p1) << ", " << t[2] << " "
+          << formatPoint(p2);
       fail(out.str());
     }
   }

@@ -24,8 +24,8 @@ HullMesh makeBoxHull(double length, double beam, double depth, int divisions = 1
 // Wigley hull y = (B/2)(1 - (2x/L)^2)(1 - (zd/T)^2), zd measured down from the design
 // waterline z_B = T; wall-sided above it up to a flat deck at z_B = depth.
 // n_length panels along x, n_draft panels over the draft (and proportionally above it).
-HullMesh makeWigleyHull(double length, double beam, double draft, double depth,
-                        int n_length = 40, int n_draft = 10);
+HullMesh makeWigleyHull(double length, double beam, double draft, double depth, int n_length = 40,
+                        int n_draft = 10);
 
 // STL in metres, ASCII or binary (detected from the content); throws std::runtime_error
 // naming the file on any read error. The result is validated.

@@ -102,7 +102,8 @@ std::vector<Vector3> parseAscii(const std::string& text, const std::string& path
   int line = 1;
   std::string::size_type counted = 0;
   const auto here = [&]() {
-    const auto upto = in.tellg() < 0 ? text.size() : static_cast<std::string::size_type>(in.tellg());
+    const auto upto =
+        in.tellg() < 0 ? text.size() : static_cast<std::string::size_type>(in.tellg());
     for (; counted < upto && counted < text.size(); ++counted) {
       if (text[counted] == '\n') ++line;
     }
@@ -147,8 +148,8 @@ void writeFile(const std::string& path, const std::string& bytes) {
 }
 
 Vector3 unitNormal(const HullMesh& mesh, const std::array<int, 3>& t) {
-  const Vector3 n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
-                        .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+  const Vector3 n =
+      (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
   const double len = n.norm();
   return len > 0.0 ? Vector3(n / len) : Vector3::Zero();
 }

@@ -61,9 +61,7 @@ double solveHeave(const Balance& balance, double roll, double pitch, double tole
     z_top = std::max(z_top, z);
     z_bottom = std::min(z_bottom, z);
   }
-  const auto f = [&](double heave) {
-    return balance.residual(Vector3(heave, roll, pitch))[0];
-  };
+  const auto f = [&](double heave) { return balance.residual(Vector3(heave, roll, pitch))[0]; };
   double a = -z_top, fa = f(a);     // fully submerged: fa >= 0
   double b = -z_bottom, fb = f(b);  // dry: fb = -1
   int side = 0;
@@ -115,8 +113,8 @@ FloatingEquilibrium findEquilibrium(const HullMesh& mesh, double mass, const Vec
   if (mass > rho * V_total) {
     std::ostringstream out;
     out << "no floating equilibrium: mass " << mass
-        << " kg exceeds the displacement at full immersion " << rho * V_total << " kg (rho "
-        << rho << " kg/m^3 times " << V_total << " m^3 of '" << mesh.source << "')";
+        << " kg exceeds the displacement at full immersion " << rho * V_total << " kg (rho " << rho
+        << " kg/m^3 times " << V_total << " m^3 of '" << mesh.source << "')";
     throw std::invalid_argument(out.str());
   }
   Vector3 lo = Vector3::Constant(HUGE_VAL), hi = Vector3::Constant(-HUGE_VAL);
@@ -128,8 +126,7 @@ FloatingEquilibrium findEquilibrium(const HullMesh& mesh, double mass, const Vec
 
   // start: upright draft from the total volume (exact for a prism), then the heave for the
   // start angles, then Newton on all free unknowns
-  Vector3 q(-(lo.z() + (hi.z() - lo.z()) * mass / (rho * V_total)), options.roll,
-            options.pitch);
+  Vector3 q(-(lo.z() + (hi.z() - lo.z()) * mass / (rho * V_total)), options.roll, options.pitch);
   q[0] = solveHeave(balance, q[1], q[2], 1e-3 * options.tolerance);
 
   // free unknowns: heave always, roll and pitch as asked; residual rows pair with them
@@ -198,8 +195,8 @@ FloatingEquilibrium findEquilibrium(const HullMesh& mesh, double mass, const Vec
   return eq;
 }
 
-FloatingEquilibrium findEquilibrium(const HullMesh& mesh, const MassProperties& loading,
-                                    double rho, double g, const EquilibriumOptions& options) {
+FloatingEquilibrium findEquilibrium(const HullMesh& mesh, const MassProperties& loading, double rho,
+                                    double g, const EquilibriumOptions& options) {
   return findEquilibrium(mesh, loading.mass, loading.p_BG, rho, g, options);
 }
 

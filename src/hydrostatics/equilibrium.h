@@ -3,9 +3,9 @@
 #pragma once
 
 #include "src/core/conventions.h"
+#include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/hydrostatics/hydrostatics.h"
-#include "src/core/mass_properties.h"
 
 namespace shipmotion {
 
@@ -26,8 +26,8 @@ struct FloatingEquilibrium {
   double pitch = 0.0;  // rad, positive bow down
   HullPose pose;       // yaw 0, x = y = 0
   SubmergedProperties submerged;
-  Vector3 p_WG = Vector3::Zero();  // centre of gravity in W (m)
-  double volume_residual = 0.0;    // (rho V - m) / m at the solution
+  Vector3 p_WG = Vector3::Zero();            // centre of gravity in W (m)
+  double volume_residual = 0.0;              // (rho V - m) / m at the solution
   Vector3 lever_residual = Vector3::Zero();  // (p_WC - p_WG) / length, z component 0
   int iterations = 0;
 };
@@ -40,13 +40,11 @@ struct FloatingEquilibrium {
 // p_BG, or a mass above rho V_total ("no floating equilibrium"); std::runtime_error if
 // Newton's method fails to converge.
 FloatingEquilibrium findEquilibrium(const HullMesh& mesh, double mass, const Vector3& p_BG,
-                                    double rho = kDefaultWaterDensity,
-                                    double g = kDefaultGravity,
+                                    double rho = kDefaultWaterDensity, double g = kDefaultGravity,
                                     const EquilibriumOptions& options = {});
 
 FloatingEquilibrium findEquilibrium(const HullMesh& mesh, const MassProperties& loading,
-                                    double rho = kDefaultWaterDensity,
-                                    double g = kDefaultGravity,
+                                    double rho = kDefaultWaterDensity, double g = kDefaultGravity,
                                     const EquilibriumOptions& options = {});
 
 // R_WB = Ry(pitch) Rx(roll) (yaw 0), as in conventions.h.

@@ -6,42 +6,42 @@
 #include <vector>
 
 #include "src/core/conventions.h"
-#include "src/hydrostatics/equilibrium.h"
-#include "src/geometry/hull_mesh.h"
 #include "src/core/mass_properties.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/hydrostatics/equilibrium.h"
 
 namespace shipmotion {
 
 // heights are above the keel K (z_B = 0), longitudinal positions are x_B from midship,
 // both in the body frame; waterplane moments are about F, in W axes.
 struct HydrostaticTable {
-  double volume = 0.0;        // m^3
-  double displacement = 0.0;  // kg, rho V
-  double draft_mid = 0.0;     // m, at x_B = 0 along z_B
-  double draft_fp = 0.0;      // m, at the forward end of the hull (largest x_B)
-  double draft_ap = 0.0;      // m, at the aft end (smallest x_B)
-  double heel = 0.0;          // rad, equilibrium roll (positive starboard down)
-  double trim = 0.0;          // rad, equilibrium pitch (positive bow down)
-  double trim_by_bow = 0.0;   // m, draft_fp - draft_ap
-  double KB = 0.0;            // m
-  double BM_T = 0.0;          // m, I_T / V
-  double BM_L = 0.0;          // m, I_L / V
-  double KM_T = 0.0;          // m
-  double KM_L = 0.0;          // m
-  double KG = 0.0;            // m
-  double GM_T = 0.0;          // m, solid
-  double GM_L = 0.0;          // m
-  double GM_T_fluid = 0.0;    // m, GM_T - sum(rho_w i_t) / displacement
-  double TPC = 0.0;           // t/cm, tonnes to sink 1 cm: rho A_wp 0.01 m / 1000
-  double MCT1cm = 0.0;        // t m/cm, moment to trim 1 cm: Delta GM_L / (100 L), Delta in t
+  double volume = 0.0;           // m^3
+  double displacement = 0.0;     // kg, rho V
+  double draft_mid = 0.0;        // m, at x_B = 0 along z_B
+  double draft_fp = 0.0;         // m, at the forward end of the hull (largest x_B)
+  double draft_ap = 0.0;         // m, at the aft end (smallest x_B)
+  double heel = 0.0;             // rad, equilibrium roll (positive starboard down)
+  double trim = 0.0;             // rad, equilibrium pitch (positive bow down)
+  double trim_by_bow = 0.0;      // m, draft_fp - draft_ap
+  double KB = 0.0;               // m
+  double BM_T = 0.0;             // m, I_T / V
+  double BM_L = 0.0;             // m, I_L / V
+  double KM_T = 0.0;             // m
+  double KM_L = 0.0;             // m
+  double KG = 0.0;               // m
+  double GM_T = 0.0;             // m, solid
+  double GM_L = 0.0;             // m
+  double GM_T_fluid = 0.0;       // m, GM_T - sum(rho_w i_t) / displacement
+  double TPC = 0.0;              // t/cm, tonnes to sink 1 cm: rho A_wp 0.01 m / 1000
+  double MCT1cm = 0.0;           // t m/cm, moment to trim 1 cm: Delta GM_L / (100 L), Delta in t
   double waterplane_area = 0.0;  // m^2
-  double LCF = 0.0;           // m, x_B of the centre of flotation
-  double LCB = 0.0;           // m, x_B of the centre of buoyancy
-  double wetted_area = 0.0;   // m^2
-  double C33 = 0.0;           // N/m, rho g A_wp
-  double C44 = 0.0;           // N m/rad, rho g V GM_T (solid)
-  double C55 = 0.0;           // N m/rad, rho g V GM_L
-  double length = 0.0;        // m, x extent of the hull used for MCT1cm
+  double LCF = 0.0;              // m, x_B of the centre of flotation
+  double LCB = 0.0;              // m, x_B of the centre of buoyancy
+  double wetted_area = 0.0;      // m^2
+  double C33 = 0.0;              // N/m, rho g A_wp
+  double C44 = 0.0;              // N m/rad, rho g V GM_T (solid)
+  double C55 = 0.0;              // N m/rad, rho g V GM_L
+  double length = 0.0;           // m, x extent of the hull used for MCT1cm
   FloatingEquilibrium equilibrium;
 };
 
@@ -58,7 +58,7 @@ HydrostaticTable computeHydrostaticTable(const HullMesh& mesh, const MassPropert
                                          double free_surface_moment = 0.0);
 
 struct GzPoint {
-  double heel = 0.0;   // rad
+  double heel = 0.0;  // rad
   // m, righting lever; the hydrostatic moment about x_W is -rho g V GZ, so GZ > 0 at a
   // positive heel rights the hull (for a symmetric hull GZ is odd in the heel)
   double GZ = 0.0;
@@ -71,8 +71,8 @@ struct GzPoint {
 // GZ = y_G - y_C in W (yaw 0: y_W is horizontal and perpendicular to the heel axis).
 std::vector<GzPoint> computeGzCurve(const HullMesh& mesh, double mass, const Vector3& p_BG,
                                     const std::vector<double>& heels,
-                                    double rho = kDefaultWaterDensity,
-                                    double g = kDefaultGravity, bool trim_free = true);
+                                    double rho = kDefaultWaterDensity, double g = kDefaultGravity,
+                                    bool trim_free = true);
 
 struct StabilityCriterion {
   std::string name;

@@ -10,22 +10,21 @@ namespace {
 // over a flat triangle: int_T f dA = A (f0 + f1 + f2) / 3 for linear f, and
 // int_T f g dA = A/12 (sum_i f_i g_i + (sum f_i)(sum g_i)) for linear f, g.
 struct SurfaceSums {
-  double vol = 0.0;    // sum int z n_z dA = V
-  double mx = 0.0;     // sum int x z n_z dA = int x dV
-  double my = 0.0;     // sum int y z n_z dA = int y dV
-  double mz = 0.0;     // sum int z^2/2 n_z dA = int z dV
-  double a = 0.0;      // sum int n_z dA = -A_wp
-  double ax = 0.0;     // sum int x n_z dA = -int_wp x dA
-  double ay = 0.0;     // sum int y n_z dA
-  double axx = 0.0;    // sum int x^2 n_z dA
-  double ayy = 0.0;    // sum int y^2 n_z dA
-  double axy = 0.0;    // sum int x y n_z dA
-  double wetted = 0.0; // sum of triangle areas
+  double vol = 0.0;     // sum int z n_z dA = V
+  double mx = 0.0;      // sum int x z n_z dA = int x dV
+  double my = 0.0;      // sum int y z n_z dA = int y dV
+  double mz = 0.0;      // sum int z^2/2 n_z dA = int z dV
+  double a = 0.0;       // sum int n_z dA = -A_wp
+  double ax = 0.0;      // sum int x n_z dA = -int_wp x dA
+  double ay = 0.0;      // sum int y n_z dA
+  double axx = 0.0;     // sum int x^2 n_z dA
+  double ayy = 0.0;     // sum int y^2 n_z dA
+  double axy = 0.0;     // sum int x y n_z dA
+  double wetted = 0.0;  // sum of triangle areas
 };
 
 // adds one submerged triangle (p0, p1, p2 in W, z <= 0, outward counter-clockwise).
-inline void addTriangle(const Vector3& p0, const Vector3& p1, const Vector3& p2,
-                        SurfaceSums& s) {
+inline void addTriangle(const Vector3& p0, const Vector3& p1, const Vector3& p2, SurfaceSums& s) {
   const Vector3 N = (p1 - p0).cross(p2 - p0);  // 2 A n
   // n_z A = N_z / 2; the quadratic rule brings 1/12, the linear one 1/3
   const double c1 = N.z() / 6.0;

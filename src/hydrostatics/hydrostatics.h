@@ -14,15 +14,15 @@ struct HullPose {
 
 // properties of the part of the hull below z_W = 0, all in W.
 struct SubmergedProperties {
-  double volume = 0.0;                // m^3
-  Vector3 p_WC = Vector3::Zero();     // centre of buoyancy (m); zero when volume is 0
-  double waterplane_area = 0.0;       // m^2, area of the section cut by z_W = 0
-  Vector3 p_WF = Vector3::Zero();     // centre of flotation, centroid of that section (z = 0)
+  double volume = 0.0;             // m^3
+  Vector3 p_WC = Vector3::Zero();  // centre of buoyancy (m); zero when volume is 0
+  double waterplane_area = 0.0;    // m^2, area of the section cut by z_W = 0
+  Vector3 p_WF = Vector3::Zero();  // centre of flotation, centroid of that section (z = 0)
   // second moments of the waterplane area about axes through F parallel to x_W, y_W (m^4)
-  double waterplane_Ixx = 0.0;        // int (y - y_F)^2 dA
-  double waterplane_Iyy = 0.0;        // int (x - x_F)^2 dA
-  double waterplane_Ixy = 0.0;        // int (x - x_F)(y - y_F) dA
-  double wetted_area = 0.0;           // m^2, hull surface below z_W = 0
+  double waterplane_Ixx = 0.0;  // int (y - y_F)^2 dA
+  double waterplane_Iyy = 0.0;  // int (x - x_F)^2 dA
+  double waterplane_Ixy = 0.0;  // int (x - x_F)(y - y_F) dA
+  double wetted_area = 0.0;     // m^2, hull surface below z_W = 0
 };
 
 // exact for the polyhedron: each triangle is clipped at z_W = 0 and the volume, buoyancy

@@ -49,8 +49,8 @@ CargoPlan::CargoPlan(std::vector<CargoItem> items, std::vector<BallastTank> tank
       checkHandOver(what + " unload", *item.unload);
       if (item.unload->time < item.load.end()) {
         fail(what, "unload time " + number(item.unload->time) +
-                       " s is before the end of its load hand-over at " +
-                       number(item.load.end()) + " s");
+                       " s is before the end of its load hand-over at " + number(item.load.end()) +
+                       " s");
       }
     }
   }
@@ -74,7 +74,8 @@ CargoPlan::CargoPlan(std::vector<CargoItem> items, std::vector<BallastTank> tank
     const auto& transfer = transfers_[k];
     const std::string what = "transfer " + std::to_string(k);
     for (const int tank : {transfer.from, transfer.to}) {
-      if (tank < -1 || tank >= tank_count) fail(what, "tank index " + std::to_string(tank) + " is unknown");
+      if (tank < -1 || tank >= tank_count)
+        fail(what, "tank index " + std::to_string(tank) + " is unknown");
     }
     if (transfer.from == transfer.to) fail(what, "goes from a tank to the same tank");
     if (!(transfer.volume > 0.0) || !std::isfinite(transfer.volume)) {
@@ -95,8 +96,8 @@ CargoPlan::CargoPlan(std::vector<CargoItem> items, std::vector<BallastTank> tank
         const double capacity = tanks_[i].capacity();
         if (volume < -1e-9 * capacity || volume > capacity * (1 + 1e-9)) {
           fail("tank '" + tanks_[i].name + "'",
-               "the transfers take its water to " + number(volume) + " m^3 at t = " +
-                   number(t) + " s, outside [0, " + number(capacity) + "] m^3");
+               "the transfers take its water to " + number(volume) + " m^3 at t = " + number(t) +
+                   " s, outside [0, " + number(capacity) + "] m^3");
         }
       }
     }
@@ -165,7 +166,8 @@ MassProperties CargoPlan::calcMassProperties(const MassProperties& lightship, do
 double CargoPlan::calcHookLoad(double t, double gravity) const {
   double load = 0.0;
   for (const auto& item : items_) {
-    if (isAttached(item, t)) load += (1.0 - supportedFraction(item, t)) * item.properties.mass * gravity;
+    if (isAttached(item, t))
+      load += (1.0 - supportedFraction(item, t)) * item.properties.mass * gravity;
   }
   return load;
 }

@@ -13,16 +13,15 @@ const char* const kChannelNames[kComparedChannels] = {"roll", "pitch", "heave"};
 const char* const kChannelUnits[kComparedChannels] = {"deg", "deg", "m"};
 
 // a compared channel in output units (deg or m)
-double toOutputUnit(int channel, double value) {
-  return channel < 2 ? radToDeg(value) : value;
-}
+double toOutputUnit(int channel, double value) { return channel < 2 ? radToDeg(value) : value; }
 
 // the weight the hull supports of item n over time (N): the crane ramps, all of it from the
 // attach on a ship's crane
 TimeFunctionPtr makeSupportedWeight(const CargoItem& item, double g) {
   const double weight = item.properties.mass * g;
   const bool ship = item.crane == CargoItem::Crane::kShip;
-  const TimeFunctionPtr load = makeRamp(item.load.time, ship ? 0.0 : item.load.duration, 0.0, weight);
+  const TimeFunctionPtr load =
+      makeRamp(item.load.time, ship ? 0.0 : item.load.duration, 0.0, weight);
   if (!item.unload) return load;
   return makeSum({load, makeRamp(ship ? item.unload->end() : item.unload->time,
                                  ship ? 0.0 : item.unload->duration, 0.0, -weight)});
@@ -71,8 +70,7 @@ std::vector<TankWeightChange> listTankWeightChanges(const CargoPlan& plan, doubl
 }
 
 // the external loads per dof as [force; moment about p_BG0] (N, N m), each a sum
-std::array<TimeFunctionPtr, 6> makeExternalForcing(const Scenario& scenario,
-                                                   const Vector3& p_BG0) {
+std::array<TimeFunctionPtr, 6> makeExternalForcing(const Scenario& scenario, const Vector3& p_BG0) {
   std::array<std::vector<TimeFunctionPtr>, 6> terms;
   for (const LoadSpec& load : scenario.loads) {
     switch (load.type) {
@@ -83,7 +81,8 @@ std::array<TimeFunctionPtr, 6> makeExternalForcing(const Scenario& scenario,
       case LoadSpec::Type::kThrust: {
         const Vector3 r_x_d = (load.point - p_BG0).cross(load.direction);
         for (int i = 0; i < 3; ++i) {
-          if (load.direction[i] != 0.0) terms[i].push_back(makeScaled(load.direction[i], load.value));
+          if (load.direction[i] != 0.0)
+            terms[i].push_back(makeScaled(load.direction[i], load.value));
           if (r_x_d[i] != 0.0) terms[3 + i].push_back(makeScaled(r_x_d[i], load.value));
         }
         break;
@@ -259,9 +258,9 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
     segment.damping = model.vessel.damping.linear;
     segment.stiffness << 0.0, 0.0, table.C33, table.C44, table.C55, 0.0;
     if (!(table.C44 > 0.0) || !(table.C55 > 0.0)) {
-      throw std::invalid_argument("model B needs GM_T > 0 and GM_L > 0; at t = " +
-                                  std::to_string(start) + " s GM_T = " +
-                                  std::to_string(table.GM_T) + " m");
+      throw std::invalid_argument(
+          "model B needs GM_T > 0 and GM_L > 0; at t = " + std::to_string(start) +
+          " s GM_T = " + std::to_string(table.GM_T) + " m");
     }
     // the start's offset x0 enters as the forcing -C x0 on y = x - x0 (zero initial state)
     const int offset_dof[3] = {kRoll, kPitch, kHeave};

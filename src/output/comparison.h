@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "src/analytic/linear_model.h"
-#include "src/core/output_files.h"
 #include "src/analytic/paper_model.h"
+#include "src/core/output_files.h"
 #include "src/scenario/scenario.h"
 #include "src/scenario/scenario_model.h"
 #include "src/simulation/simulator.h"
@@ -45,18 +45,18 @@ struct ModelRun {
 };
 
 struct ErrorMetric {
-  std::string model;    // "paper", "linear"
-  std::string channel;  // "roll_deg", "pitch_deg", "heave_m"
-  std::string window;   // "first_10_percent", "last_50_percent", "whole_run"
+  std::string model;                  // "paper", "linear"
+  std::string channel;                // "roll_deg", "pitch_deg", "heave_m"
+  std::string window;                 // "first_10_percent", "last_50_percent", "whole_run"
   double t_start = 0.0, t_end = 0.0;  // s
-  double max_abs = 0.0;      // max |model - simulation| (deg or m)
-  double rms = 0.0;          // root mean square of model - simulation (deg or m)
-  double sim_max_abs = 0.0;  // max |simulation| in the window, for scale (deg or m)
+  double max_abs = 0.0;               // max |model - simulation| (deg or m)
+  double rms = 0.0;                   // root mean square of model - simulation (deg or m)
+  double sim_max_abs = 0.0;           // max |simulation| in the window, for scale (deg or m)
 };
 
 struct ComparisonResult {
-  std::vector<double> time;        // s
-  std::vector<Vector3> simulation; // [roll, pitch, heave] relative to the equilibrium at t = 0
+  std::vector<double> time;         // s
+  std::vector<Vector3> simulation;  // [roll, pitch, heave] relative to the equilibrium at t = 0
   std::vector<ModelRun> models;
   std::vector<ErrorMetric> metrics;
   std::string validity;  // the simulation's own statement (model C)

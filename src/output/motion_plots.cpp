@@ -142,8 +142,8 @@ std::vector<ReportBlock> makeMotionPlots(const RunRecord& run) {
   for (const Motion& motion : motions) {
     const std::vector<MotionCurve> curves = motionCurves(run, motion.channel);
     plots.push_back(makeMotionPlot(motion.title, motion.y_label, time, curves, t_last, ""));
-    const bool has_model_a = std::any_of(curves.begin(), curves.end(),
-                                         [](const MotionCurve& m) { return m.grows; });
+    const bool has_model_a =
+        std::any_of(curves.begin(), curves.end(), [](const MotionCurve& m) { return m.grows; });
     if (has_model_a) addEarlyPlot(run, motion, time, curves, plots);
   }
   return plots;

@@ -32,8 +32,7 @@ void ProgressBar::update(double done) {
   const int filled = static_cast<int>(fraction * kWidth);
   const double remaining = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
   std::fprintf(stderr, "\r%s [%.*s%*s] %3.0f%%  %.0f s left ", label_.c_str(), filled,
-               "##############################", kWidth - filled, "", 100.0 * fraction,
-               remaining);
+               "##############################", kWidth - filled, "", 100.0 * fraction, remaining);
   std::fflush(stderr);
 }
 

@@ -33,8 +33,10 @@ namespace {
 std::string gnuplotQuote(const std::string& text) {
   std::string out = "'";
   for (char c : text) {
-    if (c == '\'') out += "''";
-    else if (c != '\n') out += c;
+    if (c == '\'')
+      out += "''";
+    else if (c != '\n')
+      out += c;
   }
   return out + "'";
 }
@@ -42,8 +44,10 @@ std::string gnuplotQuote(const std::string& text) {
 std::string shellQuote(const std::string& text) {
   std::string out = "'";
   for (char c : text) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -88,16 +92,14 @@ std::string renderPlotSvg(const ReportPlot& plot, const ReportOptions& options) 
     data += "\n\n";
     plot_command += std::string(index ? ", " : "plot ") + gnuplotQuote(dir.file("data.dat")) +
                     " index " + std::to_string(index) + " using 1:2 with lines lw 1.5" +
-                    (series.dashed ? " dt 2" : "") + " title " +
-                    gnuplotQuote(series.name);
+                    (series.dashed ? " dt 2" : "") + " title " + gnuplotQuote(series.name);
     ++index;
   }
   if (index == 0) throw std::runtime_error("plot '" + plot.title + "' has no data");
   const std::string svg_path = dir.file("plot.svg");
   std::string script;
   script += "set terminal svg size " + std::to_string(options.width) + "," +
-            std::to_string(options.height) +
-            " noenhanced font 'sans,11' background rgb 'white'\n";
+            std::to_string(options.height) + " noenhanced font 'sans,11' background rgb 'white'\n";
   script += "set output " + gnuplotQuote(svg_path) + "\n";
   script += "set title " + gnuplotQuote(plot.title) + "\n";
   script += "set xlabel " + gnuplotQuote(plot.x_label) + "\n";
@@ -115,9 +117,8 @@ std::string renderPlotSvg(const ReportPlot& plot, const ReportOptions& options) 
   writeFileAtomic(dir.file("data.dat"), data);
   writeFileAtomic(dir.file("plot.gp"), script);
   const std::string err_path = dir.file("err.txt");
-  const std::string command = shellQuote(options.gnuplot) + " " +
-                              shellQuote(dir.file("plot.gp")) + " >/dev/null 2>" +
-                              shellQuote(err_path);
+  const std::string command = shellQuote(options.gnuplot) + " " + shellQuote(dir.file("plot.gp")) +
+                              " >/dev/null 2>" + shellQuote(err_path);
   const int status = std::system(command.c_str());
   const int code = status == -1 ? -1 : (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   std::string message;
@@ -139,7 +140,8 @@ std::string renderPlotSvg(const ReportPlot& plot, const ReportOptions& options) 
 
 namespace {
 
-const char* kStyle = R"(body{font-family:sans-serif;max-width:960px;margin:2em auto;color:#222;line-height:1.45}
+const char* kStyle =
+    R"(body{font-family:sans-serif;max-width:960px;margin:2em auto;color:#222;line-height:1.45}
 h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
 table{border-collapse:collapse;margin:.6em 0}td,th{border:1px solid #ccc;padding:.2em .6em;text-align:left}
 th{background:#f3f3f3}td.num{text-align:right;font-variant-numeric:tabular-nums}
@@ -213,8 +215,7 @@ std::string renderReport(const std::string& title, const std::vector<ReportSecti
 }
 
 ReportStatus writeReport(const std::string& path, const std::string& title,
-                         const std::vector<ReportSection>& sections,
-                         const ReportOptions& options) {
+                         const std::vector<ReportSection>& sections, const ReportOptions& options) {
   ReportStatus status;
   writeFileAtomic(path, renderReport(title, sections, options, &status));
   return status;

@@ -32,10 +32,10 @@ struct ReportTable {
 };
 
 struct PlotSeries {
-  std::string name;        // legend entry
-  std::vector<double> x;   // same length as y; non-finite values leave a gap
+  std::string name;       // legend entry
+  std::vector<double> x;  // same length as y; non-finite values leave a gap
   std::vector<double> y;
-  bool dashed = false;     // drawn dashed, so that a solid curve under it stays visible
+  bool dashed = false;  // drawn dashed, so that a solid curve under it stays visible
 };
 
 // an axis range [first, second] in the data's unit, first < second

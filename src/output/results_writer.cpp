@@ -19,14 +19,36 @@ std::string columnWord(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
-  std::vector<std::string> columns = {
-      "time_s",      "x_m",         "y_m",         "z_m",          "roll_deg",
-      "pitch_deg",   "yaw_deg",     "u_m_s",       "v_m_s",        "w_m_s",
-      "p_deg_s",     "q_deg_s",     "r_deg_s",     "mass_kg",      "xg_m",
-      "yg_m",        "zg_m",        "ixx_kg_m2",   "iyy_kg_m2",    "izz_kg_m2",
-      "draft_mid_m", "draft_fwd_m", "draft_aft_m",
-      "gm_t_m",      "gm_l_m",      "gm_t_fluid_m", "free_surface_correction_m",
-      "displacement_m3", "hook_load_N", "items_on_board"};
+  std::vector<std::string> columns = {"time_s",
+                                      "x_m",
+                                      "y_m",
+                                      "z_m",
+                                      "roll_deg",
+                                      "pitch_deg",
+                                      "yaw_deg",
+                                      "u_m_s",
+                                      "v_m_s",
+                                      "w_m_s",
+                                      "p_deg_s",
+                                      "q_deg_s",
+                                      "r_deg_s",
+                                      "mass_kg",
+                                      "xg_m",
+                                      "yg_m",
+                                      "zg_m",
+                                      "ixx_kg_m2",
+                                      "iyy_kg_m2",
+                                      "izz_kg_m2",
+                                      "draft_mid_m",
+                                      "draft_fwd_m",
+                                      "draft_aft_m",
+                                      "gm_t_m",
+                                      "gm_l_m",
+                                      "gm_t_fluid_m",
+                                      "free_surface_correction_m",
+                                      "displacement_m3",
+                                      "hook_load_N",
+                                      "items_on_board"};
   if (model.vessel.cargo) {
     for (const CargoItem& item : model.vessel.cargo->getItems())
       columns.push_back("on_board_" + columnWord(item.name));
@@ -49,10 +71,10 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
     values.push_back(row.mass.mass);
     for (int i = 0; i < 3; ++i) values.push_back(row.mass.p_BG[i]);
     for (int i = 0; i < 3; ++i) values.push_back(row.mass.I_G_B(i, i));
-    values.insert(values.end(), {row.draft_mid, row.draft_fwd, row.draft_aft, row.GM_T,
-                                 row.GM_L, row.GM_T - row.free_surface_correction,
-                                 row.free_surface_correction, row.submerged_volume,
-                                 row.hook_load, static_cast<double>(row.items_on_board)});
+    values.insert(values.end(),
+                  {row.draft_mid, row.draft_fwd, row.draft_aft, row.GM_T, row.GM_L,
+                   row.GM_T - row.free_surface_correction, row.free_surface_correction,
+                   row.submerged_volume, row.hook_load, static_cast<double>(row.items_on_board)});
     if (model.vessel.cargo) {
       for (const CargoItem& item : model.vessel.cargo->getItems())
         values.push_back(CargoPlan::isAttached(item, row.time) ? 1.0 : 0.0);
@@ -71,8 +93,8 @@ std::vector<double> gzCurveHeels() {
   return heels;
 }
 
-std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loading,
-                                 double rho, double g) {
+std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loading, double rho,
+                                 double g) {
   return computeGzCurve(mesh, loading.mass, loading.p_BG, gzCurveHeels(), rho, g, true);
 }
 
@@ -121,7 +143,10 @@ JsonValue hydrostaticTableToJson(const HydrostaticTable& table, const MassProper
     JsonValue criteria = JsonValue::array();
     for (const StabilityCriterion& c : evaluateImoIntactStability(curve, table.GM_T_fluid)) {
       JsonValue item = JsonValue::object();
-      item.set("name", c.name).set("value", c.value).set("required", c.required).set("pass", c.pass);
+      item.set("name", c.name)
+          .set("value", c.value)
+          .set("required", c.required)
+          .set("pass", c.pass);
       criteria.push(item);
     }
     out.set("imo_criteria", criteria);

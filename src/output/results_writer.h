@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "src/hydrostatics/hydrostatic_table.h"
 #include "src/core/output_files.h"
+#include "src/hydrostatics/hydrostatic_table.h"
 #include "src/scenario/scenario_model.h"
 #include "src/simulation/simulator.h"
 
@@ -28,8 +28,8 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
 std::vector<double> gzCurveHeels();
 
 // the GZ curve of a loading condition (heels from gzCurveHeels()), free trim.
-std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loading,
-                                 double rho, double g);
+std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loading, double rho,
+                                 double g);
 
 // a loading condition and its hydrostatics: displacement_m3, mass_kg, draft_m, ...,
 // gm_t_m, gm_l_m, km_t_m, tpc_t_cm, mct1cm_t_m_cm, waterplane_area_m2, lcf_m, lcb_m and, if

@@ -11,12 +11,11 @@ namespace {
 
 ReportSection resultSection(const RunRecord& run) {
   const SimulationResult& result = run.result;
-  std::string text = "Simulated " +
-                     formatNumber(result.rows.empty() ? 0.0 : result.rows.back().time) +
-                     " s of " + formatNumber(run.scenario.simulation.duration) + " s in " +
-                     formatNumber(result.wall_time) + " s of wall time (" +
-                     std::to_string(result.steps) + " integrator steps, " +
-                     run.model.options.integrator + ").";
+  std::string text =
+      "Simulated " + formatNumber(result.rows.empty() ? 0.0 : result.rows.back().time) + " s of " +
+      formatNumber(run.scenario.simulation.duration) + " s in " + formatNumber(result.wall_time) +
+      " s of wall time (" + std::to_string(result.steps) + " integrator steps, " +
+      run.model.options.integrator + ").";
   if (result.stop_reason != StopReason::kCompleted)
     text += " The run stopped early: " + result.stop_message + ".";
   std::vector<ReportBlock> blocks = {ReportText{text, false}};
@@ -38,10 +37,9 @@ ReportSection scenarioSection(const RunRecord& run) {
                  {"duration (s)", formatNumber(scenario.simulation.duration)},
                  {"integrator",
                   model.options.integrator + ", accuracy " + formatNumber(model.options.accuracy)}};
-  ReportTable cargo{
-      {"name", "mass (kg)", "x (m)", "y (m)", "z (m)", "load at (s)", "hand-over (s)",
-       "unload at (s)"},
-      {}};
+  ReportTable cargo{{"name", "mass (kg)", "x (m)", "y (m)", "z (m)", "load at (s)", "hand-over (s)",
+                     "unload at (s)"},
+                    {}};
   for (const CargoSpec& c : scenario.cargo)
     cargo.rows.push_back({c.name, formatNumber(c.mass), formatNumber(c.centre_of_gravity.x()),
                           formatNumber(c.centre_of_gravity.y()),
@@ -91,9 +89,8 @@ ReportSection historySection(const RunRecord& run) {
                 "time (s)",
                 "GM (m)",
                 {rowSeries(rows, "GM_T solid", [](const OutputRow& r) { return r.GM_T; }),
-                 rowSeries(rows, "GM_T fluid", [](const OutputRow& r) {
-                   return r.GM_T - r.free_surface_correction;
-                 })}};
+                 rowSeries(rows, "GM_T fluid",
+                           [](const OutputRow& r) { return r.GM_T - r.free_surface_correction; })}};
   ReportPlot mass{
       "Mass on board and crane hook load",
       "time (s)",
@@ -110,10 +107,9 @@ ReportSection comparisonSection(const ComparisonResult& comparison) {
   ReportTable errors{
       {"model", "channel", "window", "t (s)", "max |model - sim|", "RMS", "max |sim|"}, {}};
   for (const ErrorMetric& m : comparison.metrics)
-    errors.rows.push_back({m.model, m.channel, m.window,
-                           formatNumber(m.t_start) + " - " + formatNumber(m.t_end),
-                           formatNumber(m.max_abs), formatNumber(m.rms),
-                           formatNumber(m.sim_max_abs)});
+    errors.rows.push_back(
+        {m.model, m.channel, m.window, formatNumber(m.t_start) + " - " + formatNumber(m.t_end),
+         formatNumber(m.max_abs), formatNumber(m.rms), formatNumber(m.sim_max_abs)});
   std::vector<ReportBlock> blocks = {
       ReportText{"Motions relative to the equilibrium at t = 0; errors in deg (roll, "
                  "pitch) and m (heave).",

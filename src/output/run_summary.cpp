@@ -109,8 +109,9 @@ JsonValue eventsJson(const RunRecord& run) {
 JsonValue extremesJson(const std::vector<OutputRow>& rows) {
   const Extreme heel = findMaxHeel(rows);
   const Extreme trim = findExtreme(rows, [](const OutputRow& r) { return r.eta[kPitch]; });
-  const Extreme draft = findExtreme(
-      rows, [](const OutputRow& r) { return std::max({r.draft_mid, r.draft_fwd, r.draft_aft}); });
+  const Extreme draft = findExtreme(rows, [](const OutputRow& r) {
+    return std::max({r.draft_mid, r.draft_fwd, r.draft_aft});
+  });
   const Extreme hook = findExtreme(rows, [](const OutputRow& r) { return r.hook_load; });
   Extreme gm{rows.front().GM_T - rows.front().free_surface_correction, rows.front().time};
   for (const OutputRow& r : rows) {
@@ -213,8 +214,8 @@ JsonValue makeRunSummary(const RunRecord& run) {
 }
 
 std::vector<std::string> summaryColumns() {
-  return {"final_mass_kg",     "max_heel_deg", "max_heel_time_s", "final_heel_deg",
-          "final_draft_mid_m", "final_gm_t_m"};
+  return {"final_mass_kg",  "max_heel_deg",      "max_heel_time_s",
+          "final_heel_deg", "final_draft_mid_m", "final_gm_t_m"};
 }
 
 std::vector<double> summaryValues(const std::vector<OutputRow>& rows) {
@@ -222,7 +223,8 @@ std::vector<double> summaryValues(const std::vector<OutputRow>& rows) {
     return std::vector<double>(summaryColumns().size(), std::numeric_limits<double>::quiet_NaN());
   const OutputRow& last = rows.back();
   const Extreme heel = findMaxHeel(rows);
-  return {last.mass.mass,   radToDeg(heel.value), heel.time, radToDeg(last.eta[kRoll]),
+  return {last.mass.mass, radToDeg(heel.value),
+          heel.time,      radToDeg(last.eta[kRoll]),
           last.draft_mid, last.GM_T};
 }
 

@@ -72,8 +72,8 @@ ReportPlot makeGzPlot(const StaticConditions& conditions) {
 ReportTable makeLoadingTable(const StaticConditions& conditions) {
   ReportTable table{{"quantity", "t = 0", "all cargo on board"}, {}};
   const auto row = [&](const std::string& name, double before, double after) {
-    table.rows.push_back({name, formatNumber(before),
-                          conditions.after_error.empty() ? formatNumber(after) : "-"});
+    table.rows.push_back(
+        {name, formatNumber(before), conditions.after_error.empty() ? formatNumber(after) : "-"});
   };
   const HydrostaticTable& b = conditions.before;
   const HydrostaticTable& a = conditions.after;

@@ -166,8 +166,8 @@ std::vector<double> defaultAddedRollInertias(const PaperStudyAssumptions& assump
 }
 
 BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& a, double V, double rho,
-                                    double cargo_mass, std::optional<double> L_xx,
-                                    std::optional<double> L_x) {
+                                     double cargo_mass, std::optional<double> L_xx,
+                                     std::optional<double> L_x) {
   const Case c{V, rho, cargo_mass, L_xx, L_x};
   BoxBargeInput in;
   in.L = hullLength(a, c.V);

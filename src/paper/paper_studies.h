@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "src/core/conventions.h"
 #include "src/analytic/box_barge.h"
 #include "src/analytic/motion_history.h"
+#include "src/core/conventions.h"
 
 namespace shipmotion {
 
@@ -84,9 +84,8 @@ StudyTimeHistories studyTimeHistories(const PaperStudyAssumptions& assumptions,
 // the box barge of model B for one point of a study: the assumptions' hull at volume V (m^3)
 // in water of density rho (kg/m^3), cargo_mass (kg) landed at t = 0 at p_BC, the roll
 // inertias L_xx, L_x (kg m^2) when given, and the constant heeling moment M_kr.
-BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& assumptions, double V,
-                                     double rho, double cargo_mass,
-                                     std::optional<double> L_xx = std::nullopt,
+BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& assumptions, double V, double rho,
+                                     double cargo_mass, std::optional<double> L_xx = std::nullopt,
                                      std::optional<double> L_x = std::nullopt);
 
 // the default grids of the figures.

@@ -29,9 +29,11 @@ void readHandOvers(const InputNode& node, CargoSpec* c) {
   if (const auto unload = node.optionalChild("unload")) {
     c->unload = readHandOver(*unload);
     if (c->unload->time < c->load.time + c->load.duration)
-      unload->child("time", "").fail("the unload must start after the load ends (load.time + "
-                                     "load.duration = " +
-                                     formatNumber(c->load.time + c->load.duration) + " s)");
+      unload->child("time", "")
+          .fail(
+              "the unload must start after the load ends (load.time + "
+              "load.duration = " +
+              formatNumber(c->load.time + c->load.duration) + " s)");
   }
 }
 
@@ -73,11 +75,11 @@ void checkCargoOverHull(const InputNode& item_node, const CargoSpec& c, const Hu
     breadth_text = "(B/2)(1 - (2x/L)^2) = " + formatNumber(half_breadth) + " m at this x";
   }
   if (std::fabs(x) <= half_length && std::fabs(y) <= half_breadth) return;
-  item_node.child("centre_of_gravity", "").fail(
-      "the centre of cargo item '" + c.name + "' lies outside the hull's footprint (|x| <= " +
-      formatNumber(half_length) + " m, |y| <= " + breadth_text + "); set " +
-      item_node.getPath() +
-      ".allow_outside_footprint: true for an item that overhangs on purpose");
+  item_node.child("centre_of_gravity", "")
+      .fail("the centre of cargo item '" + c.name +
+            "' lies outside the hull's footprint (|x| <= " + formatNumber(half_length) +
+            " m, |y| <= " + breadth_text + "); set " + item_node.getPath() +
+            ".allow_outside_footprint: true for an item that overhangs on purpose");
 }
 
 // one crane lifts one item at a time: its hand-overs with a duration must not overlap
@@ -103,11 +105,12 @@ void checkHandOvers(const InputNode& cargo_node, const std::vector<CargoSpec>& c
       if (lifts[k].begin < lifts[k - 1].end) {
         const Lift& a = lifts[k - 1];
         const Lift& b = lifts[k];
-        cargo_node.element(b.item).child(b.what, "").fail(
-            "hand-over on crane '" + crane + "' from " + formatNumber(b.begin) + " to " +
-            formatNumber(b.end) + " s overlaps the " + a.what + " of '" + cargo[a.item].name +
-            "' (" + formatNumber(a.begin) + " to " + formatNumber(a.end) +
-            " s); one crane lifts one item at a time (give 'crane:' names for several)");
+        cargo_node.element(b.item)
+            .child(b.what, "")
+            .fail("hand-over on crane '" + crane + "' from " + formatNumber(b.begin) + " to " +
+                  formatNumber(b.end) + " s overlaps the " + a.what + " of '" + cargo[a.item].name +
+                  "' (" + formatNumber(a.begin) + " to " + formatNumber(a.end) +
+                  " s); one crane lifts one item at a time (give 'crane:' names for several)");
       }
     }
   }

@@ -12,8 +12,7 @@ namespace {
 
 // the spectrum keys of jonswap and pierson_moskowitz waves
 void readSpectrum(const InputNode& node, const std::string& type, WaveSpec* waves) {
-  waves->type = type == "jonswap" ? WaveSpec::Type::kJonswap
-                                  : WaveSpec::Type::kPiersonMoskowitz;
+  waves->type = type == "jonswap" ? WaveSpec::Type::kJonswap : WaveSpec::Type::kPiersonMoskowitz;
   waves->significant_height = rangedNumber(node, "significant_height", positive("m"));
   waves->peak_period = rangedNumber(node, "peak_period", positive("s"));
   waves->gamma =
@@ -27,8 +26,8 @@ void readSpectrum(const InputNode& node, const std::string& type, WaveSpec* wave
 WaveSpec readWaves(const InputNode& node) {
   node.requireMap("wave description");
   WaveSpec waves;
-  const std::string type = node.child("type", "wave type").asChoice(
-      {"none", "regular", "jonswap", "pierson_moskowitz"});
+  const std::string type =
+      node.child("type", "wave type").asChoice({"none", "regular", "jonswap", "pierson_moskowitz"});
   std::vector<std::string> common = {"type", "heading_deg", "water_depth", "ramp_time"};
   if (type == "none") {
     node.checkKeys({"type"});
@@ -47,8 +46,8 @@ WaveSpec readWaves(const InputNode& node) {
     node.checkKeys(common);
     readSpectrum(node, type, &waves);
   }
-  waves.heading = degToRad(rangedNumberOr(node, "heading_deg", {-360.0, 360.0, false, false,
-                                                                "deg"}, 180.0));
+  waves.heading =
+      degToRad(rangedNumberOr(node, "heading_deg", {-360.0, 360.0, false, false, "deg"}, 180.0));
   waves.water_depth = rangedNumberOr(node, "water_depth", nonNegative("m; 0 = deep water"), 0.0);
   waves.ramp_time = rangedNumberOr(node, "ramp_time", nonNegative("s"), 0.0);
   return waves;
@@ -63,8 +62,8 @@ EnvironmentSpec readEnvironment(const std::optional<InputNode>& node) {
   node->checkKeys({"water_density", "gravity", "waves"});
   env.water_density =
       rangedNumberOr(*node, "water_density", waterDensityRange(), kDefaultWaterDensity);
-  env.gravity = rangedNumberOr(*node, "gravity", {0.0, 30.0, true, false, "m/s^2"},
-                               kDefaultGravity);
+  env.gravity =
+      rangedNumberOr(*node, "gravity", {0.0, 30.0, true, false, "m/s^2"}, kDefaultGravity);
   if (const auto waves = node->optionalChild("waves")) env.waves = readWaves(*waves);
   return env;
 }

@@ -15,17 +15,17 @@ namespace shipmotion {
 struct WaveSpec {
   enum class Type { kNone, kRegular, kJonswap, kPiersonMoskowitz };
   Type type = Type::kNone;
-  double amplitude = 0.0;          // m (regular)
-  double period = 0.0;             // s (regular)
-  double heading = kPi;            // rad, direction the waves travel to (PHYSICS.md 1)
-  double phase = 0.0;              // rad (regular)
-  double significant_height = 0.0; // m, Hs (spectra)
-  double peak_period = 0.0;        // s, Tp (spectra)
-  double gamma = 3.3;              // JONSWAP peak enhancement, >= 1
-  int components = 100;            // spectral components, >= 1
-  unsigned seed = 1;               // random phases and frequencies
-  double water_depth = 0.0;        // m; 0 = deep water
-  double ramp_time = 0.0;          // s, smooth start of the wave loads
+  double amplitude = 0.0;           // m (regular)
+  double period = 0.0;              // s (regular)
+  double heading = kPi;             // rad, direction the waves travel to (PHYSICS.md 1)
+  double phase = 0.0;               // rad (regular)
+  double significant_height = 0.0;  // m, Hs (spectra)
+  double peak_period = 0.0;         // s, Tp (spectra)
+  double gamma = 3.3;               // JONSWAP peak enhancement, >= 1
+  int components = 100;             // spectral components, >= 1
+  unsigned seed = 1;                // random phases and frequencies
+  double water_depth = 0.0;         // m; 0 = deep water
+  double ramp_time = 0.0;           // s, smooth start of the wave loads
 };
 
 struct EnvironmentSpec {
@@ -47,8 +47,8 @@ struct HullSpec {
 
 // per-degree-of-freedom 6-vectors are ordered [surge, sway, heave, roll, pitch, yaw].
 struct DampingSpec {
-  Vector6 linear = Vector6::Zero();     // N s/m and N m s/rad
-  Vector6 quadratic = Vector6::Zero();  // N s^2/m^2 and N m s^2/rad^2
+  Vector6 linear = Vector6::Zero();          // N s/m and N m s/rad
+  Vector6 quadratic = Vector6::Zero();       // N s^2/m^2 and N m s^2/rad^2
   std::optional<double> roll_damping_ratio;  // zeta, adds 2 zeta sqrt(C44 (Ixx + A44))
 };
 
@@ -83,16 +83,16 @@ struct CargoSpec {
 
 struct TankSpec {
   std::string name;
-  Vector3 centre = Vector3::Zero();  // m in B, centre of the box
-  Vector3 size = Vector3::Zero();    // m, box
-  double initial_fill = 0.0;         // m^3
+  Vector3 centre = Vector3::Zero();             // m in B, centre of the box
+  Vector3 size = Vector3::Zero();               // m, box
+  double initial_fill = 0.0;                    // m^3
   double water_density = kDefaultWaterDensity;  // kg/m^3
 };
 
 struct TransferSpec {
-  std::string from;   // tank name, or "sea"
-  std::string to;     // tank name, or "sea"
-  double start = 0.0; // s
+  std::string from;        // tank name, or "sea"
+  std::string to;          // tank name, or "sea"
+  double start = 0.0;      // s
   double volume = 0.0;     // m^3
   double flow_rate = 0.0;  // m^3/s
 };
@@ -100,32 +100,33 @@ struct TransferSpec {
 struct LoadSpec {
   enum class Type { kHeelingMoment, kTrimmingMoment, kYawMoment, kForce, kMoment, kWind, kThrust };
   Type type = Type::kHeelingMoment;
-  std::string name;                   // column name in the outputs
-  TimeFunctionPtr value;              // N m or N (or a scale factor for kForce/kMoment);
-                                      // kWind: a dimensionless gust factor, default 1
-  std::string value_input;            // value as written in the file (compact JSON), for echoes
+  std::string name;                      // column name in the outputs
+  TimeFunctionPtr value;                 // N m or N (or a scale factor for kForce/kMoment);
+                                         // kWind: a dimensionless gust factor, default 1
+  std::string value_input;               // value as written in the file (compact JSON), for echoes
   Vector3 direction = Vector3::UnitX();  // kForce/kMoment: unit direction
-  bool world_frame = false;           // kForce/kMoment: direction fixed in W instead of B
-  Vector3 point = Vector3::Zero();    // kForce: point of application in B (m)
+  bool world_frame = false;              // kForce/kMoment: direction fixed in W instead of B
+  Vector3 point = Vector3::Zero();       // kForce: point of application in B (m)
   // kWind: steady wind pressure on a lateral area with a lever (IMO weather criterion)
-  double wind_speed = 0.0;      // m/s
-  double lateral_area = 0.0;    // m^2
-  double lever = 0.0;           // m, centre of the lateral area above the half draft
+  double wind_speed = 0.0;    // m/s
+  double lateral_area = 0.0;  // m^2
+  double lever = 0.0;         // m, centre of the lateral area above the half draft
 };
 
 struct SimulationSpec {
-  double duration = 60.0;         // s
-  double output_interval = 0.1;   // s
-  std::string integrator = "rk_merson";  // cpodes, rk_merson, rk_feldberg, rk3, verlet (default by benchmark)
+  double duration = 60.0;        // s
+  double output_interval = 0.1;  // s
+  std::string integrator =
+      "rk_merson";  // cpodes, rk_merson, rk_feldberg, rk3, verlet (default by benchmark)
   double accuracy = 1e-6;
   bool start_at_equilibrium = true;
   Vector3 initial_offset = Vector3::Zero();  // [roll rad, pitch rad, heave m] from equilibrium
-  double capsize_heel = kPi / 2;  // rad, stop when |heel| exceeds it
+  double capsize_heel = kPi / 2;             // rad, stop when |heel| exceeds it
 };
 
 struct Scenario {
   std::string name;
-  std::string file;  // the scenario file it was read from (for messages), may be empty
+  std::string file;         // the scenario file it was read from (for messages), may be empty
   std::string description;  // free text for the report
   EnvironmentSpec environment;
   VesselSpec vessel;

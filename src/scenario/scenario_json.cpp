@@ -86,9 +86,9 @@ JsonValue vesselToJson(const VesselSpec& v) {
   vessel.set("inertia", inertia(v.inertia)).set("added_mass", dofMap(v.added_mass));
   JsonValue damping = JsonValue::object();
   damping.set("linear", dofMap(v.damping.linear)).set("quadratic", dofMap(v.damping.quadratic));
-  damping.set("roll_damping_ratio",
-              v.damping.roll_damping_ratio ? JsonValue(*v.damping.roll_damping_ratio)
-                                           : JsonValue());
+  damping.set("roll_damping_ratio", v.damping.roll_damping_ratio
+                                        ? JsonValue(*v.damping.roll_damping_ratio)
+                                        : JsonValue());
   vessel.set("damping", damping).set("surge_form_factor", v.surge_form_factor);
   return vessel;
 }
@@ -137,9 +137,7 @@ JsonValue loadToJson(const LoadSpec& l) {
   item.set("name", l.name).set("value", JsonValue::raw(l.value_input));
   switch (l.type) {
     case LoadSpec::Type::kForce:
-    case LoadSpec::Type::kThrust:
-      item.set("point", vec(l.point));
-      [[fallthrough]];
+    case LoadSpec::Type::kThrust: item.set("point", vec(l.point)); [[fallthrough]];
     case LoadSpec::Type::kMoment:
       item.set("direction", vec(l.direction)).set("frame", l.world_frame ? "world" : "body");
       break;

@@ -99,8 +99,7 @@ HullMesh buildHullMesh(const Scenario& scenario) {
       case HullSpec::Type::kWigley:
         return makeWigleyHull(hull.length, hull.beam, hull.draft, hull.depth,
                               hull.resolution > 0 ? hull.resolution : 40);
-      case HullSpec::Type::kStl:
-        return readStl(hull.file);
+      case HullSpec::Type::kStl: return readStl(hull.file);
     }
   } catch (const std::exception& error) {
     fail(scenario, std::string("vessel.hull: ") + error.what());
@@ -179,8 +178,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   vm.water_density = rho;
   vm.gravity = g;
   // added mass is given about the lightship G, in B axes
-  vm.added_mass_Bo =
-      shiftInertiaMatrix(Matrix6(vessel.added_mass.asDiagonal()), vm.lightship.p_BG);
+  vm.added_mass_Bo = shiftInertiaMatrix(Matrix6(vessel.added_mass.asDiagonal()), vm.lightship.p_BG);
   vm.damping.linear = vessel.damping.linear;
   vm.damping.quadratic = vessel.damping.quadratic;
   vm.damping.p_BR = vm.lightship.p_BG;
@@ -269,7 +267,8 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
         wave.period = waves.period;
         wave.heading = waves.heading;
         wave.phase = waves.phase;
-        model.waves = std::make_shared<WaveField>(makeRegularWaveField(wave, depth, g, waves.ramp_time));
+        model.waves =
+            std::make_shared<WaveField>(makeRegularWaveField(wave, depth, g, waves.ramp_time));
       } else {
         IrregularSea sea;
         sea.spectrum = waves.type == WaveSpec::Type::kJonswap ? SpectrumType::kJonswap
@@ -280,7 +279,8 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
         sea.heading = waves.heading;
         sea.components = waves.components;
         sea.seed = waves.seed;
-        model.waves = std::make_shared<WaveField>(makeIrregularWaveField(sea, depth, g, waves.ramp_time));
+        model.waves =
+            std::make_shared<WaveField>(makeIrregularWaveField(sea, depth, g, waves.ramp_time));
       }
       vm.loads.push_back(std::make_shared<FroudeKrylovLoad>(vm.mesh, model.waves, rho));
     } catch (const std::invalid_argument& error) {
@@ -324,8 +324,8 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
     try {
       start = findEquilibrium(*vm.mesh, model.initial_loading, rho, g, upright);
     } catch (const std::exception& error) {
-      fail(scenario, "the upright start (" + describe(model.initial_loading) +
-                         "): " + error.what());
+      fail(scenario,
+           "the upright start (" + describe(model.initial_loading) + "): " + error.what());
     }
   }
   const Vector3& p_BG = model.initial_loading.p_BG;

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "src/loading/cargo_plan.h"
 #include "src/hydrostatics/hydrostatic_table.h"
+#include "src/loading/cargo_plan.h"
 #include "src/scenario/scenario.h"
 #include "src/simulation/simulator.h"
 #include "src/simulation/vessel_model.h"
@@ -37,14 +37,14 @@ struct ScenarioModel {
   VesselModel vessel;
   SimulationOptions options;
   std::shared_ptr<const CargoPlan> plan;  // never null, may be empty (vessel.cargo is null then)
-  MassProperties initial_loading;  // at t = 0, in B
-  MassProperties final_loading;    // every item on board, tanks at the end of the transfers
-  double all_on_board_time = 0.0;  // s, when the last item's load hand-over ends
-  HydrostaticTable initial_table;  // at t = 0 (free-surface moment of the tanks at t = 0)
-  double roll_damping_from_ratio = 0.0;  // N m s/rad added to b44 by roll_damping_ratio
+  MassProperties initial_loading;         // at t = 0, in B
+  MassProperties final_loading;           // every item on board, tanks at the end of the transfers
+  double all_on_board_time = 0.0;         // s, when the last item's load hand-over ends
+  HydrostaticTable initial_table;         // at t = 0 (free-surface moment of the tanks at t = 0)
+  double roll_damping_from_ratio = 0.0;   // N m s/rad added to b44 by roll_damping_ratio
   std::vector<LoadChannel> load_channels;
   std::shared_ptr<const WaveField> waves;  // null in calm water
-  std::vector<std::string> warnings;  // parts of the scenario not modelled, said plainly
+  std::vector<std::string> warnings;       // parts of the scenario not modelled, said plainly
 };
 
 // throws ScenarioError naming the scenario file and the value for combinations that only

@@ -60,10 +60,11 @@ void checkBoxHullFloats(const InputNode& root, const Scenario& s) {
   const HullSpec& h = s.vessel.hull;
   const double capacity = s.environment.water_density * h.length * h.beam * h.depth;
   if (mass >= capacity)
-    root.child("vessel", "").child("mass", "").fail(
-        "lightship + all cargo + ballast = " + formatNumber(mass) +
-        " kg, but the box hull displaces at most rho L B D = " + formatNumber(capacity) +
-        " kg: it would sink");
+    root.child("vessel", "")
+        .child("mass", "")
+        .fail("lightship + all cargo + ballast = " + formatNumber(mass) +
+              " kg, but the box hull displaces at most rho L B D = " + formatNumber(capacity) +
+              " kg: it would sink");
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 namespace shipmotion::scenario_input {
 
 // keys of the per-degree-of-freedom maps, in Vector6 order
-inline const std::vector<std::string> kDofNames = {"surge", "sway", "heave",
+inline const std::vector<std::string> kDofNames = {"surge", "sway",  "heave",
                                                    "roll",  "pitch", "yaw"};
 
 // the loads' type words

@@ -23,8 +23,8 @@ double readOutputInterval(const InputNode& node, const SimulationSpec& sim) {
          : std::min(sim.output_interval, sim.duration);
   const double rows = sim.duration / interval;
   if (rows > 1e7)
-    node.child("output_interval", "").fail("gives " + formatNumber(rows) +
-                                           " output rows; at most 1e7");
+    node.child("output_interval", "")
+        .fail("gives " + formatNumber(rows) + " output rows; at most 1e7");
   return interval;
 }
 
@@ -43,18 +43,18 @@ SimulationSpec readSimulation(const std::optional<InputNode>& node) {
   SimulationSpec sim;
   if (!node) return sim;
   node->requireMap("simulation");
-  node->checkKeys({"duration", "output_interval", "integrator", "accuracy",
-                   "start_at_equilibrium", "initial_offset", "capsize_heel_deg"});
+  node->checkKeys({"duration", "output_interval", "integrator", "accuracy", "start_at_equilibrium",
+                   "initial_offset", "capsize_heel_deg"});
   sim.duration = rangedNumberOr(*node, "duration", {0.0, 1e7, true, false, "s"}, sim.duration);
   sim.output_interval = readOutputInterval(*node, sim);
   if (const auto i = node->optionalChild("integrator")) sim.integrator = i->asChoice(kIntegrators);
-  sim.accuracy = rangedNumberOr(*node, "accuracy", {0.0, 0.1, true, false, "relative"},
-                                sim.accuracy);
+  sim.accuracy =
+      rangedNumberOr(*node, "accuracy", {0.0, 0.1, true, false, "relative"}, sim.accuracy);
   sim.start_at_equilibrium = boolOr(*node, "start_at_equilibrium", sim.start_at_equilibrium);
   if (const auto off = node->optionalChild("initial_offset"))
     sim.initial_offset = readInitialOffset(*off);
-  sim.capsize_heel = degToRad(
-      rangedNumberOr(*node, "capsize_heel_deg", {0.0, 180.0, true, false, "deg"}, 90.0));
+  sim.capsize_heel =
+      degToRad(rangedNumberOr(*node, "capsize_heel_deg", {0.0, 180.0, true, false, "deg"}, 90.0));
   return sim;
 }
 

@@ -24,10 +24,9 @@ TankSpec readTank(const InputNode& node, double default_density) {
   t.centre = node.child("centre", "[x, y, z] of the box centre in m in B").asVector3("[x, y, z] m");
   t.size = readBoxSize(node);
   const double capacity = t.size.prod();
-  t.initial_fill = rangedNumberOr(node, "initial_volume",
-                                  {0.0, capacity, false, false, "m^3, at most the tank volume " +
-                                                                     formatNumber(capacity)},
-                                  0.0);
+  t.initial_fill = rangedNumberOr(
+      node, "initial_volume",
+      {0.0, capacity, false, false, "m^3, at most the tank volume " + formatNumber(capacity)}, 0.0);
   t.water_density = rangedNumberOr(node, "density", waterDensityRange(), default_density);
   return t;
 }
@@ -86,13 +85,13 @@ void checkTankLevels(const InputNode& transfers_node, const std::vector<TankSpec
       const double capacity = tank.size.prod();
       const double tol = 1e-9 * std::max(1.0, capacity);
       if (volume < -tol)
-        transfers_node.element(last).fail("tank '" + tank.name + "' would run dry at t = " +
-                                          formatNumber(t) + " s (volume " + formatNumber(volume) +
-                                          " m^3)");
+        transfers_node.element(last).fail("tank '" + tank.name +
+                                          "' would run dry at t = " + formatNumber(t) +
+                                          " s (volume " + formatNumber(volume) + " m^3)");
       if (volume > capacity + tol)
-        transfers_node.element(last).fail("tank '" + tank.name + "' would overflow at t = " +
-                                          formatNumber(t) + " s (" + formatNumber(volume) +
-                                          " m^3 > capacity " + formatNumber(capacity) + " m^3)");
+        transfers_node.element(last).fail(
+            "tank '" + tank.name + "' would overflow at t = " + formatNumber(t) + " s (" +
+            formatNumber(volume) + " m^3 > capacity " + formatNumber(capacity) + " m^3)");
     }
   }
 }

@@ -35,11 +35,12 @@ TimeFunctionPtr readTimeFunction(const InputNode& node) {
     return makeConstant(value);
   }
   if (!node.isMap())
-    node.fail("expected a number or a time function {type: constant|step|ramp|sine|cosine|"
-              "table|sum|scale, ...}");
+    node.fail(
+        "expected a number or a time function {type: constant|step|ramp|sine|cosine|"
+        "table|sum|scale, ...}");
   const std::string type =
-      node.child("type", "time function type").asChoice(
-          {"constant", "step", "ramp", "sine", "cosine", "table", "sum", "scale"});
+      node.child("type", "time function type")
+          .asChoice({"constant", "step", "ramp", "sine", "cosine", "table", "sum", "scale"});
   if (type == "constant") {
     node.checkKeys({"type", "value"});
     return makeConstant(requiredNumber(node, "value", "the constant value"));
@@ -97,8 +98,7 @@ TimeFunctionPtr readTimeFunction(const InputNode& node) {
     const InputNode file = node.child("file", "CSV file name, relative to the scenario file");
     std::filesystem::path path(file.asString());
     if (path.is_relative()) path = std::filesystem::path(node.getBaseDirectory()) / path;
-    if (!std::filesystem::is_regular_file(path))
-      file.fail("no such file: " + path.string());
+    if (!std::filesystem::is_regular_file(path)) file.fail("no such file: " + path.string());
     const std::string column = node.has("column") ? node.child("column", "").asString() : "";
     return located(file, [&] { return makeTableFromCsv(path.string(), column); });
   }

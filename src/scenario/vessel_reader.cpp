@@ -125,8 +125,8 @@ Matrix3 readInertia(const InputNode& node) {
 
 VesselSpec readVessel(const InputNode& node) {
   node.requireMap("vessel");
-  node.checkKeys({"hull", "mass", "centre_of_gravity", "radii_of_gyration", "inertia",
-                  "added_mass", "damping", "surge_form_factor"});
+  node.checkKeys({"hull", "mass", "centre_of_gravity", "radii_of_gyration", "inertia", "added_mass",
+                  "damping", "surge_form_factor"});
   VesselSpec vessel;
   vessel.hull = readHull(node.child("hull", "hull: {type: box|wigley|stl, ...}"));
   vessel.mass = rangedNumber(node, "mass", positive("kg, lightship"));
@@ -137,9 +137,8 @@ VesselSpec readVessel(const InputNode& node) {
   if (const auto a = node.optionalChild("added_mass"))
     vessel.added_mass = readDofMap(*a, "kg for surge, sway, heave; kg m^2 for roll, pitch, yaw");
   if (const auto d = node.optionalChild("damping")) vessel.damping = readDamping(*d);
-  vessel.surge_form_factor = rangedNumberOr(node, "surge_form_factor",
-                                            {-1.0, 5.0, false, false, "< 0 turns resistance off"},
-                                            0.0);
+  vessel.surge_form_factor = rangedNumberOr(
+      node, "surge_form_factor", {-1.0, 5.0, false, false, "< 0 turns resistance off"}, 0.0);
   return vessel;
 }
 

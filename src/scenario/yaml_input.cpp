@@ -83,10 +83,10 @@ InputNode InputNode::parseFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const bool exists = std::filesystem::exists(path);
-    throw ScenarioError(path + ": cannot read the file (" +
-                        (exists ? std::string("permission denied or not a file")
-                                : std::string("no such file")) +
-                        ")");
+    throw ScenarioError(
+        path + ": cannot read the file (" +
+        (exists ? std::string("permission denied or not a file") : std::string("no such file")) +
+        ")");
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -166,8 +166,8 @@ InputNode InputNode::child(const std::string& key, const std::string& what) cons
   auto found = optionalChild(key);
   if (!found) {
     const std::string where = path_.empty() ? std::string("(top level)") : path_;
-    throw ScenarioError(getLocation() + ": " + where + ": missing required key '" + key +
-                        "' (" + what + ")");
+    throw ScenarioError(getLocation() + ": " + where + ": missing required key '" + key + "' (" +
+                        what + ")");
   }
   if (found->node_.IsNull()) found->fail("empty value; expected " + what);
   return *found;
@@ -196,8 +196,7 @@ double InputNode::asDouble() const {
   errno = 0;
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-      !std::isfinite(value))
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
     fail("expected a finite number");
   // strtod takes hex and "inf"/"nan" spellings; YAML readers should not
   for (char c : text)

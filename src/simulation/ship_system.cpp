@@ -44,7 +44,8 @@ ShipSystem::ShipSystem(const VesselModel& model)
   }
   for (const auto& load : model.loads) vessel_force_->addLoad(load);
   if (model.cargo && !model.cargo->empty()) {
-    const SimTK::Body::Rigid empty_slot(SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
+    const SimTK::Body::Rigid empty_slot(
+        SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
     for (const auto& item : model.cargo->getItems()) {
       item_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(item.properties.p_BG)), empty_slot,
                                SimTK::Transform());

@@ -42,8 +42,7 @@ struct RowContext {
 
 // a row from the hull's motion; `state` (may be null) is the exact state at that time,
 // needed only for the energy
-OutputRow makeRow(const RowContext& context, const HullMotion& motion,
-                  const SimTK::State* state) {
+OutputRow makeRow(const RowContext& context, const HullMotion& motion, const SimTK::State* state) {
   const ShipSystem& ship = context.ship;
   OutputRow row;
   row.time = motion.time;
@@ -55,8 +54,8 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion,
   if (context.record_energy && state != nullptr) row.energy = ship.calcTotalEnergy(*state);
 
   const VesselModel& model = ship.getModel();
-  row.mass = model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time)
-                         : model.lightship;
+  row.mass =
+      model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time) : model.lightship;
   // draft at x: from the keel point (x, 0, 0) along z_B up to the water plane, the way
   // draft marks read (and as in the hydrostatic table)
   const auto draft = [&](double x) {
@@ -226,13 +225,12 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
       out << "the state became non-finite (NaN or infinite) at t = " << row.time << " s";
       stop(StopReason::kNotFinite, out.str());
     } else if (row.submerged_volume >= hull_volume * (1.0 - 1e-9)) {
-      out << "the vessel sank at t = " << row.time << " s: the whole hull ("
-          << hull_volume << " m^3) is under water";
+      out << "the vessel sank at t = " << row.time << " s: the whole hull (" << hull_volume
+          << " m^3) is under water";
       stop(StopReason::kSinking, out.str());
     } else if (std::abs(row.eta[kRoll]) > options.capsize_heel) {
-      out << "the vessel capsized at t = " << row.time << " s: heel "
-          << radToDeg(row.eta[kRoll]) << " deg exceeds the capsize limit "
-          << radToDeg(options.capsize_heel) << " deg";
+      out << "the vessel capsized at t = " << row.time << " s: heel " << radToDeg(row.eta[kRoll])
+          << " deg exceeds the capsize limit " << radToDeg(options.capsize_heel) << " deg";
       stop(StopReason::kCapsize, out.str());
     }
     if (result.stop_reason == StopReason::kCompleted && options.observer &&
@@ -268,9 +266,8 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
 
   size_t next_event = 0;
   while (running) {
-    const double t_event = next_event < result.event_times.size()
-                               ? result.event_times[next_event]
-                               : SimTK::Infinity;
+    const double t_event =
+        next_event < result.event_times.size() ? result.event_times[next_event] : SimTK::Infinity;
     const double segment_end = std::min(t_event, options.duration);
     // integrate the continuous interval up to the next event (or the end)
     try {
@@ -294,8 +291,7 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
         ++next_event;
       }
     } catch (const std::exception& error) {
-      stop(StopReason::kIntegratorFailure,
-           std::string("the integrator failed: ") + error.what());
+      stop(StopReason::kIntegratorFailure, std::string("the integrator failed: ") + error.what());
       break;
     }
     emitRowsBefore(previous, segment_end + 2 * kTimeTolerance);

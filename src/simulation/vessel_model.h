@@ -7,16 +7,16 @@
 
 #include "forces/damping_force.h"
 #include "forces/hull_load.h"
-#include "src/loading/cargo_plan.h"
-#include "src/geometry/hull_mesh.h"
 #include "src/core/mass_properties.h"
+#include "src/geometry/hull_mesh.h"
+#include "src/loading/cargo_plan.h"
 
 namespace shipmotion {
 
 struct VesselModel {
   std::shared_ptr<const HullMesh> mesh;
-  MassProperties lightship;                  // the hull's own rigid mass, in B
-  Matrix6 added_mass_Bo = Matrix6::Zero();   // about Bo, in B (see forces/added_mass.h)
+  MassProperties lightship;                 // the hull's own rigid mass, in B
+  Matrix6 added_mass_Bo = Matrix6::Zero();  // about Bo, in B (see forces/added_mass.h)
   DampingCoefficients damping;
   double water_density = kDefaultWaterDensity;  // kg/m^3
   double gravity = kDefaultGravity;             // m/s^2

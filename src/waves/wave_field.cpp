@@ -14,7 +14,8 @@ namespace shipmotion {
 namespace {
 
 void checkDepthAndGravity(const std::string& where, double depth, double gravity) {
-  if (!(depth > 0.0) || std::isnan(depth)) throwInvalidInput(where, "depth (m)", depth, "> 0 or deep");
+  if (!(depth > 0.0) || std::isnan(depth))
+    throwInvalidInput(where, "depth (m)", depth, "> 0 or deep");
   if (!(gravity > 0.0) || !std::isfinite(gravity)) {
     throwInvalidInput(where, "gravity (m/s^2)", gravity, "finite, > 0");
   }
@@ -102,8 +103,10 @@ WaveField::WaveField(std::vector<WaveComponent> components, double depth, double
     if (!(c.omega > 0.0) || !std::isfinite(c.omega)) {
       throwInvalidInput("wave field", name + " omega (rad/s)", c.omega, "> 0, finite");
     }
-    if (!std::isfinite(c.heading)) throwInvalidInput("wave field", name + " heading", c.heading, "finite");
-    if (!std::isfinite(c.phase)) throwInvalidInput("wave field", name + " phase", c.phase, "finite");
+    if (!std::isfinite(c.heading))
+      throwInvalidInput("wave field", name + " heading", c.heading, "finite");
+    if (!std::isfinite(c.phase))
+      throwInvalidInput("wave field", name + " phase", c.phase, "finite");
     c.wave_number = solveWaveNumber(c.omega, depth_, gravity_);
   }
 }
@@ -150,7 +153,8 @@ double WaveSnapshot::calcPressureHead(const Vector3& p_W) const {
   for (const Term& c : terms_) {
     // cosh(k (z + h)) / cosh(k h) written with decaying exponentials only
     double Z = std::exp(c.k * z);
-    if (!deep) Z *= (1.0 + std::exp(-2.0 * c.k * (z + depth_))) / (1.0 + std::exp(-2.0 * c.k * depth_));
+    if (!deep)
+      Z *= (1.0 + std::exp(-2.0 * c.k * (z + depth_))) / (1.0 + std::exp(-2.0 * c.k * depth_));
     head += c.amplitude * Z * std::cos(c.kx * p_W.x() + c.ky * p_W.y() + c.phase);
   }
   return head;
@@ -197,10 +201,11 @@ WaveField makeRegularWaveField(const RegularWave& wave, double depth, double gra
 
 WaveField makeIrregularWaveField(const IrregularSea& sea, double depth, double gravity,
                                  double ramp_time) {
-  const std::string where = sea.spectrum == SpectrumType::kJonswap ? "JONSWAP sea"
-                                                                   : "Pierson-Moskowitz sea";
+  const std::string where =
+      sea.spectrum == SpectrumType::kJonswap ? "JONSWAP sea" : "Pierson-Moskowitz sea";
   checkSpectrumInput(where, sea.Hs, sea.Tp);
-  if (sea.spectrum == SpectrumType::kJonswap && (!(sea.gamma >= 1.0) || !std::isfinite(sea.gamma))) {
+  if (sea.spectrum == SpectrumType::kJonswap &&
+      (!(sea.gamma >= 1.0) || !std::isfinite(sea.gamma))) {
     throwInvalidInput(where, "gamma", sea.gamma, ">= 1, finite");
   }
   if (sea.components < 1) throwInvalidInput(where, "components", sea.components, ">= 1");
@@ -209,7 +214,7 @@ WaveField makeIrregularWaveField(const IrregularSea& sea, double depth, double g
   }
   if (!(sea.omega_max_factor > sea.omega_min_factor) || !std::isfinite(sea.omega_max_factor)) {
     throwInvalidInput(where, "omega_max_factor", sea.omega_max_factor,
-                 "> omega_min_factor (" + std::to_string(sea.omega_min_factor) + "), finite");
+                      "> omega_min_factor (" + std::to_string(sea.omega_min_factor) + "), finite");
   }
   const double wp = 2.0 * kPi / sea.Tp;
   const double w_min = sea.omega_min_factor * wp;

@@ -74,14 +74,14 @@ enum class SpectrumType { kPiersonMoskowitz, kJonswap };
 
 struct IrregularSea {
   SpectrumType spectrum = SpectrumType::kJonswap;
-  double Hs = 0.0;                  // significant wave height (m), >= 0
-  double Tp = 10.0;                 // peak period (s), > 0
-  double gamma = 3.3;               // JONSWAP peak enhancement, >= 1 (unused for PM)
-  double heading = kPi;             // rad, long-crested
-  int components = 100;             // N >= 1
-  std::uint32_t seed = 1;           // std::mt19937 seed
-  double omega_min_factor = 0.5;    // omega_min / omega_p, > 0
-  double omega_max_factor = 3.0;    // omega_max / omega_p, > omega_min_factor
+  double Hs = 0.0;                // significant wave height (m), >= 0
+  double Tp = 10.0;               // peak period (s), > 0
+  double gamma = 3.3;             // JONSWAP peak enhancement, >= 1 (unused for PM)
+  double heading = kPi;           // rad, long-crested
+  int components = 100;           // N >= 1
+  std::uint32_t seed = 1;         // std::mt19937 seed
+  double omega_min_factor = 0.5;  // omega_min / omega_p, > 0
+  double omega_max_factor = 3.0;  // omega_max / omega_p, > omega_min_factor
 };
 
 class WaveField {

@@ -63,9 +63,9 @@ TEST(Commands, DemoWritesAllFilesWithTheDocumentedHeaders) {
   const CliResult r = cli({"demo", "--out", dir});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::vector<std::string> documented = {
-      "time_s",    "x_m",     "y_m",     "z_m",     "roll_deg",    "pitch_deg",   "yaw_deg",
-      "u_m_s",     "v_m_s",   "w_m_s",   "p_deg_s", "q_deg_s",     "r_deg_s",     "mass_kg",
-      "xg_m",      "yg_m",    "zg_m",    "ixx_kg_m2",   "iyy_kg_m2",   "izz_kg_m2",   "draft_mid_m",
+      "time_s",      "x_m",         "y_m",    "z_m",       "roll_deg",  "pitch_deg", "yaw_deg",
+      "u_m_s",       "v_m_s",       "w_m_s",  "p_deg_s",   "q_deg_s",   "r_deg_s",   "mass_kg",
+      "xg_m",        "yg_m",        "zg_m",   "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "draft_mid_m",
       "draft_fwd_m", "draft_aft_m", "gm_t_m", "gm_l_m"};
   const std::vector<std::string> columns = header(dir + "/timeseries.csv");
   ASSERT_GE(columns.size(), documented.size());
@@ -79,25 +79,25 @@ TEST(Commands, DemoWritesAllFilesWithTheDocumentedHeaders) {
   ASSERT_GE(rows.getRowCount(), 1u);
   const double mass = 1.025e7;
   const double radii[3] = {7.0, 25.0, 25.0};
-  const size_t ixx = static_cast<size_t>(
-      std::find(columns.begin(), columns.end(), "ixx_kg_m2") - columns.begin());
+  const size_t ixx =
+      static_cast<size_t>(std::find(columns.begin(), columns.end(), "ixx_kg_m2") - columns.begin());
   for (size_t i = 0; i < 3; ++i) {
     const size_t column = ixx + i;
     const double expected = mass * radii[i] * radii[i];
     EXPECT_NEAR(std::stod(rows.getRow(0)[column]), expected, 1e-9 * expected) << columns[column];
   }
   const std::vector<std::string> comparison = header(dir + "/comparison.csv");
-  for (const char* column : {"time_s", "roll_sim_deg", "roll_paper_deg", "roll_paper_diff_deg",
-                             "roll_linear_deg", "roll_linear_diff_deg", "pitch_sim_deg",
-                             "heave_sim_m", "heave_linear_diff_m"})
+  for (const char* column :
+       {"time_s", "roll_sim_deg", "roll_paper_deg", "roll_paper_diff_deg", "roll_linear_deg",
+        "roll_linear_diff_deg", "pitch_sim_deg", "heave_sim_m", "heave_linear_diff_m"})
     EXPECT_NE(std::find(comparison.begin(), comparison.end(), column), comparison.end()) << column;
   const std::string summary = readFile(dir + "/summary.json");
   EXPECT_EQ(summary.rfind("{\n  \"complete\": true,", 0), 0u);
-  for (const char* key : {"\"scenario\"", "\"events\"", "\"final\"", "\"extremes\"",
-                          "\"max_heel\"", "\"static_equilibrium\"", "\"before_loading\"",
-                          "\"after_loading\"", "\"error_metrics\"", "\"first_10_percent\"",
-                          "\"whole_run\"", "\"run_info\"", "\"version\"", "\"integrator\"",
-                          "\"steps\"", "\"wall_time_s\"", "\"stop_reason\": \"completed\""})
+  for (const char* key :
+       {"\"scenario\"", "\"events\"", "\"final\"", "\"extremes\"", "\"max_heel\"",
+        "\"static_equilibrium\"", "\"before_loading\"", "\"after_loading\"", "\"error_metrics\"",
+        "\"first_10_percent\"", "\"whole_run\"", "\"run_info\"", "\"version\"", "\"integrator\"",
+        "\"steps\"", "\"wall_time_s\"", "\"stop_reason\": \"completed\""})
     EXPECT_TRUE(has(summary, key)) << key;
   const std::string report = readFile(dir + "/report.html");
   EXPECT_TRUE(has(report, "<svg"));
@@ -123,7 +123,8 @@ TEST(Commands, HydrostaticsWritesTablesAndGzCurve) {
   EXPECT_EQ(curve.getRow(80)[0], "80");
   // GZ at 5 deg: wall-sided sin(phi) (GM + BM tan^2(phi) / 2)
   const double phi = degToRad(5.0);
-  const double gz = std::sin(phi) * (3.0 + 1.0 / 6.0 + 20.0 / 3.0 * std::tan(phi) * std::tan(phi) / 2.0);
+  const double gz =
+      std::sin(phi) * (3.0 + 1.0 / 6.0 + 20.0 / 3.0 * std::tan(phi) * std::tan(phi) / 2.0);
   EXPECT_NEAR(std::stod(curve.getRow(5)[1]), gz, 1e-6);
 }
 

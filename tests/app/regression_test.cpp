@@ -27,10 +27,9 @@ const std::string kGolden = SHIPMOTION_TEST_DATA_DIR "/golden";
 // absolute tolerance per channel: the integrator's accuracy (1e-7) on motions of order
 // 1 deg and 0.1 m, with room for another platform's round-off
 const std::map<std::string, double> kTolerance = {
-    {"time_s", 1e-12},     {"z_m", 1e-5},         {"roll_deg", 2e-4},     {"pitch_deg", 1e-6},
-    {"mass_kg", 1e-6},     {"yg_m", 1e-9},        {"zg_m", 1e-9},         {"draft_mid_m", 1e-5},
-    {"gm_t_m", 1e-5},      {"gm_l_m", 1e-3},      {"hook_load_N", 1e-3},
-    {"heeling_moment_N_m", 1e-6}};
+    {"time_s", 1e-12}, {"z_m", 1e-5},    {"roll_deg", 2e-4},    {"pitch_deg", 1e-6},
+    {"mass_kg", 1e-6}, {"yg_m", 1e-9},   {"zg_m", 1e-9},        {"draft_mid_m", 1e-5},
+    {"gm_t_m", 1e-5},  {"gm_l_m", 1e-3}, {"hook_load_N", 1e-3}, {"heeling_moment_N_m", 1e-6}};
 
 std::map<std::string, std::vector<double>> readColumns(const CsvTable& table) {
   std::map<std::string, std::vector<double>> columns;
@@ -61,8 +60,8 @@ std::string Regression::out_dir_;
 std::map<std::string, std::vector<double>> Regression::run_;
 
 TEST_F(Regression, MatchesTheGoldenFilePerChannel) {
-  const auto golden = readColumns(
-      CsvTable::parse(readFile(kGolden + "/short_loading_timeseries.csv"), "golden"));
+  const auto golden =
+      readColumns(CsvTable::parse(readFile(kGolden + "/short_loading_timeseries.csv"), "golden"));
   ASSERT_EQ(golden.size(), kTolerance.size());
   for (const auto& [name, expected] : golden) {
     ASSERT_TRUE(run_.count(name)) << name;
@@ -85,7 +84,8 @@ TEST_F(Regression, EndsAtTheClosedFormStaticHeelAndDraft) {
   // net heeling moment (port down positive here): w g y - 1e6 N m
   const double lever = (w * g * y - 1.0e6) / (mass * g);
   double t = lever / GM;  // wall-sided: BM/2 t^3 + GM t = lever, by Newton
-  for (int i = 0; i < 20; ++i) t -= (BM / 2.0 * t * t * t + GM * t - lever) / (1.5 * BM * t * t + GM);
+  for (int i = 0; i < 20; ++i)
+    t -= (BM / 2.0 * t * t * t + GM * t - lever) / (1.5 * BM * t * t + GM);
   const double heel_deg = -radToDeg(std::atan(t));
   const double final_heel = run_.at("roll_deg").back();
   EXPECT_NEAR(final_heel, heel_deg, 0.01 * std::abs(heel_deg));  // decay residual < 1 %

@@ -72,8 +72,8 @@ TEST(AddedMass, CorrectionGivesTheAddedMassAcceleration) {
   const Vector6 f_A = calcAddedMassCorrection(M_RB, A, inverse, tau, nu);
   const Vector6 nu_dot_simbody =
       M_RB.fullPivLu().solve(tau + f_A - calcCoriolisKirchhoff(M_RB, nu));
-  const Vector6 nu_dot_exact = (M_RB + A).fullPivLu().solve(
-      tau - calcCoriolisKirchhoff(M_RB, nu) - calcCoriolisKirchhoff(A, nu));
+  const Vector6 nu_dot_exact = (M_RB + A).fullPivLu().solve(tau - calcCoriolisKirchhoff(M_RB, nu) -
+                                                            calcCoriolisKirchhoff(A, nu));
   EXPECT_NEAR((nu_dot_simbody - nu_dot_exact).norm(), 0.0, 1e-12 * nu_dot_exact.norm());
 }
 

@@ -79,9 +79,10 @@ TEST_F(HydrostaticForceTest, LoadIsMinusTheGradientOfThePotentialEnergy) {
     const Vector3 M_W = R_WB * Vector3(tau.tail<3>());
     for (int i = 0; i < 3; ++i) {
       const Vector3 e = Vector3::Unit(i);
-      const double dU_dx = (load.calcPotentialEnergy(poseToMotion(R_WB, p_WBo + h_translation * e)) -
-                            load.calcPotentialEnergy(poseToMotion(R_WB, p_WBo - h_translation * e))) /
-                           (2 * h_translation);
+      const double dU_dx =
+          (load.calcPotentialEnergy(poseToMotion(R_WB, p_WBo + h_translation * e)) -
+           load.calcPotentialEnergy(poseToMotion(R_WB, p_WBo - h_translation * e))) /
+          (2 * h_translation);
       const Matrix3 R_plus = Eigen::AngleAxisd(h_rotation, e).toRotationMatrix() * R_WB;
       const Matrix3 R_minus = Eigen::AngleAxisd(-h_rotation, e).toRotationMatrix() * R_WB;
       const double dU_da = (load.calcPotentialEnergy(poseToMotion(R_plus, p_WBo)) -

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "forces/hydrostatic_force.h"
@@ -34,8 +34,8 @@ Vector6 closedForm(const testing::BoxBarge& box, double a, double k, bool head, 
   const double J = box.T / k - (1 - e) / (k * k);
   const double side = 2 * rg * a * across * (1 - e) / k * s * std::sin(omega * t);
   const double heave = rg * a * across * e * (2 / k) * s * std::cos(omega * t);
-  const double moment = 2 * rg * a * across * std::sin(omega * t) *
-                        (e * (s / (k * k) - along / 2 * c / k) + J * s);
+  const double moment =
+      2 * rg * a * across * std::sin(omega * t) * (e * (s / (k * k) - along / 2 * c / k) + J * s);
   Vector6 tau = Vector6::Zero();
   tau[kHeave] = heave;
   if (head) {
@@ -275,12 +275,21 @@ TEST(FroudeKrylov, ExactPanelIntegralEqualsBruteForceQuadrature) {
       {"long wave (series)", 3000.0, 1.1, kDeepWater, {a, b, c}},
       {"finite depth", 40.0, -0.4, 25.0, {a, b, c}},
       // beam seas: the edge ab along x at one depth has f_a = f_b exactly
-      {"edge along the crest", 15.0, kPi / 2, kDeepWater,
+      {"edge along the crest",
+       15.0,
+       kPi / 2,
+       kDeepWater,
        {Vector3(0, 1, -2), Vector3(20, 1, -2), Vector3(5, 9, -7)}},
       // two vertices e apart, the third far (mixed), and all three within e (series)
-      {"nearly coincident pair", 10.0, 0.3, kDeepWater,
+      {"nearly coincident pair",
+       10.0,
+       0.3,
+       kDeepWater,
        {Vector3(0, 0, -2), Vector3(e, e, -2 - e), Vector3(6, 9, -7)}},
-      {"tiny triangle", 10.0, 0.3, kDeepWater,
+      {"tiny triangle",
+       10.0,
+       0.3,
+       kDeepWater,
        {Vector3(1, 2, -2), Vector3(1 + e, 2, -2), Vector3(1, 2 + e, -2 - e)}},
   };
   for (const ExactCase& ec : cases) {

@@ -29,8 +29,8 @@ void expectDefect(const HullMesh& mesh, const std::vector<std::string>& fragment
     const std::string message = e.what();
     EXPECT_NE(message.find(mesh.source), std::string::npos) << message;
     for (const auto& fragment : fragments) {
-      EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' not in: "
-                                                           << message;
+      EXPECT_NE(message.find(fragment), std::string::npos)
+          << "'" << fragment << "' not in: " << message;
     }
   }
 }

@@ -74,9 +74,9 @@ TEST(HydrostaticTable, TrimmedBoxDrafts) {
 }
 
 TEST(HydrostaticTable, RejectsNegativeFreeSurfaceMoment) {
-  EXPECT_THROW(computeHydrostaticTable(makeBoxHull(kL, kB, kD), 1e7, Vector3(0, 0, 5), kRho, kG,
-                                       -1.0),
-               std::invalid_argument);
+  EXPECT_THROW(
+      computeHydrostaticTable(makeBoxHull(kL, kB, kD), 1e7, Vector3(0, 0, 5), kRho, kG, -1.0),
+      std::invalid_argument);
 }
 
 // independent 2-D reference: the box section [-B/2, B/2] x [0, D] in B coordinates (y, z)
@@ -149,9 +149,8 @@ TEST(GzCurve, BoxBeyondDeckEdgeImmersionMatchesSectionClipping) {
   std::vector<double> heels;
   for (double deg = -20; deg <= 80.0; deg += 5.0) heels.push_back(degToRad(deg));
   for (bool trim_free : {true, false}) {
-    const std::vector<GzPoint> curve = computeGzCurve(box, kRho * kL * kB * kT,
-                                                      Vector3(0, 0, kKG), heels, kRho, kG,
-                                                      trim_free);
+    const std::vector<GzPoint> curve =
+        computeGzCurve(box, kRho * kL * kB * kT, Vector3(0, 0, kKG), heels, kRho, kG, trim_free);
     for (const GzPoint& p : curve) {
       EXPECT_NEAR(p.GZ, referenceGz(p.heel), 1e-4) << radToDeg(p.heel);
     }

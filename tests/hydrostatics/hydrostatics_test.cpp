@@ -21,10 +21,10 @@ void expectRelNear(double actual, double expected, double rel, const char* what)
 
 HullPose poseFrom(double roll, double pitch, double yaw, const Vector3& p_WBo) {
   HullPose pose;
-  pose.R_WB = (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) *
-               Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
-               Eigen::AngleAxisd(roll, Vector3::UnitX()))
-                  .toRotationMatrix();
+  pose.R_WB =
+      (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
+       Eigen::AngleAxisd(roll, Vector3::UnitX()))
+          .toRotationMatrix();
   pose.p_WBo = p_WBo;
   return pose;
 }
@@ -162,9 +162,8 @@ TEST(Hydrostatics, TrimmedBoxMatchesSectionClipping) {
 
 TEST(Hydrostatics, OutOfWaterIsZero) {
   const HullMesh box = makeBoxHull(kL, kB, kD);
-  for (const HullPose& pose :
-       {poseFrom(0, 0, 0, {0, 0, 0}), poseFrom(0.3, 0.1, 1.0, {5, -3, 60}),
-        poseFrom(0, 0, 0, {0, 0, 1e-3})}) {
+  for (const HullPose& pose : {poseFrom(0, 0, 0, {0, 0, 0}), poseFrom(0.3, 0.1, 1.0, {5, -3, 60}),
+                               poseFrom(0, 0, 0, {0, 0, 1e-3})}) {
     const SubmergedProperties sub = computeSubmerged(box, pose);
     EXPECT_EQ(sub.volume, 0.0);
     EXPECT_EQ(sub.waterplane_area, 0.0);

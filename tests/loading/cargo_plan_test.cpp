@@ -74,8 +74,11 @@ TEST(CargoPlan, TransfersMoveWaterAtTheirRate) {
 
 TEST(CargoPlan, RejectsBadPlans) {
   expectInvalid([] { CargoPlan({container("c1", 0, 10, 0)}, {}, {}); }, "mass 0");
-  expectInvalid([] { CargoPlan({container("c1", 1e4, 10, 0), container("c1", 1e4, 20, 0)}, {}, {}); },
-                "used twice");
+  expectInvalid(
+      [] {
+        CargoPlan({container("c1", 1e4, 10, 0), container("c1", 1e4, 20, 0)}, {}, {});
+      },
+      "used twice");
   expectInvalid([] { CargoPlan({container("c1", 1e4, 10, -1)}, {}, {}); }, "duration -1");
   expectInvalid(
       [] {
@@ -85,10 +88,16 @@ TEST(CargoPlan, RejectsBadPlans) {
       },
       "before the end of its load");
   BallastTank tank{"port", Vector3(0, 8, 2), Vector3(10, 4, 4), 100.0, 1025.0};
-  expectInvalid([&] { CargoPlan({}, {tank}, {BallastTransfer{0, -1, 0, 150, 1}}); },
-                "outside [0, 160]");
-  expectInvalid([&] { CargoPlan({}, {tank}, {BallastTransfer{-1, 0, 0, 100, 1}}); },
-                "outside [0, 160]");
+  expectInvalid(
+      [&] {
+        CargoPlan({}, {tank}, {BallastTransfer{0, -1, 0, 150, 1}});
+      },
+      "outside [0, 160]");
+  expectInvalid(
+      [&] {
+        CargoPlan({}, {tank}, {BallastTransfer{-1, 0, 0, 100, 1}});
+      },
+      "outside [0, 160]");
   expectInvalid([&] { CargoPlan({}, {tank}, {BallastTransfer{-1, 0, 0, 10, 0}}); }, "flow rate 0");
 }
 

@@ -49,7 +49,7 @@ CaseRun runCase(const std::string& text) {
 }
 
 const double kC44 = 1025.0 * 9.81 * 10000.0 * (2.5 + 400.0 / 60.0 - 6.0);  // N m/rad
-const double kI44 = 1.025e7 * 49.0 + 1.6e8;                                 // kg m^2
+const double kI44 = 1.025e7 * 49.0 + 1.6e8;                                // kg m^2
 
 TEST(Comparison, LinearModelCoefficientsFromTheHydrostaticTable) {
   const Scenario scenario = readScenarioFromString(kCase, "heel_step.yaml");
@@ -128,8 +128,8 @@ TEST(Comparison, TableHasSideBySideColumns) {
   c.models.push_back(run);
   const CsvTable table = makeComparisonTable(c);
   const std::vector<std::string> expected = {
-      "time_s",         "roll_sim_deg",   "roll_linear_deg", "roll_linear_diff_deg",
-      "pitch_sim_deg",  "pitch_linear_deg", "pitch_linear_diff_deg", "heave_sim_m",
+      "time_s",         "roll_sim_deg",       "roll_linear_deg",       "roll_linear_diff_deg",
+      "pitch_sim_deg",  "pitch_linear_deg",   "pitch_linear_diff_deg", "heave_sim_m",
       "heave_linear_m", "heave_linear_diff_m"};
   EXPECT_EQ(table.getColumns(), expected);
   EXPECT_EQ(table.getRow(1)[3], "0.5");

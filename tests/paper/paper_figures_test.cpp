@@ -36,9 +36,7 @@ struct StudyFormulas {
   double moment() const { return M_kr - P * g * y; }
   // model A's roll inertia: L_xx + L_x + the cargo's parallel-axis term about
   // the lightship G
-  double inertiaA() const {
-    return 1.2 * L_xx() + P * (y * y + (z - KG) * (z - KG));
-  }
+  double inertiaA() const { return 1.2 * L_xx() + P * (y * y + (z - KG) * (z - KG)); }
   // loaded condition: C44 = rho g V' GM_T'
   double C44() const {
     const double delta = m() + P;
@@ -86,8 +84,7 @@ TEST(PaperFigures, ModelCAtEarlyTimeIsModelALessTheRestoringDeficit) {
     // acting at the lightship G); the inertia differences (the cargo's own
     // block, ~1e-5) are smaller still
     EXPECT_LT(ratio, 1.0) << "t = " << t;
-    EXPECT_NEAR(ratio, 1.0 - delta, 0.02 * delta + f.P / (f.m() + f.P))
-        << "t = " << t;
+    EXPECT_NEAR(ratio, 1.0 - delta, 0.02 * delta + f.P / (f.m() + f.P)) << "t = " << t;
   }
 }
 
@@ -96,16 +93,14 @@ TEST(PaperFigures, ModelCLateMeanRollIsTheStaticHeelOfModelB) {
   const PaperStudyAssumptions a;
   PaperSimulationAssumptions s;
   const double duration = 200.0, dt = 0.1;
-  const MotionHistory c =
-      simulatePaperCase(a, makeStudyCase(a), s, duration, dt);
+  const MotionHistory c = simulatePaperCase(a, makeStudyCase(a), s, duration, dt);
   ASSERT_NEAR(c.time.back(), duration, 1e-9);
   // model B's static heel is the small-angle formula tan(phi) ~ phi = M /
   // (Delta' g GM_T')
-  const BoxBargeModel barge =
-      buildBoxBarge(makePaperBoxBargeInput(a, makeStudyCase(a)));
+  const BoxBargeModel barge = buildBoxBarge(makePaperBoxBargeInput(a, makeStudyCase(a)));
   const double theta_st = f.staticHeel();
-  EXPECT_NEAR(f.moment() / barge.conditions.back().segment.stiffness[kRoll],
-              theta_st, 1e-9 * theta_st);
+  EXPECT_NEAR(f.moment() / barge.conditions.back().segment.stiffness[kRoll], theta_st,
+              1e-9 * theta_st);
   // the mean over the last damped period, by the trapezoidal rule. For the
   // oscillator integrating I x'' + c x' + C x = C x_st over a window W gives
   // mean - x_st = -(I dx' + c dx) / (C W): with amplitude a_t at the window it
@@ -114,14 +109,13 @@ TEST(PaperFigures, ModelCLateMeanRollIsTheStaticHeelOfModelB) {
   // 1e-5 and the sampling
   const double omega_d = f.omega() * std::sqrt(1 - f.zeta * f.zeta);
   const double t0 = duration - 2 * kPi / omega_d;
-  const double amplitude = theta_st * std::exp(-f.zeta * f.omega() * t0) /
-                           std::sqrt(1 - f.zeta * f.zeta);
+  const double amplitude =
+      theta_st * std::exp(-f.zeta * f.omega() * t0) / std::sqrt(1 - f.zeta * f.zeta);
   const double tolerance = 2 * f.zeta * amplitude + 1e-4 * theta_st;
-  const auto mean = [&](const MotionHistory &h) {
+  const auto mean = [&](const MotionHistory& h) {
     double sum = 0, width = 0;
     for (size_t i = 1; i < h.time.size(); ++i) {
-      if (h.time[i - 1] < t0)
-        continue;
+      if (h.time[i - 1] < t0) continue;
       const double h_i = h.time[i] - h.time[i - 1];
       sum += 0.5 * h_i * (h.eta[i - 1][kRoll] + h.eta[i][kRoll]);
       width += h_i;
@@ -143,22 +137,18 @@ TEST(PaperFigures, Fig3RollFallsWithAddedInertiaInAllThreeModels) {
   PaperSimulationAssumptions s;
   s.fig4_duration = 1.0;
   const PaperFiguresResult r = computePaperFigures(a, s);
-  const PaperFigure &fig = r.fig3;
+  const PaperFigure& fig = r.fig3;
   ASSERT_EQ(fig.study.curves.size(), 3u);
   int compared_c = 0;
   for (size_t i = 1; i < fig.study.curves.size(); ++i) {
-    const StudyCurve &lower = fig.study.curves[i - 1];
-    const StudyCurve &upper = fig.study.curves[i];
+    const StudyCurve& lower = fig.study.curves[i - 1];
+    const StudyCurve& upper = fig.study.curves[i];
     ASSERT_GT(upper.parameter, lower.parameter);
     for (size_t k = 0; k < upper.x.size(); ++k) {
-      EXPECT_LT(upper.theta_a[k], lower.theta_a[k])
-          << "A, L_xx = " << upper.x[k];
-      EXPECT_LT(upper.theta_b[k], lower.theta_b[k])
-          << "B, L_xx = " << upper.x[k];
-      if (std::isfinite(fig.theta_c[i][k]) &&
-          std::isfinite(fig.theta_c[i - 1][k])) {
-        EXPECT_LT(fig.theta_c[i][k], fig.theta_c[i - 1][k])
-            << "C, L_xx = " << upper.x[k];
+      EXPECT_LT(upper.theta_a[k], lower.theta_a[k]) << "A, L_xx = " << upper.x[k];
+      EXPECT_LT(upper.theta_b[k], lower.theta_b[k]) << "B, L_xx = " << upper.x[k];
+      if (std::isfinite(fig.theta_c[i][k]) && std::isfinite(fig.theta_c[i - 1][k])) {
+        EXPECT_LT(fig.theta_c[i][k], fig.theta_c[i - 1][k]) << "C, L_xx = " << upper.x[k];
         ++compared_c;
       }
     }
@@ -167,37 +157,32 @@ TEST(PaperFigures, Fig3RollFallsWithAddedInertiaInAllThreeModels) {
   // eq. (3): theta(t*) = M t*^2 / (2 (L_xx + L_x + m_c d^2)) for each point of
   // model A
   const StudyFormulas f;
-  for (const StudyCurve &curve : fig.study.curves) {
+  for (const StudyCurve& curve : fig.study.curves) {
     for (size_t k = 0; k < curve.x.size(); ++k) {
-      const double I = curve.x[k] + curve.parameter +
-                       f.P * (f.y * f.y + (f.z - f.KG) * (f.z - f.KG));
+      const double I =
+          curve.x[k] + curve.parameter + f.P * (f.y * f.y + (f.z - f.KG) * (f.z - f.KG));
       const double expected = f.moment() * a.t_star * a.t_star / (2 * I);
       EXPECT_NEAR(curve.theta_a[k], expected, 1e-10 * expected);
     }
   }
 }
 
-int runProgram(const std::string &arguments, const std::string &stdout_path) {
-  const std::string command =
-      "./paper_figures " + arguments + " >" + stdout_path + " 2>&1";
+int runProgram(const std::string& arguments, const std::string& stdout_path) {
+  const std::string command = "./paper_figures " + arguments + " >" + stdout_path + " 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 TEST(PaperFiguresProgram, WritesTheReportAndOneCsvPerFigure) {
   namespace fs = std::filesystem;
-  if (!fs::exists("paper_figures"))
-    GTEST_SKIP() << "./paper_figures not built";
-  const fs::path dir =
-      fs::temp_directory_path() / "shipmotion_paper_figures_test";
+  if (!fs::exists("paper_figures")) GTEST_SKIP() << "./paper_figures not built";
+  const fs::path dir = fs::temp_directory_path() / "shipmotion_paper_figures_test";
   fs::remove_all(dir);
   const std::string log = (dir.string() + ".log");
-  ASSERT_EQ(runProgram("--out " + dir.string() + " --fig4-duration 30", log), 0)
-      << readFile(log);
+  ASSERT_EQ(runProgram("--out " + dir.string() + " --fig4-duration 30", log), 0) << readFile(log);
   // prints the report's path
   std::string printed = readFile(log);
-  EXPECT_NE(printed.find((dir / "report.html").string()), std::string::npos)
-      << printed;
+  EXPECT_NE(printed.find((dir / "report.html").string()), std::string::npos) << printed;
   const std::string report = readFile((dir / "report.html").string());
   EXPECT_NE(report.find("Fig. 1"), std::string::npos);
   EXPECT_NE(report.find("Fig. 4"), std::string::npos);
@@ -219,31 +204,25 @@ TEST(PaperFiguresProgram, WritesTheReportAndOneCsvPerFigure) {
     EXPECT_GT(table.getRowCount(), 10u) << names[i];
   }
   // Fig. 4 over 30 s every 0.25 s
-  EXPECT_EQ(CsvTable::parse(readFile((dir / names[3]).string()), names[3])
-                .getRowCount(),
-            121u);
+  EXPECT_EQ(CsvTable::parse(readFile((dir / names[3]).string()), names[3]).getRowCount(), 121u);
   fs::remove_all(dir);
   fs::remove(log);
 }
 
 TEST(PaperFiguresProgram, BadArgumentsExitWithTwo) {
   namespace fs = std::filesystem;
-  if (!fs::exists("paper_figures"))
-    GTEST_SKIP() << "./paper_figures not built";
-  const std::string log =
-      (fs::temp_directory_path() / "shipmotion_paper_figures_bad.log").string();
+  if (!fs::exists("paper_figures")) GTEST_SKIP() << "./paper_figures not built";
+  const std::string log = (fs::temp_directory_path() / "shipmotion_paper_figures_bad.log").string();
   EXPECT_EQ(runProgram("--bogus", log), 2);
-  EXPECT_NE(readFile(log).find("unknown argument '--bogus'"), std::string::npos)
-      << readFile(log);
+  EXPECT_NE(readFile(log).find("unknown argument '--bogus'"), std::string::npos) << readFile(log);
   EXPECT_EQ(runProgram("--out", log), 2);
   EXPECT_NE(readFile(log).find("--out needs a value"), std::string::npos);
   EXPECT_EQ(runProgram("--fig4-duration -3", log), 2);
-  EXPECT_NE(readFile(log).find("--fig4-duration '-3' is invalid"),
-            std::string::npos);
+  EXPECT_NE(readFile(log).find("--fig4-duration '-3' is invalid"), std::string::npos);
   EXPECT_EQ(runProgram("--help", log), 0);
   EXPECT_NE(readFile(log).find("usage: paper_figures"), std::string::npos);
   fs::remove(log);
 }
 
-} // namespace
-} // namespace shipmotion
+}  // namespace
+}  // namespace shipmotion

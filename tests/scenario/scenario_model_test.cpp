@@ -68,8 +68,8 @@ TEST(ScenarioModel, RollDampingFromRatio) {
 }
 
 TEST(ScenarioModel, InitialOffsetIsARotationAboutG) {
-  const ScenarioModel model = buildScenarioModel(read(
-      kBox + "  initial_offset: {roll_deg: 5.0, pitch_deg: 1.0, heave_m: 0.1}\n"));
+  const ScenarioModel model = buildScenarioModel(
+      read(kBox + "  initial_offset: {roll_deg: 5.0, pitch_deg: 1.0, heave_m: 0.1}\n"));
   const HullPose& pose = model.options.initial_pose;
   const Vector3 p_BG(0.0, 0.0, 6.0);
   const Vector3 p_WG = pose.p_WBo + pose.R_WB * p_BG;

@@ -96,7 +96,7 @@ std::string errorOfFile(const std::string& path) {
 }
 
 struct BadCase {
-  const char* from;     // text of kBase to replace
+  const char* from;  // text of kBase to replace
   const char* to;
   std::vector<std::string> expected;  // substrings of the message
 };
@@ -105,7 +105,8 @@ TEST(ScenarioReader, BaseIsValid) { EXPECT_NO_THROW(readScenarioFromString(kBase
 
 TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
   const std::vector<BadCase> cases = {
-      {"  mass: 1.025e7", "  mas: 1.025e7",
+      {"  mass: 1.025e7",
+       "  mas: 1.025e7",
        {"case.yaml:4:3:", "vessel.mas", "unknown key", "did you mean 'mass'?"}},
       {"vessel:", "vesel:", {"case.yaml:2:1:", "vesel", "did you mean 'vessel'?"}},
       {"  mass: 1.025e7", "  mass: heavy", {"case.yaml:4:9:", "vessel.mass = heavy", "number"}},
@@ -113,76 +114,105 @@ TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
       {"  mass: 1.025e7", "  mass: -1", {"vessel.mass = -1", "must be > 0 (kg"}},
       {"  mass: 1.025e7", "  mass: 0", {"vessel.mass = 0", "must be > 0"}},
       {"  mass: 1.025e7\n", "", {"case.yaml:3:", "vessel", "missing required key 'mass'"}},
-      {"  mass: 1.025e7", "  mass: 1.025e9",
-       {"vessel.mass = 1.025e9", "would sink", "20500000"}},
-      {"    load: {time: 40.0, duration: 20.0}", "    load: {time: 40.0, duration: -3}",
+      {"  mass: 1.025e7", "  mass: 1.025e9", {"vessel.mass = 1.025e9", "would sink", "20500000"}},
+      {"    load: {time: 40.0, duration: 20.0}",
+       "    load: {time: 40.0, duration: -3}",
        {"case.yaml:16:34:", "cargo[1].load.duration = -3", "must be >= 0"}},
       {"  - name: c2", "  - name: c1", {"cargo[1].name = c1", "duplicate cargo name"}},
       {"    load: {time: 40.0, duration: 20.0}",
        "    load: {time: 40.0, duration: 20.0}\n    unload: {time: 50.0}",
        {"cargo[1].unload.time = 50", "after the load ends", "60 s"}},
-      {"    load: {time: 40.0, duration: 20.0}", "    load: {time: 25.0, duration: 20.0}",
+      {"    load: {time: 40.0, duration: 20.0}",
+       "    load: {time: 25.0, duration: 20.0}",
        {"cargo[1].load", "overlaps the load of 'c1'", "crane 'quay'"}},
       {"    size: [12.2, 2.44, 2.59]\n    centre_of_gravity: [-10.0",
        "    size: [12.2, 2.44]\n    centre_of_gravity: [-10.0",
        {"cargo[1].size = [12.2, 2.44]", "list of 3 numbers"}},
-      {"  duration: 100.0", "  duration: 100.0\n  output_interval: 0",
+      {"  duration: 100.0",
+       "  duration: 100.0\n  output_interval: 0",
        {"simulation.output_interval = 0", "> 0"}},
-      {"  duration: 100.0", "  duration: 100.0\n  output_interval: 200",
+      {"  duration: 100.0",
+       "  duration: 100.0\n  output_interval: 200",
        {"simulation.output_interval = 200", "<= 100"}},
       {"  duration: 100.0", "  duration: -5", {"simulation.duration = -5", "> 0"}},
-      {"  duration: 100.0", "  duration: 100.0\n  accuracy: 0.5",
+      {"  duration: 100.0",
+       "  duration: 100.0\n  accuracy: 0.5",
        {"simulation.accuracy = 0.5", "> 0 and <= 0.1"}},
-      {"  duration: 100.0", "  duration: 100.0\n  integrator: rk4",
+      {"  duration: 100.0",
+       "  duration: 100.0\n  integrator: rk4",
        {"simulation.integrator = rk4", "allowed: cpodes"}},
-      {"  duration: 100.0", "  duration: 100.0\n  integrator: cpode",
-       {"did you mean 'cpodes'?"}},
-      {"  duration: 100.0", "  duration: 100.0\n  start_at_equilibrium: maybe",
+      {"  duration: 100.0", "  duration: 100.0\n  integrator: cpode", {"did you mean 'cpodes'?"}},
+      {"  duration: 100.0",
+       "  duration: 100.0\n  start_at_equilibrium: maybe",
        {"simulation.start_at_equilibrium = maybe", "true or false"}},
       {"  duration: 100.0", "  duration: 100.0\n  duration: 50.0", {"key given twice"}},
-      {"name: base", "name: base\nenvironment:\n  waves: {type: regular, amplitude: 1, period: 8, heading_deg: 400}",
+      {"name: base",
+       "name: base\nenvironment:\n  waves: {type: regular, amplitude: 1, period: 8, heading_deg: "
+       "400}",
        {"environment.waves.heading_deg = 400", "<= 360"}},
-      {"name: base", "name: base\nenvironment:\n  waves: {type: jonswap, significant_height: 2}",
+      {"name: base",
+       "name: base\nenvironment:\n  waves: {type: jonswap, significant_height: 2}",
        {"environment.waves", "missing required key 'peak_period'"}},
-      {"name: base", "name: base\nenvironment:\n  water_density: 10",
+      {"name: base",
+       "name: base\nenvironment:\n  water_density: 10",
        {"environment.water_density = 10", ">= 500"}},
-      {"name: base", "name: base\nloads:\n  - {type: heeling_moment, value: {type: ramp, duration: -1, to: 5}}",
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling_moment, value: {type: ramp, duration: -1, to: 5}}",
        {"loads[0].value.duration = -1", ">= 0"}},
-      {"name: base", "name: base\nloads:\n  - {type: heeling_moment, value: {type: sinus, period: 8}}",
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling_moment, value: {type: sinus, period: 8}}",
        {"loads[0].value.type = sinus", "did you mean 'sine'?"}},
-      {"name: base", "name: base\nloads:\n  - {type: heeling_moment, value: {type: sine, amplitude: 1, period: 0}}",
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling_moment, value: {type: sine, amplitude: 1, period: "
+       "0}}",
        {"loads[0].value.period = 0", "> 0"}},
-      {"name: base", "name: base\nloads:\n  - {type: heeling, value: 5}",
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling, value: 5}",
        {"loads[0].type = heeling", "did you mean 'heeling_moment'?"}},
-      {"name: base", "name: base\nloads:\n  - {type: force, value: 5}",
+      {"name: base",
+       "name: base\nloads:\n  - {type: force, value: 5}",
        {"loads[0]", "missing required key 'direction'"}},
-      {"name: base", "name: base\nloads:\n  - {type: heeling_moment, value: {type: table, points: [[0, 1], [0, 2]]}}",
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling_moment, value: {type: table, points: [[0, 1], [0, "
+       "2]]}}",
        {"loads[0].value.points[1]", "strictly increasing"}},
-      {"name: base", "name: base\ncompare: [paper, exact]",
+      {"name: base",
+       "name: base\ncompare: [paper, exact]",
        {"compare[1] = exact", "allowed: paper, linear"}},
-      {"name: base", "name: base\ntanks:\n  - {name: t1, centre: [0, 5, 2], size: [10, 4, 4], initial_volume: 100}\n"
-                     "transfers:\n  - {from: t1, to: t2, volume: 10, flow_rate: 1}",
+      {"name: base",
+       "name: base\ntanks:\n  - {name: t1, centre: [0, 5, 2], size: [10, 4, 4], initial_volume: "
+       "100}\n"
+       "transfers:\n  - {from: t1, to: t2, volume: 10, flow_rate: 1}",
        {"transfers[0].to = t2", "allowed: sea, t1"}},
-      {"name: base", "name: base\ntanks:\n  - {name: t1, centre: [0, 5, 2], size: [10, 4, 4], initial_volume: 100}\n"
-                     "transfers:\n  - {from: sea, to: t1, start: 5, volume: 100, flow_rate: 1}",
+      {"name: base",
+       "name: base\ntanks:\n  - {name: t1, centre: [0, 5, 2], size: [10, 4, 4], initial_volume: "
+       "100}\n"
+       "transfers:\n  - {from: sea, to: t1, start: 5, volume: 100, flow_rate: 1}",
        {"transfers[0]", "tank 't1' would overflow at t = 105 s", "capacity 160"}},
-      {"name: base", "name: base\ntanks:\n  - {name: t1, centre: [0, 5, 2], size: [10, 4, 4], initial_volume: 200}",
+      {"name: base",
+       "name: base\ntanks:\n  - {name: t1, centre: [0, 5, 2], size: [10, 4, 4], initial_volume: "
+       "200}",
        {"tanks[0].initial_volume = 200", "<= 160"}},
-      {"name: base", "name: base\ntanks:\n  - {name: t1, centre: [0, 9, 2], size: [10, 4, 4]}",
+      {"name: base",
+       "name: base\ntanks:\n  - {name: t1, centre: [0, 9, 2], size: [10, 4, 4]}",
        {"tanks[0].centre", "inside the hull"}},
-      {"  centre_of_gravity: [0.0, 0.0, 6.0]", "  centre_of_gravity: [0.0, 0.0, 6.0]\n  radii_of_gyration: [30, 5, 5]",
+      {"  centre_of_gravity: [0.0, 0.0, 6.0]",
+       "  centre_of_gravity: [0.0, 0.0, 6.0]\n  radii_of_gyration: [30, 5, 5]",
        {"vessel.radii_of_gyration", "triangle inequality"}},
       {"  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}",
        "  hull: {type: barge, length: 100.0, beam: 20.0, depth: 10.0}",
        {"vessel.hull.type = barge", "allowed: box, wigley, stl"}},
       {"  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}",
-       "  hull: {type: stl, file: nowhere.stl}", {"vessel.hull.file = nowhere.stl", "no such file"}},
+       "  hull: {type: stl, file: nowhere.stl}",
+       {"vessel.hull.file = nowhere.stl", "no such file"}},
       {"name: base", "name: base/../x", {"name = base/../x", "letters, digits"}},
-      {"    centre_of_gravity: [10.0, 5.0, 11.3]", "    centre_of_gravity: [10.0, 12.0, 11.3]",
+      {"    centre_of_gravity: [10.0, 5.0, 11.3]",
+       "    centre_of_gravity: [10.0, 12.0, 11.3]",
        {"case.yaml:10:24: cargo[0].centre_of_gravity = [10.0, 12.0, 11.3]: ",
         "'c1' lies outside the hull's footprint (|x| <= 50 m, |y| <= 10 m)",
         "set cargo[0].allow_outside_footprint: true for an item that overhangs on purpose"}},
-      {"    centre_of_gravity: [-10.0, 5.0, 11.3]", "    centre_of_gravity: [-50.5, 5.0, 11.3]",
+      {"    centre_of_gravity: [-10.0, 5.0, 11.3]",
+       "    centre_of_gravity: [-50.5, 5.0, 11.3]",
        {"case.yaml:15:", "cargo[1].centre_of_gravity = [-50.5, 5.0, 11.3]",
         "outside the hull's footprint (|x| <= 50 m", "cargo[1].allow_outside_footprint: true"}},
       {"    load: {time: 10.0, duration: 20.0}",
@@ -230,8 +260,8 @@ TEST(ScenarioReader, CargoOverAWigleyHullIsCheckedAgainstTheHalfBreadthAtItsX) {
             std::string::npos)
       << message;
   EXPECT_NE(message.find("cargo[0].allow_outside_footprint: true"), std::string::npos) << message;
-  EXPECT_NO_THROW(readScenarioFromString(
-      replaced(wigley, "[10.0, 5.0, 11.3]", "[25.0, -3.7, 8.0]"), "case.yaml"));
+  EXPECT_NO_THROW(readScenarioFromString(replaced(wigley, "[10.0, 5.0, 11.3]", "[25.0, -3.7, 8.0]"),
+                                         "case.yaml"));
   EXPECT_NO_THROW(readScenarioFromString(
       replaced(outside, "    load: {time: 10.0, duration: 20.0}",
                "    load: {time: 10.0, duration: 20.0}\n    allow_outside_footprint: true"),
@@ -259,11 +289,11 @@ TEST(ScenarioReader, CargoOverAnStlHullIsNotChecked) {
     }
     out << "endsolid cube\n";
   }
-  const std::string text = replaced(
-      replaced(kBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
-               "{type: stl, file: " + stl.string() + "}"),
-      "  centre_of_gravity: [0.0, 0.0, 6.0]",
-      "  centre_of_gravity: [0.0, 0.0, 6.0]\n  radii_of_gyration: [7.0, 25.0, 25.0]");
+  const std::string text =
+      replaced(replaced(kBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+                        "{type: stl, file: " + stl.string() + "}"),
+               "  centre_of_gravity: [0.0, 0.0, 6.0]",
+               "  centre_of_gravity: [0.0, 0.0, 6.0]\n  radii_of_gyration: [7.0, 25.0, 25.0]");
   const Scenario s = readScenarioFromString(
       replaced(text, "[10.0, 5.0, 11.3]", "[10.0, 40.0, 11.3]"), "case.yaml");
   EXPECT_EQ(s.cargo[0].centre_of_gravity.y(), 40.0);
@@ -284,8 +314,7 @@ TEST(ScenarioReader, MissingFiles) {
       << missing;
   const std::string table = errorOfFile(kDataDir + "/missing_table.yaml");
   EXPECT_NE(table.find("missing_table.yaml:7:"), std::string::npos) << table;
-  EXPECT_NE(table.find("loads[0].value.file = no_such_table.csv: no such file"),
-            std::string::npos)
+  EXPECT_NE(table.find("loads[0].value.file = no_such_table.csv: no such file"), std::string::npos)
       << table;
 }
 
@@ -374,7 +403,7 @@ simulation:
   EXPECT_EQ(s.name, "defaults");  // the file stem
   EXPECT_EQ(s.environment.water_density, 1025.0);
   EXPECT_EQ(s.environment.waves.type, WaveSpec::Type::kNone);
-  EXPECT_DOUBLE_EQ(s.vessel.inertia(0, 0), 1.0e7 * 7.0 * 7.0);  // 0.35 B
+  EXPECT_DOUBLE_EQ(s.vessel.inertia(0, 0), 1.0e7 * 7.0 * 7.0);    // 0.35 B
   EXPECT_DOUBLE_EQ(s.vessel.inertia(1, 1), 1.0e7 * 25.0 * 25.0);  // 0.25 L
   EXPECT_EQ(s.vessel.added_mass, Vector6::Zero());
   EXPECT_FALSE(s.vessel.damping.roll_damping_ratio.has_value());
@@ -421,8 +450,8 @@ loads:
 }
 
 TEST(ScenarioReader, ShippedScenariosAreValid) {
-  for (const char* name : {"quay_loading", "roll_decay", "regular_waves", "jonswap",
-                           "ballast_transfer"})
+  for (const char* name :
+       {"quay_loading", "roll_decay", "regular_waves", "jonswap", "ballast_transfer"})
     EXPECT_NO_THROW(readScenario(kScenarioDir + "/" + name + ".yaml")) << name;
 }
 
@@ -432,8 +461,9 @@ TEST(ScenarioReader, EchoIsDeterministicAndInFileUnits) {
   const std::string text = scenarioToJson(a).dump();
   EXPECT_EQ(text, scenarioToJson(b).dump());
   EXPECT_NE(text.find("\"heading_deg\": 90"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"value\": {\"type\": \"ramp\", \"start\": 0, \"duration\": 20, \"to\": 500000}"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("\"value\": {\"type\": \"ramp\", \"start\": 0, \"duration\": 20, \"to\": 500000}"),
+      std::string::npos)
       << text;
 }
 

@@ -49,8 +49,8 @@ SimulationOptions restOptions(const BoxBarge& box, double duration) {
 // exact wall-sided heel (PHYSICS.md 4) after adding w kg at (y, kg): solve
 // BM'/2 t^3 + GM' t - w y / Delta' = 0 for t = tan(phi), by Newton in the test
 struct StaticLoading {
-  double heel;      // rad, magnitude
-  double sinkage;   // m
+  double heel;     // rad, magnitude
+  double sinkage;  // m
 };
 StaticLoading wallSidedLoading(const BoxBarge& box, double w, double y, double kg) {
   const double delta = box.mass() + w;
@@ -60,7 +60,8 @@ StaticLoading wallSidedLoading(const BoxBarge& box, double w, double y, double k
   const double GM1 = T1 / 2 + BM1 - KG1;
   const double lever = w * y / delta;
   double t = lever / GM1;
-  for (int i = 0; i < 50; ++i) t -= (BM1 / 2 * t * t * t + GM1 * t - lever) / (1.5 * BM1 * t * t + GM1);
+  for (int i = 0; i < 50; ++i)
+    t -= (BM1 / 2 * t * t * t + GM1 * t - lever) / (1.5 * BM1 * t * t + GM1);
   return {std::atan(t), T1 - box.T};
 }
 
@@ -69,9 +70,9 @@ class StaticHeelTest : public ::testing::TestWithParam<double> {};
 TEST_P(StaticHeelTest, DeckCargoHeelsAndSinksAsTheWallSidedFormula) {
   const BoxBarge box;
   const double w = GetParam() * 1000.0, y = 5.0, kg = box.D + 2.59 / 2;
-  auto plan = std::make_shared<CargoPlan>(
-      std::vector<CargoItem>{deckItem("c", w, Vector3(0, y, kg), 5.0)},
-      std::vector<BallastTank>{}, std::vector<BallastTransfer>{});
+  auto plan =
+      std::make_shared<CargoPlan>(std::vector<CargoItem>{deckItem("c", w, Vector3(0, y, kg), 5.0)},
+                                  std::vector<BallastTank>{}, std::vector<BallastTransfer>{});
   ShipSystem ship(dampedBarge(box, plan));
   const SimulationResult result = simulate(ship, restOptions(box, 200));
   ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
@@ -98,8 +99,9 @@ TEST(CargoDynamics, LoadingAtOnceOrOneByOneEndsInTheSameState) {
                                   deckItem("c", 8e4, Vector3(30, 2, 11.3), t3)};
   };
   const auto run = [&](std::vector<CargoItem> list) {
-    ShipSystem ship(dampedBarge(box, std::make_shared<CargoPlan>(std::move(list), std::vector<BallastTank>{},
-                                                                 std::vector<BallastTransfer>{})));
+    ShipSystem ship(
+        dampedBarge(box, std::make_shared<CargoPlan>(std::move(list), std::vector<BallastTank>{},
+                                                     std::vector<BallastTransfer>{})));
     return simulate(ship, restOptions(box, 250)).rows.back();
   };
   const OutputRow together = run(items(5, 5, 5));
@@ -113,9 +115,9 @@ TEST(CargoDynamics, LoadThenUnloadReturnsToTheInitialEquilibrium) {
   const BoxBarge box;
   CargoItem item = deckItem("c", 5e4, Vector3(15, 5, 11.3), 5.0, 10.0);
   item.unload = HandOver{120.0, 10.0};
-  ShipSystem ship(dampedBarge(box, std::make_shared<CargoPlan>(std::vector<CargoItem>{item},
-                                                               std::vector<BallastTank>{},
-                                                               std::vector<BallastTransfer>{})));
+  ShipSystem ship(dampedBarge(
+      box, std::make_shared<CargoPlan>(std::vector<CargoItem>{item}, std::vector<BallastTank>{},
+                                       std::vector<BallastTransfer>{})));
   const SimulationResult result = simulate(ship, restOptions(box, 330));
   ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
   const OutputRow& first = result.rows.front();
@@ -133,8 +135,9 @@ TEST(CargoDynamics, MassAccountingIsExactAtEveryRow) {
   a.unload = HandOver{20.0, 0.0};
   CargoItem b = deckItem("b", 7e4, Vector3(-10, -5, 11.3), 6.0);
   BallastTank tank{"fore_peak", Vector3(45, 0, 2), Vector3(8, 16, 4), 100.0, 1025.0};
-  auto plan = std::make_shared<CargoPlan>(std::vector<CargoItem>{a, b}, std::vector<BallastTank>{tank},
-                                          std::vector<BallastTransfer>{BallastTransfer{-1, 0, 3.0, 50.0, 5.0}});
+  auto plan = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{a, b}, std::vector<BallastTank>{tank},
+      std::vector<BallastTransfer>{BallastTransfer{-1, 0, 3.0, 50.0, 5.0}});
   ShipSystem ship(dampedBarge(box, plan));
   SimulationOptions options = restOptions(box, 30);
   options.output_interval = 0.5;
@@ -213,8 +216,9 @@ SimulationResult runWingTransfer(const BoxBarge& box, double fill_port, double f
   const Vector3 size(10, 4, 4);
   BallastTank port{"wing_port", Vector3(0, 7, 2), size, fill_port, 1025.0};
   BallastTank starboard{"wing_starboard", Vector3(0, -7, 2), size, fill_starboard, 1025.0};
-  auto plan = std::make_shared<CargoPlan>(std::move(items), std::vector<BallastTank>{port, starboard},
-                                          std::vector<BallastTransfer>{BallastTransfer{0, 1, 150, moved, 0.5}});
+  auto plan = std::make_shared<CargoPlan>(
+      std::move(items), std::vector<BallastTank>{port, starboard},
+      std::vector<BallastTransfer>{BallastTransfer{0, 1, 150, moved, 0.5}});
   VesselModel model = dampedBarge(box, plan);
   ShipSystem ship(model);
   SimulationOptions options = restOptions(box, 450);
@@ -233,7 +237,9 @@ TEST(CargoDynamics, BallastTransferHeelsAsPredicted) {
   const double water = 1025.0 * 160.0, delta = box.mass() + water;
   const double T1 = delta / (box.rho * box.L * box.B);
   const auto centroidHeight = [](double volume) { return volume / 40.0 / 2.0; };
-  const double KG = (box.mass() * box.KG + 1025.0 * (120 * centroidHeight(120) + 40 * centroidHeight(40))) / delta;
+  const double KG =
+      (box.mass() * box.KG + 1025.0 * (120 * centroidHeight(120) + 40 * centroidHeight(40))) /
+      delta;
   const double GM = T1 / 2 + box.B * box.B / (12 * T1) - KG;
   const double tan_before = 1025.0 * 80.0 * 7.0 / (delta * GM);
   const OutputRow& before = result.rows[140];
@@ -270,8 +276,8 @@ TEST(CargoDynamics, AttachingAndDetachingCreatesNoHorizontalDrift) {
   CargoItem b = deckItem("b", 4e4, Vector3(-30, -4, 11.3), 3.0);
   CargoItem c = deckItem("c", 5e4, Vector3(0, 8, 11.3), 5.0);
   VesselModel model = box.model();
-  auto plan = std::make_shared<CargoPlan>(std::vector<CargoItem>{a, b, c}, std::vector<BallastTank>{},
-                                          std::vector<BallastTransfer>{});
+  auto plan = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{a, b, c}, std::vector<BallastTank>{}, std::vector<BallastTransfer>{});
   model.cargo = plan;
   ShipSystem ship(model);
   // start rolling and pitching so that the hull's points move horizontally at the events
@@ -290,13 +296,15 @@ TEST(CargoDynamics, AttachingAndDetachingCreatesNoHorizontalDrift) {
   for (const double t_event : {3.0, 5.0, 9.0, 12.0}) {
     while (integrator.getTime() < t_event) integrator.stepTo(t_event, t_event);
     const SimTK::State& before = integrator.getState();
-    EXPECT_LT((momentum(before) - expected).head<2>().norm(), 1e-9 * scale) << "before t = " << t_event;
+    EXPECT_LT((momentum(before) - expected).head<2>().norm(), 1e-9 * scale)
+        << "before t = " << t_event;
     // the momentum the items attaching or detaching now carry
     for (const CargoItem& item : plan->getItems()) {
       const int change = (CargoPlan::isAttached(item, t_event) ? 1 : 0) -
                          (CargoPlan::isAttached(item, t_event - 1e-9) ? 1 : 0);
       if (change == 0) continue;
-      const SimTK::Vec3 v_item = ship.getHull().findStationVelocityInGround(before, toSimTK(item.properties.p_BG));
+      const SimTK::Vec3 v_item =
+          ship.getHull().findStationVelocityInGround(before, toSimTK(item.properties.p_BG));
       expected += change * item.properties.mass * toEigen(v_item);
     }
     integrator.initialize(ship.applyCargoPlan(before));

@@ -88,9 +88,10 @@ INSTANTIATE_TEST_SUITE_P(BoxBarge, NaturalPeriodTest,
                            // e.g. HeaveWithAddedMass, RollWithoutAddedMass
                            const char* dof = instance.param.dof == kHeave  ? "Heave"
                                              : instance.param.dof == kRoll ? "Roll"
-                                                                       : "Pitch";
-                           return std::string(dof) + (instance.param.with_added_mass ? "WithAddedMass"
-                                                                            : "WithoutAddedMass");
+                                                                           : "Pitch";
+                           return std::string(dof) + (instance.param.with_added_mass
+                                                          ? "WithAddedMass"
+                                                          : "WithoutAddedMass");
                          });
 
 TEST(Simulator, HeavePeriodWithoutAddedMassIsThePhysicsReferenceValue) {
@@ -137,8 +138,9 @@ TEST(Simulator, StepSwayForceAcceleratesTheVirtualMass) {
   const testing::BoxBarge box;
   const double A22 = 1.3 * box.mass();  // A22 > m on purpose
   const double force = 1.0e6;
-  VesselModel model = box.model((Vector6() << 0.05 * box.mass(), A22, box.mass(), 0.2 * box.Ixx(),
-                                 box.Iyy(), box.Izz()).finished());
+  VesselModel model = box.model(
+      (Vector6() << 0.05 * box.mass(), A22, box.mass(), 0.2 * box.Ixx(), box.Iyy(), box.Izz())
+          .finished());
   Vector6 tau = Vector6::Zero();
   tau[kSway] = force;
   tau.tail<3>() = Vector3(0, 0, box.KG).cross(Vector3(0, force, 0));
@@ -160,10 +162,11 @@ TEST(Simulator, MunkMomentTurnsTheHullBroadside) {
   // eq. 6.47: the Munk moment), bow turning away from the velocity when A22 > A11
   const testing::BoxBarge box;
   const double A11 = 0.05 * box.mass(), A22 = box.mass(), A66 = 0.8 * box.Izz();
-  ShipSystem ship(box.model((Vector6() << A11, A22, box.mass(), 0.2 * box.Ixx(), box.Iyy(), A66)
-                                .finished()));
+  ShipSystem ship(
+      box.model((Vector6() << A11, A22, box.mass(), 0.2 * box.Ixx(), box.Iyy(), A66).finished()));
   const double u = 3.0, v = 0.5;
-  const SimTK::State state = ship.makeState(box.equilibrium(), (Vector6() << u, v, 0, 0, 0, 0).finished());
+  const SimTK::State state =
+      ship.makeState(box.equilibrium(), (Vector6() << u, v, 0, 0, 0, 0).finished());
   ship.getSystem().realize(state, SimTK::Stage::Acceleration);
   const double r_dot = ship.getHull().getBodyAngularAcceleration(state)[2];
   const double expected = -(A22 - A11) * u * v / (box.Izz() + A66);
@@ -174,8 +177,9 @@ TEST(Simulator, MunkMomentTurnsTheHullBroadside) {
 // worst |E(t) - E(0)| (J) of an undamped 5 deg roll over 10 periods, with added mass
 double rollEnergyDrift(double accuracy, double* total_energy, double* exchanged_energy) {
   const testing::BoxBarge box;
-  ShipSystem ship(box.model((Vector6() << 0.05 * box.mass(), box.mass(), box.mass(), 0.2 * box.Ixx(),
-                             box.Iyy(), box.Izz()).finished()));
+  ShipSystem ship(box.model((Vector6() << 0.05 * box.mass(), box.mass(), box.mass(),
+                             0.2 * box.Ixx(), box.Iyy(), box.Izz())
+                                .finished()));
   SimulationOptions options;
   const Matrix3 R = toEigen(rotationFromRollPitchYaw(degToRad(5.0), 0, 0));
   options.initial_pose.R_WB = R;

@@ -21,7 +21,8 @@ TEST(WaveDynamics, HeaveAmplitudeAndPhaseInHeadSeasMatchTheLinearResponse) {
   const double a = 0.1, length = 150.0, k = 2 * kPi / length, omega = std::sqrt(box.g * k);
   const double A33 = 0.5 * box.mass(), M33 = box.mass() + A33;
   const double b33 = 2 * 0.1 * std::sqrt(box.C33() * M33);
-  VesselModel model = box.model((Vector6() << 0.05 * box.mass(), 0, A33, 0, box.Iyy(), 0).finished());
+  VesselModel model =
+      box.model((Vector6() << 0.05 * box.mass(), 0, A33, 0, box.Iyy(), 0).finished());
   model.damping.linear[kHeave] = b33;
   // surge has no restoring: a little damping keeps the barge from drifting off (a drift u
   // would shift the encounter frequency by k u); it does not act on heave
@@ -62,8 +63,8 @@ TEST(WaveDynamics, HeaveAmplitudeAndPhaseInHeadSeasMatchTheLinearResponse) {
   const double c0 = s0 / n, c1 = 2 * s1 / n, c2 = 2 * s2 / n;
 
   // the linear response to F3 cos(w t), F3 from PHYSICS.md section 4 (x of Bo at 0)
-  const double F3 = box.rho * box.g * a * box.B * (2 / k) * std::sin(k * box.L / 2) *
-                    std::exp(-k * box.T);
+  const double F3 =
+      box.rho * box.g * a * box.B * (2 / k) * std::sin(k * box.L / 2) * std::exp(-k * box.T);
   const double re = box.C33() - M33 * omega * omega, im = omega * b33;
   const double expected_amplitude = F3 / std::hypot(re, im);
   const double expected_lag = std::atan2(im, re);

@@ -55,4 +55,3 @@ struct BoxBarge {
 };
 
 }  // namespace shipmotion::testing
-

@@ -26,7 +26,8 @@ double bisectWaveNumber(double omega, double h) {
 // PM and JONSWAP written out from PHYSICS.md section 4
 double pm(double w, double Hs, double Tp) {
   const double wp = 2 * kPi / Tp;
-  return 5.0 / 16.0 * Hs * Hs * std::pow(wp, 4) * std::pow(w, -5) * std::exp(-1.25 * std::pow(w / wp, -4));
+  return 5.0 / 16.0 * Hs * Hs * std::pow(wp, 4) * std::pow(w, -5) *
+         std::exp(-1.25 * std::pow(w / wp, -4));
 }
 double jonswap(double w, double Hs, double Tp, double gamma) {
   const double wp = 2 * kPi / Tp;
@@ -64,7 +65,8 @@ TEST(Dispersion, FiniteDepthMatchesBisection) {
   }
   // shallow-water limit: omega = k sqrt(g h)
   const double h = 1.0, omega = 0.05;
-  EXPECT_NEAR(solveWaveNumber(omega, h, g), omega / std::sqrt(g * h), 1e-4 * omega / std::sqrt(g * h));
+  EXPECT_NEAR(solveWaveNumber(omega, h, g), omega / std::sqrt(g * h),
+              1e-4 * omega / std::sqrt(g * h));
 }
 
 TEST(Dispersion, RejectsBadInput) {
@@ -75,8 +77,10 @@ TEST(Dispersion, RejectsBadInput) {
 
 TEST(Spectrum, PiersonMoskowitzMatchesTheFormulaAndHasM0HsSquaredOver16) {
   const double Hs = 4.0, Tp = 9.0;
-  for (double w : {0.4, 0.7, 1.0, 2.0}) EXPECT_NEAR(piersonMoskowitzSpectrum(w, Hs, Tp), pm(w, Hs, Tp), 1e-12);
-  const double m0 = simpson([&](double w) { return piersonMoskowitzSpectrum(w, Hs, Tp); }, 1e-3, 40.0, 200000);
+  for (double w : {0.4, 0.7, 1.0, 2.0})
+    EXPECT_NEAR(piersonMoskowitzSpectrum(w, Hs, Tp), pm(w, Hs, Tp), 1e-12);
+  const double m0 =
+      simpson([&](double w) { return piersonMoskowitzSpectrum(w, Hs, Tp); }, 1e-3, 40.0, 200000);
   EXPECT_NEAR(m0, Hs * Hs / 16, 0.005 * Hs * Hs / 16);
 }
 
@@ -86,7 +90,8 @@ TEST(Spectrum, JonswapMatchesTheFormulaAndItsNormalisationIsAsDocumented) {
     for (double w : {0.4, 0.57, 0.7, 1.5}) {
       EXPECT_NEAR(jonswapSpectrum(w, Hs, Tp, gamma), jonswap(w, Hs, Tp, gamma), 1e-12);
     }
-    const double m0 = simpson([&](double w) { return jonswapSpectrum(w, Hs, Tp, gamma); }, 1e-3, 40.0, 200000);
+    const double m0 =
+        simpson([&](double w) { return jonswapSpectrum(w, Hs, Tp, gamma); }, 1e-3, 40.0, 200000);
     // A_gamma = 1 - 0.287 ln(gamma): m0 within 0.5 % up to gamma = 5, within 2 % at 7
     const double tolerance = gamma <= 5.0 ? 0.005 : 0.02;
     EXPECT_NEAR(m0, Hs * Hs / 16, tolerance * Hs * Hs / 16) << "gamma " << gamma;
@@ -105,7 +110,8 @@ TEST(RegularWave, ElevationAndPressureFollowAiry) {
   const WaveField field = makeRegularWaveField(wave, h, g);
   const double omega = 2 * kPi / 8.0, k = bisectWaveNumber(omega, h);
   const double x = 12.0, y = -7.0, t = 3.3, z = -6.0;
-  const double theta = k * (x * std::cos(wave.heading) + y * std::sin(wave.heading)) - omega * t + 0.4;
+  const double theta =
+      k * (x * std::cos(wave.heading) + y * std::sin(wave.heading)) - omega * t + 0.4;
   EXPECT_NEAR(field.calcElevation(x, y, t), 1.5 * std::cos(theta), 1e-12);
   EXPECT_NEAR(field.calcPressureHead(Vector3(x, y, z), t),
               1.5 * std::cosh(k * (z + h)) / std::cosh(k * h) * std::cos(theta), 1e-12);
@@ -115,7 +121,8 @@ TEST(RegularWave, ElevationAndPressureFollowAiry) {
               field.calcPressureHead(Vector3(x, y, -h), t), 1e-12);
   // the crest travels towards the heading: zeta(x + c dt cos b, y + c dt sin b, t + dt) the same
   const double c = omega / k, dt = 1.7;
-  EXPECT_NEAR(field.calcElevation(x + c * dt * std::cos(wave.heading), y + c * dt * std::sin(wave.heading), t + dt),
+  EXPECT_NEAR(field.calcElevation(x + c * dt * std::cos(wave.heading),
+                                  y + c * dt * std::sin(wave.heading), t + dt),
               field.calcElevation(x, y, t), 1e-9);
   // given by its length instead: the same wave
   RegularWave by_length = wave;
@@ -193,7 +200,8 @@ TEST(IrregularSea, ThreeHourRecordHasTheSignificantHeightAndFollowsTheSpectrum) 
       }
       energy += std::norm(dft * dt) / (kPi * duration) * dw;
     }
-    const double expected = simpson([&](double w) { return pm(w, sea.Hs, sea.Tp); }, edges[band], edges[band + 1], 2000);
+    const double expected = simpson([&](double w) { return pm(w, sea.Hs, sea.Tp); }, edges[band],
+                                    edges[band + 1], 2000);
     EXPECT_NEAR(energy, expected, 0.15 * expected) << "band " << band;
   }
 }
