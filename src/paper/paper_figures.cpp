@@ -18,7 +18,6 @@
 
 namespace shipmotion {
 
-using paper_figures_detail::hullLength;
 using paper_figures_detail::lightshipMass;
 using paper_figures_detail::lightshipRollInertia;
 
@@ -39,7 +38,7 @@ BoxBargeInput makePaperBoxBargeInput(const PaperStudyAssumptions& a, const Paper
 
 VesselModel makePaperVesselModel(const PaperStudyAssumptions& a, const PaperCase& c,
                                  const PaperSimulationAssumptions& s) {
-  const double L = hullLength(a, c.V);
+  const double L = calcStudyHullLength(a, c.V);
   const double m = lightshipMass(c);
   const double k_yy = a.k_yy_over_L * L;
   const double L_xx = lightshipRollInertia(a, c);

@@ -30,7 +30,7 @@ ReportText assumptionsText(const PaperStudyAssumptions& a, const PaperSimulation
 // the vessel: hull, lightship, inertias and the cargo
 void addVesselRows(const PaperStudyAssumptions& a, const PaperSimulationAssumptions& s,
                    const LoadedRoll& roll, ReportKeyValues& k) {
-  const double L = hullLength(a, a.V);
+  const double L = calcStudyHullLength(a, a.V);
   const double L_xx0 = lightshipRollInertia(a, makeStudyCase(a));
   // GM_T = KB + BM - KG of the box: T / 2 + B^2 / (12 T) - KG
   const double GM_T = a.T / 2 + a.B * a.B / (12 * a.T) - a.KG;

@@ -14,9 +14,6 @@ namespace paper_figures_detail {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// box length (m): L = V / (B T)
-inline double hullLength(const PaperStudyAssumptions& a, double V) { return V / (a.B * a.T); }
-
 // lightship mass (kg): the vessel floats at V before the cargo arrives
 inline double lightshipMass(const PaperCase& c) { return c.rho * c.V; }
 

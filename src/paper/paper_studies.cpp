@@ -29,6 +29,8 @@ namespace shipmotion {
 // L_xx + L_x: larger L_x gives smaller roll. The paper's text says the opposite; the studies
 // return what eq. (3) gives.
 
+double calcStudyHullLength(const PaperStudyAssumptions& a, double V) { return V / (a.B * a.T); }
+
 namespace {
 
 struct Case {
@@ -36,14 +38,12 @@ struct Case {
   std::optional<double> L_xx, L_x;  // overrides of the roll inertias (kg m^2)
 };
 
-double hullLength(const PaperStudyAssumptions& a, double V) { return V / (a.B * a.T); }
-
 PaperModelInput modelAInput(const PaperStudyAssumptions& a, const Case& c) {
   PaperModelInput in;
   in.rho = c.rho;
   in.g = a.g;
   in.V = c.V;
-  const double L = hullLength(a, a.inertia_from_displacement ? c.V : a.V);
+  const double L = calcStudyHullLength(a, a.inertia_from_displacement ? c.V : a.V);
   in.m = a.inertia_from_displacement ? c.rho * c.V : a.rho * a.V;  // kg
   in.F_g = c.rho * a.g * c.V;  // the vessel floats at V before the cargo arrives
   in.m_x = 0.05 * in.m;        // surge added mass, a typical 5 %
@@ -170,7 +170,7 @@ BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& a, double V, d
                                      std::optional<double> L_x) {
   const Case c{V, rho, cargo_mass, L_xx, L_x};
   BoxBargeInput in;
-  in.L = hullLength(a, c.V);
+  in.L = calcStudyHullLength(a, c.V);
   in.B = a.B;
   in.T = a.T;
   in.KG = a.KG;

@@ -89,6 +89,9 @@ BoxBargeInput makeStudyBoxBargeInput(const PaperStudyAssumptions& assumptions, d
                                      std::optional<double> L_x = std::nullopt);
 
 // the default grids of the figures.
+// the box barge's length (m) for displacement V at the assumptions' B and T: L = V / (B T)
+double calcStudyHullLength(const PaperStudyAssumptions& assumptions, double V);
+
 std::vector<double> defaultHeelingMoments();  // 0 .. 1e6 N m
 std::vector<double> defaultDisplacements();   // 5e4 .. 2e5 m^3
 std::vector<double> defaultCargoMasses();     // 20, 50, 80 t (kg)
