@@ -4,6 +4,11 @@ include(GoogleTest)
 #   // ctest-labels: analytic
 # (one of unit, analytic, regression: gtest_discover_tests cannot carry a list of labels
 # through to set_tests_properties). Tests run from the build directory.
+# ctest counts a test as skipped only when its output carries the marker of a deliberate
+# skip (SHIPMOTION_SKIP() in tests/support/deliberate_skip.h). gtest_discover_tests' default,
+# gtest's "[  SKIPPED ]" line, also matched the tests that gtest did not run because a
+# fixture's SetUpTestSuite failed, so such failures passed.
+set(SHIPMOTION_SKIP_REGEX "shipmotion-deliberate-skip: ")
 file(GLOB SHIPMOTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 foreach(test_source ${SHIPMOTION_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
@@ -22,9 +27,24 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
       SHIPMOTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${test_name}
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-      PROPERTIES LABELS "${label}"
+      PROPERTIES LABELS "${label}" SKIP_REGULAR_EXPRESSION "${SHIPMOTION_SKIP_REGEX}"
       DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# a missing ./paper_figures is a build error: build it with its test
+if(TARGET paper_figures_test AND TARGET paper_figures)
+  add_dependencies(paper_figures_test paper_figures)
+endif()
+
+# The skip regular expression above matches deliberate skips only.
+add_executable(skip_probe support/skip_probe.cpp)
+target_link_libraries(skip_probe PRIVATE GTest::gtest GTest::gtest_main)
+target_include_directories(skip_probe PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME Ctest.SkipsAreOnlyDeliberate
+         COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:skip_probe>
+                 "-DSKIP_REGEX=${SHIPMOTION_SKIP_REGEX}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_skips.cmake)
+set_tests_properties(Ctest.SkipsAreOnlyDeliberate PROPERTIES LABELS unit)
 
 # No include points up the layers (cmake/layers.cmake).
 add_test(NAME Layering.NoIncludePointsUp

@@ -14,6 +14,9 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "src/app/commands.h"
 #include "src/core/output_files.h"
@@ -40,24 +43,48 @@ std::map<std::string, std::vector<double>> readColumns(const CsvTable& table) {
   return columns;
 }
 
-class Regression : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    out_dir_ = (std::filesystem::temp_directory_path() / "shipmotion_regression").string();
-    std::filesystem::remove_all(out_dir_);
-    RunOptions options;
-    options.out_dir = out_dir_;
-    options.report = false;
-    const RunOutcome outcome = runScenario(readScenario(kGolden + "/short_loading.yaml"), options);
-    ASSERT_EQ(outcome.exit_code, kExitOk) << outcome.message;
-    run_ = readColumns(CsvTable::parse(readFile(out_dir_ + "/timeseries.csv"), "timeseries.csv"));
-  }
-  static std::string out_dir_;
-  static std::map<std::string, std::vector<double>> run_;
+// The golden scenario is run once, on first use, and its outcome kept: a run that fails
+// (it throws, exits non-zero or writes no timeseries) is recorded as an error that every
+// test of the suite reports as a FAILURE. An assertion inside SetUpTestSuite would make
+// gtest print SKIPPED for each test, which ctest used to count as a pass.
+struct GoldenRun {
+  std::string error;  // empty when the run succeeded
+  std::map<std::string, std::vector<double>> columns;
 };
 
-std::string Regression::out_dir_;
-std::map<std::string, std::vector<double>> Regression::run_;
+const GoldenRun& goldenRun() {
+  static const GoldenRun run = [] {
+    GoldenRun result;
+    try {
+      const std::string out_dir =
+          (std::filesystem::temp_directory_path() / "shipmotion_regression").string();
+      std::filesystem::remove_all(out_dir);
+      RunOptions options;
+      options.out_dir = out_dir;
+      options.report = false;
+      const RunOutcome outcome =
+          runScenario(readScenario(kGolden + "/short_loading.yaml"), options);
+      if (outcome.exit_code != kExitOk) {
+        result.error = "the golden scenario exited " + std::to_string(outcome.exit_code) + ": " +
+                       outcome.message;
+        return result;
+      }
+      result.columns =
+          readColumns(CsvTable::parse(readFile(out_dir + "/timeseries.csv"), "timeseries.csv"));
+    } catch (const std::exception& error) {
+      result.error = std::string("the golden scenario failed to run: ") + error.what();
+    }
+    return result;
+  }();
+  return run;
+}
+
+class Regression : public ::testing::Test {
+ protected:
+  // a fatal failure in SetUp (per test, unlike SetUpTestSuite) fails the test
+  void SetUp() override { ASSERT_TRUE(goldenRun().error.empty()) << goldenRun().error; }
+  const std::map<std::string, std::vector<double>>& run_ = goldenRun().columns;
+};
 
 TEST_F(Regression, MatchesTheGoldenFilePerChannel) {
   const auto golden =

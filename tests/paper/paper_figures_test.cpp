@@ -175,7 +175,8 @@ int runProgram(const std::string& arguments, const std::string& stdout_path) {
 
 TEST(PaperFiguresProgram, WritesTheReportAndOneCsvPerFigure) {
   namespace fs = std::filesystem;
-  if (!fs::exists("paper_figures")) GTEST_SKIP() << "./paper_figures not built";
+  // built with this test (tests/CMakeLists.txt): its absence is a build error, not a skip
+  ASSERT_TRUE(fs::exists("paper_figures")) << "./paper_figures is missing from the build folder";
   const fs::path dir = fs::temp_directory_path() / "shipmotion_paper_figures_test";
   fs::remove_all(dir);
   const std::string log = (dir.string() + ".log");
@@ -211,7 +212,8 @@ TEST(PaperFiguresProgram, WritesTheReportAndOneCsvPerFigure) {
 
 TEST(PaperFiguresProgram, BadArgumentsExitWithTwo) {
   namespace fs = std::filesystem;
-  if (!fs::exists("paper_figures")) GTEST_SKIP() << "./paper_figures not built";
+  // built with this test (tests/CMakeLists.txt): its absence is a build error, not a skip
+  ASSERT_TRUE(fs::exists("paper_figures")) << "./paper_figures is missing from the build folder";
   const std::string log = (fs::temp_directory_path() / "shipmotion_paper_figures_bad.log").string();
   EXPECT_EQ(runProgram("--bogus", log), 2);
   EXPECT_NE(readFile(log).find("unknown argument '--bogus'"), std::string::npos) << readFile(log);
