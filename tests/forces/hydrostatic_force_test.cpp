@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "tests/support/box_barge.h"
 
@@ -106,6 +107,43 @@ TEST_F(HydrostaticForceTest, RejectsBadWaterDensity) {
   EXPECT_THROW(HydrostaticLoad(mesh, -1.0, 9.81), std::invalid_argument);
   EXPECT_THROW(HydrostaticLoad(mesh, 1025.0, std::nan("")), std::invalid_argument);
 }
+
+// the closed forms again with another gravity and water density: g and rho enter only as
+// their product rho g, and neither may be fixed inside the force element
+struct Environment {
+  const char* name;
+  double rho, g;
+};
+
+class HydrostaticForceEnvironmentTest : public ::testing::TestWithParam<Environment> {};
+
+TEST_P(HydrostaticForceEnvironmentTest, BuoyancyAndMetacentricMomentScaleWithRhoG) {
+  testing::BoxBarge box;
+  box.rho = GetParam().rho;
+  box.g = GetParam().g;
+  const auto mesh = std::make_shared<HullMesh>(makeBoxHull(box.L, box.B, box.D));
+  const HydrostaticLoad load(mesh, box.rho, box.g);
+  const double weight = box.rho * box.g * box.volume();
+  const Vector6 upright = load.calcLoad(poseToMotion(Matrix3::Identity(), Vector3(0, 0, -box.T)));
+  EXPECT_NEAR(upright[kHeave], weight, 1e-9 * weight);
+  const double phi = degToRad(3.0);
+  const Matrix3 R_WB = rotationRpy(phi, 0, 0);
+  const Vector6 tau = load.calcLoad(poseToMotion(R_WB, -(R_WB * Vector3(0, 0, box.T))));
+  const Vector3 M_G_B =
+      Vector3(tau.tail<3>()) - Vector3(0, 0, box.KG).cross(Vector3(tau.head<3>()));
+  const double GZ = std::sin(phi) * (box.GM_T() + box.BM_T() * std::pow(std::tan(phi), 2) / 2);
+  EXPECT_NEAR(M_G_B.x(), -weight * GZ, 1e-9 * weight * GZ);
+  // U = -rho g V z_C, z_C = -T/2 upright
+  EXPECT_NEAR(load.calcPotentialEnergy(poseToMotion(Matrix3::Identity(), Vector3(0, 0, -box.T))),
+              weight * box.T / 2, 1e-9 * weight * box.T);
+}
+
+INSTANTIATE_TEST_SUITE_P(OtherGravityAndDensity, HydrostaticForceEnvironmentTest,
+                         ::testing::Values(Environment{"MoonGravityFreshWater", 1000.0, 1.62},
+                                           Environment{"StandardGravityBrine", 1200.0, 9.80665}),
+                         [](const ::testing::TestParamInfo<Environment>& instance) {
+                           return std::string(instance.param.name);
+                         });
 
 }  // namespace
 }  // namespace shipmotion

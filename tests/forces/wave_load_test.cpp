@@ -49,12 +49,12 @@ Vector6 closedForm(const testing::BoxBarge& box, double a, double k, bool head, 
 }
 
 std::shared_ptr<WaveField> regularField(double a, double length, double heading,
-                                        double depth = kDeepWater) {
+                                        double depth = kDeepWater, double g = 9.81) {
   RegularWave wave;
   wave.amplitude = a;
   wave.length = length;
   wave.heading = heading;
-  return std::make_shared<WaveField>(makeRegularWaveField(wave, depth, 9.81));
+  return std::make_shared<WaveField>(makeRegularWaveField(wave, depth, g));
 }
 
 HullMotion fixedBox(const testing::BoxBarge& box, double t) {
@@ -105,6 +105,44 @@ INSTANTIATE_TEST_SUITE_P(HeadAndBeam, FroudeKrylovBoxTest,
                            // e.g. HeadSeas60m, BeamSeas25m
                            return std::string(instance.param.head ? "HeadSeas" : "BeamSeas") +
                                   std::to_string(static_cast<int>(instance.param.length)) + "m";
+                         });
+
+// the closed form at another gravity and water density: the wave's frequency (omega^2 = g k)
+// and the pressure (rho g a e^kz) both follow them
+struct Environment {
+  const char* name;
+  double rho, g;
+};
+
+class FroudeKrylovEnvironmentTest : public ::testing::TestWithParam<Environment> {};
+
+TEST_P(FroudeKrylovEnvironmentTest, HeadSeasMatchTheClosedFormOverAPeriod) {
+  testing::BoxBarge box;
+  box.rho = GetParam().rho;
+  box.g = GetParam().g;
+  const double a = 0.01, length = 150.0, k = 2 * kPi / length;
+  const auto mesh = std::make_shared<HullMesh>(makeBoxHull(box.L, box.B, box.D));
+  const FroudeKrylovLoad load(mesh, regularField(a, length, kPi, kDeepWater, box.g), box.rho);
+  const double period = 2 * kPi / std::sqrt(box.g * k);
+  const Vector6 at_0 = closedForm(box, a, k, true, 0.0);
+  const Vector6 at_quarter = closedForm(box, a, k, true, period / 4);
+  for (int i = 0; i < 16; ++i) {
+    const double t = i * period / 16;
+    const Vector6 expected = closedForm(box, a, k, true, t);
+    const Vector6 tau = load.calcLoad(fixedBox(box, t));
+    for (int dof : {kSurge, kHeave, kPitch}) {
+      // as in MatchesTheClosedFormOverAPeriod: the mesh's panel integration within 1 %
+      const double amplitude = std::hypot(at_0[dof], at_quarter[dof]);
+      EXPECT_NEAR(tau[dof], expected[dof], 0.01 * amplitude) << "dof " << dof << " t " << t;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(OtherGravityAndDensity, FroudeKrylovEnvironmentTest,
+                         ::testing::Values(Environment{"MoonGravityFreshWater", 1000.0, 1.62},
+                                           Environment{"StandardGravityBrine", 1200.0, 9.80665}),
+                         [](const ::testing::TestParamInfo<Environment>& instance) {
+                           return std::string(instance.param.name);
                          });
 
 TEST(FroudeKrylov, LongWaveHeaveForceTendsToC33TimesAmplitude) {

@@ -3,6 +3,7 @@
 // formulas and the linear oscillator (PHYSICS.md section 4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -207,6 +208,50 @@ TEST(CargoDynamics, InstantItemHeavesAtTheNewNaturalPeriodAndACraneRampOvershoot
   }
   EXPECT_LT(worst, 0.02 * sinkage);
   EXPECT_LT(-crane_lowest - sinkage, 0.2 * (-lowest - sinkage));
+}
+
+TEST(CargoDynamics, OffCentreCraneHandOverHeelsQuasiStaticallyWithTheSupportedWeight) {
+  // an item of w kg at y = 6 m (port) handed over by the quay crane over t_r = 30 roll
+  // periods: the hull carries s(t) w g at the item's G, s = (t - t0) / t_r, the hoist the
+  // rest, upward at the item's G too. Quasi-statically the heel is the wall-sided heel of
+  // s w at (y, kg) (PHYSICS.md 4). A slow ramp through the damped roll oscillator (zeta 0.5)
+  // lags the static response by 2 zeta / omega_n (the ramp formula's asymptote
+  // Y(t) = t - 2 zeta / omega_n), and its transient has decayed after 30 s.
+  const BoxBarge box;
+  const double w = 1.0e5, y = 6.0, kg = box.D + 1.3, t0 = 5.0;
+  const double period = 2 * kPi * std::sqrt(box.Ixx() / box.C44());
+  const double t_r = 30 * period;
+  auto plan = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{deckItem("c", w, Vector3(0, y, kg), t0, t_r)},
+      std::vector<BallastTank>{}, std::vector<BallastTransfer>{});
+  ShipSystem ship(dampedBarge(box, plan));
+  SimulationOptions options = restOptions(box, t0 + t_r + 60.0);
+  options.output_interval = period / 4;
+  const SimulationResult result = simulate(ship, options);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  const double omega_n = 2 * kPi / period, zeta = 0.5;
+  const double lag = 2 * zeta / omega_n;
+  const double final_heel = wallSidedLoading(box, w, y, kg).heel;
+  int checked = 0;
+  for (const OutputRow& row : result.rows) {
+    if (row.time < t0 + 30.0) continue;
+    const double s = std::clamp((row.time - lag - t0) / t_r, 0.0, 1.0);
+    const double expected = s > 0 ? wallSidedLoading(box, s * w, y, kg).heel : 0.0;
+    // port cargo heels to port (negative roll). 1 % of the final heel: the lag formula is
+    // that of the linear oscillator, and GM and the roll inertia change by < 1 % over the
+    // ramp (the hoist holds the item's weight, not its mass)
+    EXPECT_NEAR(-row.eta[kRoll], expected, 0.01 * final_heel) << "t = " << row.time;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+  // half way the heel is about half the final one, not the final one (which a hoist force
+  // applied at Bo, with the item's whole weight at its G, would give at once)
+  const double t_half = t0 + t_r / 2 + lag;
+  for (const OutputRow& row : result.rows) {
+    if (std::abs(row.time - t_half) < period / 8) {
+      EXPECT_NEAR(-row.eta[kRoll], 0.5 * final_heel, 0.02 * final_heel);
+    }
+  }
 }
 
 // the box with two wing tanks (y = +7 port, y = -7 starboard) and a transfer of `moved`
