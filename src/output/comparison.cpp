@@ -231,11 +231,16 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
   const Vector3 p_BG0 = model.initial_loading.p_BG;
   const Vector3 offset = initialOffset(scenario);
 
-  // coefficients change when an item is fully on board or fully off
+  // coefficients change when an item is fully on board or fully off, and when a ballast
+  // transfer starts and ends (the tank water as it is then)
   std::vector<double> starts = {0.0};
   for (const CargoItem& item : plan.getItems()) {
     starts.push_back(item.load.end());
     if (item.unload) starts.push_back(item.unload->end());
+  }
+  for (const BallastTransfer& transfer : plan.getTransfers()) {
+    starts.push_back(transfer.start);
+    starts.push_back(transfer.end());
   }
   std::sort(starts.begin(), starts.end());
   starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
@@ -247,7 +252,7 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
   std::array<std::vector<TimeFunctionPtr>, 6> forcing;
   Vector6 previous_stiffness = Vector6::Zero();
   for (double start : starts) {
-    const MassProperties loading = calcSupportedLoading(plan, model.vessel.lightship, start, 0.0);
+    const MassProperties loading = calcSupportedLoading(plan, model.vessel.lightship, start, start);
     const HydrostaticTable table =
         computeHydrostaticTable(*model.vessel.mesh, loading, rho, g, 0.0);
     LinearSegment segment;

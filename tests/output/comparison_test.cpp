@@ -118,6 +118,77 @@ TEST(Comparison, HeelingMomentSimulationAgainstModelsAAndB) {
   EXPECT_TRUE(found);
 }
 
+// a transfer of 120 m^3 between wing tanks at y = +2.5 m (low, bottom at the keel) and
+// y = -2.5 m (high, bottom 5.5 m above it), both 20 x 4 x 4 m holding 160 m^3 at t = 0 (no
+// heel): the water goes up to starboard, so KG rises and GM_T falls by 2.7 % while the
+// moment of 120 m^3 over 5 m heels the barge 1.1 deg to starboard
+const std::string kTransferCase = R"(
+name: wing-transfer
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.0e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+  added_mass: {heave: 1.0e7, roll: 1.6e8, pitch: 6.4e9}
+  damping:
+    linear: {heave: 4.0e6, pitch: 4.0e9}
+    roll_damping_ratio: 0.2
+tanks:
+  - {name: low_port, centre: [0.0, 2.5, 2.0], size: [20.0, 4.0, 4.0], initial_volume: 160.0}
+  - {name: high_stbd, centre: [0.0, -2.5, 7.5], size: [20.0, 4.0, 4.0], initial_volume: 160.0}
+transfers:
+  - {from: low_port, to: high_stbd, start: 20.0, volume: 120.0, flow_rate: 2.0}
+simulation: {duration: 300.0, output_interval: 0.5, accuracy: 1.0e-8}
+compare: [linear]
+)";
+
+TEST(Comparison, LinearModelAfterABallastTransferHasTheTankWaterOfThen) {
+  // closed form at the end (PHYSICS.md 4, the water as solid blocks as in the dynamics):
+  // Delta = 1e7 + 1025 * 320 kg; KG from the lightship and the water's centroids, the port
+  // tank 40 m^3 deep 0.5 m (z 0.25 m), the starboard one 280 m^3 deep 3.5 m (z 7.25 m);
+  // heel = rho_w v l / (Delta GM_T), l = 5 m
+  const double rho = 1025.0, L = 100.0, B = 20.0;
+  const double delta = 1.0e7 + rho * 320.0;
+  const double T = delta / (rho * L * B);
+  const double KG = (1.0e7 * 6.0 + rho * (40.0 * 0.25 + 280.0 * 7.25)) / delta;
+  const double GM_T = T / 2 + B * B / (12 * T) - KG;
+  const double heel = rho * 120.0 * 5.0 / (delta * GM_T);  // positive: starboard down
+  // the initial condition's GM_T, to show the test tells the two apart
+  const double KG0 = (1.0e7 * 6.0 + rho * (160.0 * 1.0 + 160.0 * 6.5)) / delta;
+  const double GM_T0 = T / 2 + B * B / (12 * T) - KG0;
+  ASSERT_GT(GM_T0 - GM_T, 0.02 * GM_T);
+
+  const Scenario scenario = readScenarioFromString(kTransferCase, "wing_transfer.yaml");
+  const ScenarioModel model = buildScenarioModel(scenario);
+  const LinearModelInput input = makeLinearModelInput(scenario, model);
+  // segments at t = 0 and at the transfer's start (20 s) and end (80 s)
+  ASSERT_EQ(input.segments.size(), 3u);
+  EXPECT_DOUBLE_EQ(input.segments[1].start, 20.0);
+  EXPECT_DOUBLE_EQ(input.segments[2].start, 80.0);
+  const double C44_end = 9.81 * delta * GM_T;
+  // the table's C44 is the slope at the heeled equilibrium: d(GZ)/d(phi) of the wall-sided
+  // box is GM + 1.5 BM phi^2 at small phi, 1.5 BM phi^2 / GM = 1.2e-3 relative here
+  const double BM = B * B / (12 * T);
+  const double phi2 = 1.5 * BM * heel * heel / GM_T;
+  ASSERT_LT(phi2, 1.5e-3);
+  EXPECT_NEAR(input.segments[2].stiffness[kRoll], C44_end, 2 * phi2 * C44_end);
+
+  const CaseRun run = runCase(kTransferCase);
+  ASSERT_EQ(run.result.stop_reason, StopReason::kCompleted) << run.result.stop_message;
+  ASSERT_EQ(run.comparison.models.size(), 1u);
+  const ModelRun& b = run.comparison.models[0];
+  ASSERT_TRUE(b.error.empty()) << b.error;
+  // at rest after the transfer (zeta 0.2, 220 s after its end): model B at the closed form
+  // within its C44's O(phi^2), the simulation within the wall-sided correction
+  // BM phi^2 / (2 GM) = 4e-4, and the two within the sum of both: 2 * phi2 at most 3e-3,
+  // against the 2.7 % of a model B that keeps the GM_T of the tanks at t = 0
+  const double sim = run.comparison.simulation.back()[0];
+  const double linear = b.motion.back()[0];
+  EXPECT_NEAR(linear, heel, 2 * phi2 * heel);
+  EXPECT_NEAR(sim, heel, phi2 * heel);
+  EXPECT_NEAR(linear, sim, 2 * phi2 * heel);
+}
+
 TEST(Comparison, TableHasSideBySideColumns) {
   ComparisonResult c;
   c.time = {0.0, 1.0};
