@@ -15,6 +15,7 @@
 #include "src/output/progress_bar.h"
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
+#include "src/simulation/simulator.h"
 
 namespace shipmotion {
 
@@ -303,6 +304,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   } catch (const ScenarioError& e) {
     err << "shipmotion " << command << ": error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const InternalError& e) {
+    err << "shipmotion " << command << ": " << e.what() << " (a bug; please report it)\n";
+    return kExitInternalError;
   } catch (const std::exception& e) {
     err << "shipmotion " << command << ": failed: " << e.what() << "\n";
     return kExitFailure;

@@ -44,6 +44,7 @@ void observeRows(ScenarioModel& model, const RunOptions& options, ProgressBar& b
     bar.update(row.time);
     return !isInterrupted(options);
   };
+  model.options.interrupted = options.interrupted;  // checked at every step, too
 }
 
 std::unique_ptr<ShipSystem> buildShip(const Scenario& scenario, const ScenarioModel& model) {
@@ -99,7 +100,7 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   // summarise
   outcome.exit_code = exitCode(result, interrupted);
   outcome.message = outcomeMessage(result, interrupted);
-  outcome.summary = summaryValues(result.rows);
+  outcome.summary = summaryValues(result);
   const RunRecord record{
       scenario,         model, result, conditions, compare ? &comparison : nullptr, interrupted,
       outcome.exit_code};

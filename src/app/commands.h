@@ -13,9 +13,10 @@ namespace shipmotion {
 
 // exit codes of the command and of these functions
 constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;        // could not write results, internal error
+constexpr int kExitFailure = 1;        // could not write results
 constexpr int kExitBadInput = 2;       // bad scenario or arguments; nothing written
-constexpr int kExitPhysicalStop = 3;   // sinking, capsize or NaN; partial results written
+constexpr int kExitPhysicalStop = 3;   // sinking, capsize, NaN, integrator failure; partial results
+constexpr int kExitInternalError = 4;  // a bug (InternalError, src/simulation/simulator.h)
 constexpr int kExitInterrupted = 130;  // Ctrl-C; files written so far marked incomplete
 
 struct RunOptions {

@@ -24,10 +24,6 @@ const char* stopReasonName(StopReason reason) {
 }
 
 // max |value| of one quantity over the rows, with its signed value and time
-struct Extreme {
-  double value = 0.0, time = 0.0;
-};
-
 template <typename Get>
 Extreme findExtreme(const std::vector<OutputRow>& rows, Get get) {
   Extreme extreme;
@@ -36,10 +32,6 @@ Extreme findExtreme(const std::vector<OutputRow>& rows, Get get) {
     if (std::abs(value) > std::abs(extreme.value)) extreme = {value, row.time};
   }
   return extreme;
-}
-
-Extreme findMaxHeel(const std::vector<OutputRow>& rows) {
-  return findExtreme(rows, [](const OutputRow& r) { return r.eta[kRoll]; });
 }
 
 double lastTime(const std::vector<OutputRow>& rows) {
@@ -105,14 +97,15 @@ JsonValue eventsJson(const RunRecord& run) {
   return events;
 }
 
-// max heel, trim, draft and hook load (by magnitude) and min GM_T fluid; rows not empty
-JsonValue extremesJson(const std::vector<OutputRow>& rows) {
-  const Extreme heel = findMaxHeel(rows);
-  const Extreme trim = findExtreme(rows, [](const OutputRow& r) { return r.eta[kPitch]; });
-  const Extreme draft = findExtreme(rows, [](const OutputRow& r) {
-    return std::max({r.draft_mid, r.draft_fwd, r.draft_aft});
-  });
-  const Extreme hook = findExtreme(rows, [](const OutputRow& r) { return r.hook_load; });
+// max heel, trim, draft and hook load (by magnitude) over every integrator step (the
+// simulator's extremes) and min GM_T fluid over the rows (it needs the waterplane, which
+// only a row computes); rows not empty
+JsonValue extremesJson(const SimulationResult& result) {
+  const std::vector<OutputRow>& rows = result.rows;
+  const Extreme& heel = result.extremes.heel;
+  const Extreme& trim = result.extremes.trim;
+  const Extreme& draft = result.extremes.draft;
+  const Extreme& hook = result.extremes.hook_load;
   Extreme gm{rows.front().GM_T - rows.front().free_surface_correction, rows.front().time};
   for (const OutputRow& r : rows) {
     const double value = r.GM_T - r.free_surface_correction;
@@ -201,7 +194,7 @@ JsonValue makeRunSummary(const RunRecord& run) {
   summary.set("events", eventsJson(run));
   if (!rows.empty()) {
     summary.set("final", rowToJson(rows.back()));
-    summary.set("extremes", extremesJson(rows));
+    summary.set("extremes", extremesJson(run.result));
   }
   summary.set("static_equilibrium", run.conditions.json);
   summary.set("model", modelJson(run.model));
@@ -218,11 +211,12 @@ std::vector<std::string> summaryColumns() {
           "final_heel_deg", "final_draft_mid_m", "final_gm_t_m"};
 }
 
-std::vector<double> summaryValues(const std::vector<OutputRow>& rows) {
+std::vector<double> summaryValues(const SimulationResult& result) {
+  const std::vector<OutputRow>& rows = result.rows;
   if (rows.empty())
     return std::vector<double>(summaryColumns().size(), std::numeric_limits<double>::quiet_NaN());
   const OutputRow& last = rows.back();
-  const Extreme heel = findMaxHeel(rows);
+  const Extreme& heel = result.extremes.heel;
   return {last.mass.mass, radToDeg(heel.value),
           heel.time,      radToDeg(last.eta[kRoll]),
           last.draft_mid, last.GM_T};

@@ -47,7 +47,8 @@ JsonValue makeRunSummary(const RunRecord& run);
 // sweep shards always have the same columns.
 std::vector<std::string> summaryColumns();
 
-// one value per summaryColumns() entry, in that order (NaN when there are no rows)
-std::vector<double> summaryValues(const std::vector<OutputRow>& rows);
+// one value per summaryColumns() entry, in that order (NaN when there are no rows); the
+// max heel is over every integrator step
+std::vector<double> summaryValues(const SimulationResult& result);
 
 }  // namespace shipmotion

@@ -16,6 +16,48 @@ SimTK::MassProperties toSimbodyMassProperties(const MassProperties& properties) 
   return {properties.mass, toSimTK(r), inertia};
 }
 
+// forwards to the VesselForce, records the first exception it throws and throws while the
+// interrupt flag is up
+class ForceGuard : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit ForceGuard(VesselForce* inner) : inner_(inner) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const override {
+    if (interrupt_ != nullptr && interrupt_->load()) throw ForceEvaluationInterrupted();
+    guarded(state,
+            [&] { inner_->calcForce(state, body_forces, particle_forces, mobility_forces); });
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
+    SimTK::Real energy = 0.0;
+    guarded(state, [&] { energy = inner_->calcPotentialEnergy(state); });
+    return energy;
+  }
+
+  const std::atomic<bool>* interrupt_ = nullptr;
+  mutable ForceFailure failure_;
+
+ private:
+  std::unique_ptr<VesselForce> inner_;
+
+  template <typename F>
+  void guarded(const SimTK::State& state, F evaluate) const {
+    try {
+      evaluate();
+    } catch (const std::exception& error) {
+      record(state, error.what());
+      throw;
+    } catch (...) {
+      record(state, "an exception of unknown type");
+      throw;
+    }
+  }
+  void record(const SimTK::State& state, const std::string& what) const {
+    if (!failure_.failed) failure_ = {true, what, state.getTime()};
+  }
+};
+
 namespace {
 
 const VesselModel& validated(const VesselModel& model) {
@@ -35,7 +77,8 @@ ShipSystem::ShipSystem(const VesselModel& model)
       hull_(matter_.Ground(), SimTK::Transform(),
             SimTK::Body::Rigid(toSimbodyMassProperties(model.lightship)), SimTK::Transform()),
       vessel_force_(new VesselForce(hull_, model.added_mass_Bo, model.gravity)),
-      vessel_force_handle_(forces_, vessel_force_) {
+      force_guard_(new ForceGuard(vessel_force_)),
+      vessel_force_handle_(forces_, force_guard_) {
   vessel_force_->setRigidMassProperties(model.lightship);
   vessel_force_->addLoad(
       std::make_shared<HydrostaticLoad>(model.mesh, model.water_density, model.gravity));
@@ -117,5 +160,13 @@ double ShipSystem::calcTotalEnergy(const SimTK::State& state) const {
   system_.realize(state, SimTK::Stage::Dynamics);
   return system_.calcEnergy(state) + vessel_force_->calcAddedMassKineticEnergy(state);
 }
+
+void ShipSystem::setInterruptFlag(const std::atomic<bool>* flag) {
+  force_guard_->interrupt_ = flag;
+}
+
+const ForceFailure& ShipSystem::getForceFailure() const { return force_guard_->failure_; }
+
+void ShipSystem::clearForceFailure() { force_guard_->failure_ = ForceFailure(); }
 
 }  // namespace shipmotion

@@ -10,7 +10,10 @@
 // item arrives moving with the hull (m dv/dt = F).
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Simbody.h>
@@ -21,6 +24,23 @@
 #include "src/simulation/vessel_model.h"
 
 namespace shipmotion {
+
+class ForceGuard;
+
+// thrown by a force evaluation while the interrupt flag is up: the integrator abandons the
+// step it is in and restores the last good state
+class ForceEvaluationInterrupted : public std::runtime_error {
+ public:
+  ForceEvaluationInterrupted() : std::runtime_error("force evaluation interrupted") {}
+};
+
+// the first exception a force element threw (a bug: force elements never throw for a
+// physical situation, STYLE.md)
+struct ForceFailure {
+  bool failed = false;
+  std::string what;   // the exception's message
+  double time = 0.0;  // s, time of the state being evaluated
+};
 
 class ShipSystem {
  public:
@@ -41,6 +61,15 @@ class ShipSystem {
   // kinetic (rigid + added mass) and potential (gravity + hydrostatics) energy, J.
   double calcTotalEnergy(const SimTK::State& state) const;
 
+  // while *flag is true (null: never), every force evaluation throws
+  // ForceEvaluationInterrupted, so that a run stops within an integrator step.
+  void setInterruptFlag(const std::atomic<bool>* flag);
+  // the first exception thrown by a force element since clearForceFailure(); Simbody's
+  // integrators swallow such exceptions as failed steps, so this is how the driver tells a
+  // bug from a step size that collapses.
+  const ForceFailure& getForceFailure() const;
+  void clearForceFailure();
+
   const SimTK::MultibodySystem& getSystem() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
   const SimTK::MobilizedBody::Free& getHull() const { return hull_; }
@@ -54,7 +83,8 @@ class ShipSystem {
   SimTK::GeneralForceSubsystem forces_;
   SimTK::Force::Gravity gravity_;
   SimTK::MobilizedBody::Free hull_;
-  VesselForce* vessel_force_;  // owned by the Force::Custom below
+  VesselForce* vessel_force_;  // owned by force_guard_
+  ForceGuard* force_guard_;    // owned by the Force::Custom below
   SimTK::Force::Custom vessel_force_handle_;
   std::vector<SimTK::MobilizedBody::Weld> item_slots_;
   std::vector<SimTK::MobilizedBody::Weld> tank_slots_;

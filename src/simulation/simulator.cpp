@@ -40,6 +40,12 @@ struct RowContext {
   bool record_energy;
 };
 
+// draft at x: from the keel point (x, 0, 0) along z_B up to the water plane, the way draft
+// marks read (and as in the hydrostatic table)
+double draftAt(const HullMotion& motion, double x) {
+  return -(motion.p_WBo + motion.R_WB * Vector3(x, 0, 0)).z() / motion.R_WB(2, 2);
+}
+
 // a row from the hull's motion; `state` (may be null) is the exact state at that time,
 // needed only for the energy
 OutputRow makeRow(const RowContext& context, const HullMotion& motion, const SimTK::State* state) {
@@ -56,14 +62,9 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
   const VesselModel& model = ship.getModel();
   row.mass =
       model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time) : model.lightship;
-  // draft at x: from the keel point (x, 0, 0) along z_B up to the water plane, the way
-  // draft marks read (and as in the hydrostatic table)
-  const auto draft = [&](double x) {
-    return -(motion.p_WBo + motion.R_WB * Vector3(x, 0, 0)).z() / motion.R_WB(2, 2);
-  };
-  row.draft_mid = draft(0.0);
-  row.draft_fwd = draft(context.x_fwd);
-  row.draft_aft = draft(context.x_aft);
+  row.draft_mid = draftAt(motion, 0.0);
+  row.draft_fwd = draftAt(motion, context.x_fwd);
+  row.draft_aft = draftAt(motion, context.x_aft);
   if (submerged.volume > 0.0) {
     // second moments of the waterplane about the ship's own horizontal axes (yaw psi)
     const double psi = rpy[2], c = std::cos(psi), s = std::sin(psi);
@@ -128,6 +129,74 @@ HullMotion interpolateMotion(const Knot& a, const Knot& b, double t) {
   return motion;
 }
 
+// the motion at a knot itself
+HullMotion knotMotion(const Knot& knot) { return interpolateMotion(knot, knot, knot.t); }
+
+double heelOf(const HullMotion& motion) {
+  return rollPitchYawFromRotation(toSimTKRotation(motion.R_WB))[0];
+}
+
+// whether every vertex of the hull is below the calm water plane (z_W < 0), i.e. the whole
+// hull is under water. The vertices are sorted highest first in B, so that a floating hull
+// answers after one or a few of them.
+class SubmergenceCheck {
+ public:
+  explicit SubmergenceCheck(const HullMesh& mesh)
+      : vertices_(mesh.vertices.begin(), mesh.vertices.end()) {
+    std::sort(vertices_.begin(), vertices_.end(),
+              [](const Vector3& a, const Vector3& b) { return a.z() > b.z(); });
+  }
+  bool isSubmerged(const HullMotion& motion) const {
+    const Vector3 z_W_in_B = motion.R_WB.row(2).transpose();
+    for (const Vector3& p_BoV : vertices_) {
+      if (motion.p_WBo.z() + z_W_in_B.dot(p_BoV) > 0.0) return false;
+    }
+    return true;
+  }
+
+ private:
+  std::vector<Vector3> vertices_;
+};
+
+// the first time in [a.t, b.t] at which |heel| exceeds `limit`, by bisection on the
+// interpolated motion (|heel(a)| <= limit < |heel(b)|): the capsize time then does not
+// depend on where the steps or the output rows fall
+double findHeelCrossing(const Knot& a, const Knot& b, double limit) {
+  double low = a.t, high = b.t;
+  if (std::abs(heelOf(interpolateMotion(a, b, low))) > limit) return low;
+  for (int i = 0; i < 60; ++i) {  // 2^-60 of the step
+    const double middle = 0.5 * (low + high);
+    (std::abs(heelOf(interpolateMotion(a, b, middle))) > limit ? high : low) = middle;
+  }
+  return high;
+}
+
+// one line from a (multi-line) Simbody message
+std::string oneLine(const std::string& text) {
+  std::string line;
+  for (const char c : text) {
+    if (c == '\n') {
+      if (!line.empty() && line.back() != ' ') line += ' ';
+    } else {
+      line += c;
+    }
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
+std::string internalErrorMessage(const ShipSystem& ship, const std::string& what) {
+  std::ostringstream out;
+  const ForceFailure& failure = ship.getForceFailure();
+  if (failure.failed) {
+    out << "internal error: a force element threw at t = " << failure.time
+        << " s: " << failure.what;
+  } else {
+    out << "internal error in the simulation: " << oneLine(what);
+  }
+  return out.str();
+}
+
 // cargo events, and folds of the ballast water while it flows
 std::vector<double> collectEventTimes(const VesselModel& model, const SimulationOptions& options) {
   if (!model.cargo) return {};
@@ -170,6 +239,12 @@ void validateSimulationOptions(const SimulationOptions& options) {
   if (!(options.capsize_heel > 0.0 && options.capsize_heel <= kPi)) {
     fail("capsize_heel", options.capsize_heel, "(0, pi] rad");
   }
+  if (!(options.min_mean_step > 0.0) || !std::isfinite(options.min_mean_step)) {
+    fail("min_mean_step", options.min_mean_step, "finite and > 0 s");
+  }
+  if (options.step_window < 1) {
+    fail("step_window", static_cast<double>(options.step_window), ">= 1");
+  }
   bool known = false;
   for (const auto& name : integratorNames()) known = known || name == options.integrator;
   if (!known) {
@@ -180,20 +255,33 @@ void validateSimulationOptions(const SimulationOptions& options) {
   }
 }
 
-SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
-  validateSimulationOptions(options);
+namespace {
+
+// a stop found at the end of an integrator step
+struct StepStop {
+  StopReason reason = StopReason::kCompleted;
+  double time = 0.0;
+  HullMotion motion;   // the state at `time`
+  bool exact = false;  // `time` is the end of the step (the integrator's own state)
+  bool record_row = true;
+  std::string message;
+};
+
+SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const HydrostaticLoad& hydrostatics = findHydrostatics(ship);
   const HullMesh& mesh = hydrostatics.getMesh();
   const double hull_volume = enclosedVolume(mesh);
+  const SubmergenceCheck submergence(mesh);
   RowContext context{ship, hydrostatics, -1e300, 1e300, options.record_energy};
   for (const auto& vertex : mesh.vertices) {
     context.x_fwd = std::max(context.x_fwd, vertex.x());
     context.x_aft = std::min(context.x_aft, vertex.x());
   }
+  const VesselModel& model = ship.getModel();
 
   SimulationResult result;
-  result.event_times = collectEventTimes(ship.getModel(), options);
+  result.event_times = collectEventTimes(model, options);
   // the slots hold what the plan says at t = 0, whatever an earlier run left in them
   SimTK::State state =
       ship.applyCargoPlan(ship.makeState(options.initial_pose, options.initial_nu));
@@ -201,25 +289,37 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
       makeIntegrator(options.integrator, ship.getSystem());
   integrator->setAccuracy(options.accuracy);
   integrator->setFinalTime(options.duration);
-  // rows come from our own interpolation between internal steps (dense output); with
-  // record_energy the integrator lands on every output time instead, so the energy is
-  // that of an exact state
+  // the integrator returns after every internal step, where the stop conditions and the
+  // extremes are checked. Rows come from our own interpolation between steps (dense
+  // output); with record_energy the integrator lands on every output time instead, so the
+  // energy is that of an exact state
   const bool dense = !options.record_energy;
-  if (dense) {
-    integrator->setReturnEveryInternalStep(true);
-  } else {
-    integrator->setAllowInterpolation(false);
-  }
+  integrator->setReturnEveryInternalStep(true);
+  if (!dense) integrator->setAllowInterpolation(false);
   integrator->initialize(state);
 
   const auto stop = [&](StopReason reason, const std::string& message) {
     result.stop_reason = reason;
     result.stop_message = message;
   };
+  const auto isInterrupted = [&]() {
+    return options.interrupted != nullptr && options.interrupted->load();
+  };
+  MotionExtremes& extremes = result.extremes;
+  const auto updateExtremes = [&](const OutputRow& row) {
+    extremes.heel.update(row.eta[kRoll], row.time);
+    extremes.trim.update(row.eta[kPitch], row.time);
+    extremes.draft.update(std::max({row.draft_mid, row.draft_fwd, row.draft_aft}), row.time);
+    extremes.hook_load.update(row.hook_load, row.time);
+  };
+  const auto pushRow = [&](const OutputRow& row) {
+    result.rows.push_back(row);
+    updateExtremes(row);
+  };
   // a row is kept, then checked: the row that shows the failure is part of the record
   const auto recordAndCheck = [&](const HullMotion& motion, const SimTK::State* exact) {
     const OutputRow row = makeRow(context, motion, exact);
-    result.rows.push_back(row);
+    pushRow(row);
     std::ostringstream out;
     if (!row.eta.allFinite() || !row.nu.allFinite()) {
       out << "the state became non-finite (NaN or infinite) at t = " << row.time << " s";
@@ -240,6 +340,77 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
     }
     return result.stop_reason == StopReason::kCompleted;
   };
+  // why the hull cannot be followed, when the reason is plain
+  const auto collapseHint = [&](const HullMotion& motion) -> std::string {
+    if (!motion.p_WBo.allFinite()) return "";
+    return hydrostatics.calcSubmerged(motion).volume > 0.0 ? "" : " (the hull is out of the water)";
+  };
+
+  // the step-collapse guard's window: total steps and time at its start
+  long window_steps = 0;
+  double window_time = 0.0;
+  // the stop conditions at the end of the step previous -> current, and the extremes there
+  const auto checkStep = [&](const Knot& previous, const Knot& current) {
+    StepStop found;
+    found.time = current.t;
+    found.exact = true;
+    std::ostringstream out;
+    if (!current.q.allFinite() || !current.u.allFinite()) {
+      found.motion = knotMotion(current);
+      out << "the state became non-finite (NaN or infinite) at t = " << current.t << " s";
+      found.reason = StopReason::kNotFinite;
+      found.message = out.str();
+      return found;
+    }
+    found.motion = knotMotion(current);
+    const HullMotion& motion = found.motion;
+    const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
+    const bool capsized = std::abs(rpy[0]) > options.capsize_heel;
+    if (!capsized) {  // a capsize's extremes end at its crossing, with the stop row
+      extremes.heel.update(rpy[0], current.t);
+      extremes.trim.update(rpy[1], current.t);
+      extremes.draft.update(std::max({draftAt(motion, 0.0), draftAt(motion, context.x_fwd),
+                                      draftAt(motion, context.x_aft)}),
+                            current.t);
+      if (model.cargo) {
+        extremes.hook_load.update(model.cargo->calcHookLoad(current.t, model.gravity), current.t);
+      }
+    }
+    const long steps = result.steps + integrator->getNumStepsTaken();
+    if (capsized) {
+      found.time = current.t > previous.t
+                       ? findHeelCrossing(previous, current, options.capsize_heel)
+                       : current.t;
+      found.exact = found.time >= current.t;
+      if (!found.exact) found.motion = interpolateMotion(previous, current, found.time);
+      out << "the vessel capsized at t = " << found.time << " s: heel "
+          << radToDeg(heelOf(found.motion)) << " deg passes the capsize limit "
+          << radToDeg(options.capsize_heel) << " deg";
+      found.reason = StopReason::kCapsize;
+    } else if (submergence.isSubmerged(motion)) {
+      out << "the vessel sank at t = " << current.t << " s: the whole hull (" << hull_volume
+          << " m^3) is under water";
+      found.reason = StopReason::kSinking;
+    } else if (steps - window_steps >= options.step_window) {
+      const double advanced = current.t - window_time;
+      if (advanced < static_cast<double>(steps - window_steps) * options.min_mean_step) {
+        out << "the integrator's step collapsed at t = " << current.t
+            << " s: " << steps - window_steps << " steps advanced the time by only " << advanced
+            << " s (a mean step below " << options.min_mean_step
+            << " s); the loads are beyond what the model can follow" << collapseHint(motion);
+        found.reason = StopReason::kIntegratorFailure;
+      }
+      window_steps = steps;
+      window_time = current.t;
+    }
+    if (found.reason == StopReason::kCompleted && isInterrupted()) {
+      out << "stopped by the caller at t = " << current.t << " s";
+      found.reason = StopReason::kStoppedByCaller;
+      found.record_row = false;
+    }
+    found.message = out.str();
+    return found;
+  };
 
   // output k is at min(k dt, duration), k = 0 .. output_count
   constexpr double kTimeTolerance = 1e-9;  // s: an event and an output this close coincide
@@ -252,6 +423,8 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
   const auto currentMotion = [&]() { return ship.getMotion(integrator->getState()); };
   bool running = recordAndCheck(currentMotion(), &integrator->getState());
   Knot previous = makeKnot(ship.getSystem(), integrator->getState());
+  // from here on a force evaluation throws while the interrupt flag is up
+  ship.setInterruptFlag(options.interrupted);
   // rows at output times in (previous.t, current.t] that lie before `limit`
   const auto emitRowsBefore = [&](const Knot& current, double limit) {
     while (running && next_output <= output_count) {
@@ -275,10 +448,28 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
         const double target = dense ? segment_end : std::min(outputTime(next_output), segment_end);
         if (integrator->stepTo(target, t_event) == SimTK::Integrator::EndOfSimulation &&
             integrator->getTime() < segment_end - kTimeTolerance) {
-          throw std::runtime_error("the integrator ended the simulation early");
+          std::ostringstream out;
+          out << "the integrator ended the simulation early at t = " << integrator->getTime()
+              << " s";
+          stop(StopReason::kIntegratorFailure, out.str());
+          running = false;
+          break;
         }
+        // an integrator that recovers from a throwing force element (cpodes retries with
+        // ever smaller steps) must not hide the bug
+        if (ship.getForceFailure().failed) throw InternalError(internalErrorMessage(ship, ""));
         const Knot current = makeKnot(ship.getSystem(), integrator->getState());
-        emitRowsBefore(current, segment_end);
+        const StepStop step_stop = checkStep(previous, current);
+        const bool stopping = step_stop.reason != StopReason::kCompleted;
+        emitRowsBefore(current, stopping ? step_stop.time : segment_end);
+        if (running && stopping) {
+          if (step_stop.record_row) {
+            pushRow(makeRow(context, step_stop.motion,
+                            step_stop.exact ? &integrator->getState() : nullptr));
+          }
+          stop(step_stop.reason, step_stop.message);
+          running = false;
+        }
         previous = current;
       }
       if (!running) break;
@@ -291,7 +482,22 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
         ++next_event;
       }
     } catch (const std::exception& error) {
-      stop(StopReason::kIntegratorFailure, std::string("the integrator failed: ") + error.what());
+      // Simbody turns every exception inside a step into Integrator::StepFailed: a force
+      // element's own exception is a bug, a collapsing step is the integrator's verdict
+      if (ship.getForceFailure().failed)
+        throw InternalError(internalErrorMessage(ship, error.what()));
+      std::ostringstream out;
+      if (isInterrupted()) {
+        out << "stopped by the caller at t = " << integrator->getTime() << " s";
+        stop(StopReason::kStoppedByCaller, out.str());
+        break;
+      }
+      if (dynamic_cast<const SimTK::Exception::Base*>(&error) == nullptr) {
+        throw InternalError(internalErrorMessage(ship, error.what()));
+      }
+      out << "the integrator failed at t = " << integrator->getTime()
+          << " s: " << oneLine(error.what()) << collapseHint(currentMotion());
+      stop(StopReason::kIntegratorFailure, out.str());
       break;
     }
     emitRowsBefore(previous, segment_end + 2 * kTimeTolerance);
@@ -302,6 +508,25 @@ SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
+}
+
+}  // namespace
+
+SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options) {
+  validateSimulationOptions(options);
+  // the guard's flag and record belong to this run only
+  struct GuardScope {
+    ShipSystem& ship;
+    ~GuardScope() { ship.setInterruptFlag(nullptr); }
+  } scope{ship};
+  ship.clearForceFailure();
+  try {
+    return runSimulation(ship, options);
+  } catch (const InternalError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw InternalError(internalErrorMessage(ship, error.what()));
+  }
 }
 
 }  // namespace shipmotion

@@ -1,8 +1,13 @@
 // Runs a ShipSystem in time: integrator choice, output rows at a fixed interval, and a
-// clean stop on NaN, sinking or capsize that keeps the rows so far.
+// clean stop on NaN, sinking, capsize or a collapsing step that keeps the rows so far.
+// The stop conditions and the extremes are checked at every integrator step, not only at
+// the output rows.
 #pragma once
 
+#include <atomic>
+#include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +32,15 @@ struct SimulationOptions {
   // called with every row once it is recorded (progress, Ctrl-C); returning false stops
   // the run cleanly with StopReason::kStoppedByCaller. May be empty.
   std::function<bool(const OutputRow&)> observer;
+  // Ctrl-C: checked at every integrator step and in every force evaluation; when it is up
+  // the run stops with StopReason::kStoppedByCaller at the last completed step. May be null.
+  const std::atomic<bool>* interrupted = nullptr;
+  // the step-collapse guard: the run stops (kIntegratorFailure) when step_window steps in
+  // a row advance the time by less than step_window * min_mean_step, i.e. more than
+  // 1 / min_mean_step steps per simulated second, where the loads are beyond what the
+  // integrator can follow (a run would otherwise go on for ever)
+  double min_mean_step = 1e-5;  // s, > 0
+  long step_window = 1000;      // steps, >= 1
 };
 
 // one output row: the state of the vessel at `time`.
@@ -48,6 +62,31 @@ struct OutputRow {
   int items_on_board = 0;                // cargo items attached to the hull
 };
 
+// the largest magnitude of a quantity and when it occurred (value keeps its sign)
+struct Extreme {
+  double value = 0.0;  // in the quantity's unit
+  double time = 0.0;   // s
+  void update(double candidate, double t) {
+    if (std::abs(candidate) > std::abs(value)) *this = {candidate, t};
+  }
+};
+
+// extremes over every integrator step and every output row (the rows alone miss what
+// happens between them)
+struct MotionExtremes {
+  Extreme heel;       // rad, eta[kRoll]
+  Extreme trim;       // rad, eta[kPitch]
+  Extreme draft;      // m, the deepest of draft_mid, draft_fwd and draft_aft
+  Extreme hook_load;  // N
+};
+
+// a bug, not physics: a force element threw, or the driver failed for a reason other than
+// the integrator's. The command reports it as an internal error (exit 4).
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
 enum class StopReason {
   kCompleted,
   kNotFinite,
@@ -59,6 +98,7 @@ enum class StopReason {
 
 struct SimulationResult {
   std::vector<OutputRow> rows;
+  MotionExtremes extremes;
   StopReason stop_reason = StopReason::kCompleted;
   std::string stop_message;         // why the run stopped early, empty when completed
   std::vector<double> event_times;  // s, cargo and ballast events handled exactly
@@ -70,6 +110,10 @@ struct SimulationResult {
 // throws std::invalid_argument for an unknown integrator or an option out of range.
 void validateSimulationOptions(const SimulationOptions& options);
 
+// Stops on physics (NaN, sinking, capsize), on an integrator failure or a collapsing step
+// (kIntegratorFailure, with the reason) and on the caller's request. Throws
+// std::invalid_argument for bad options and InternalError, with the original message, when
+// a force element throws or anything else fails that is not the integrator's doing.
 SimulationResult simulate(ShipSystem& ship, const SimulationOptions& options);
 
 // the names the `integrator` option accepts.
