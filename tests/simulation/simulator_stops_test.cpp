@@ -133,7 +133,10 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(SimulatorStops, CollapsingStepIsReportedAsSuch) {
   const testing::BoxBarge box;
   ShipSystem ship(withLoad(box, makeHeelingMoment(makeRamp(0, 60, 0, 1e20))));
-  SimulationOptions options = uprightRun(box, 60, 0.1);
+  // the step shrinks as the moment grows: without the guard even 0.1 s of it takes more
+  // than 5 minutes (the test then fails on ctest's timeout); the guard stops it at the end
+  // of its first window of steps
+  SimulationOptions options = uprightRun(box, 0.1, 0.1);
   options.capsize_heel = kPi;
   const SimulationResult result = simulate(ship, options);
   EXPECT_EQ(result.stop_reason, StopReason::kIntegratorFailure);
