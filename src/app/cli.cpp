@@ -21,8 +21,19 @@ namespace shipmotion {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void onInterrupt(int) { g_interrupted = true; }
+// the first SIGINT or SIGTERM asks the run to stop and write what it has; a second one
+// ends the process at once, as the signal's default action would
+extern "C" void onInterrupt(int signal) {
+  if (g_interrupted.load()) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  g_signal = signal;
+  g_interrupted = true;
+}
 
 struct Usage {
   const char* name;
@@ -91,7 +102,8 @@ std::string mainUsage() {
   for (const auto& u : usages()) text += std::string("  ") + u.synopsis + "\n";
   text +=
       "  shipmotion --version\n\nexit codes: 0 ok, 1 failure, 2 bad input (nothing written), "
-      "3 physical stop (sinking, capsize, NaN), 130 interrupted\n";
+      "3 physical stop (sinking, capsize, NaN), 130 interrupted (SIGINT), 143 terminated "
+      "(SIGTERM)\n";
   return text;
 }
 
@@ -125,6 +137,10 @@ std::string parseArguments(const Usage& usage, const std::vector<std::string>& a
           if (i + 1 >= args.size()) return name + " needs a value";
           value = args[++i];
         }
+        // an empty --out would write into the current folder; no option means "nothing"
+        if (value.empty())
+          return name + " is empty: give a value" +
+                 (name == "--out" ? " (a folder; --out . for the current folder)" : "");
         parsed.options[name] = value;
       } else if (std::find(f.begin(), f.end(), name) != f.end() && !has_equals) {
         parsed.flags[name] = true;
@@ -238,6 +254,7 @@ int runCommand(const std::string& command, const Arguments& args, std::ostream& 
   options.report = !args.flags.count("--no-report");
   options.progress = ProgressBar::stderrIsTerminal();
   options.interrupted = &g_interrupted;
+  options.interrupt_signal = &g_signal;
   if (command == "hydrostatics")
     return reportOutcome(computeHydrostatics(scenario, options), out, err, "hydrostatics");
   const RunOutcome outcome = runScenario(scenario, options);
@@ -254,7 +271,10 @@ int runCommand(const std::string& command, const Arguments& args, std::ostream& 
 
 std::atomic<bool>& getInterruptFlag() { return g_interrupted; }
 
-void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+void installInterruptHandler() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
 
 std::string getDemoScenarioPath() {
   return std::string(SHIPMOTION_SOURCE_DIR) + "/scenarios/quay_loading.yaml";
@@ -299,7 +319,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     return kExitBadInput;
   }
   try {
-    return runCommand(command, parsed, out, err);
+    const int code = runCommand(command, parsed, out, err);
+    // a sweep stopped by SIGTERM says so like a run (Slurm's scancel and time limit)
+    return code == kExitInterrupted && g_signal == SIGTERM ? kExitTerminated : code;
   } catch (const ScenarioError& e) {
     err << "shipmotion " << command << ": error: " << e.what() << "\n";
     return kExitBadInput;

@@ -3,6 +3,7 @@
 // cases in parallel).
 #include "src/app/commands.h"
 
+#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "src/output/static_conditions.h"
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
+#include "src/scenario/yaml_input.h"
 #include "src/simulation/ship_system.h"
 #include "src/simulation/simulator.h"
 
@@ -34,16 +36,63 @@ RunFiles runFiles(const std::string& out_dir) {
           (dir / "summary.json").string(), (dir / "report.html").string()};
 }
 
+// every file a run owns goes before the run starts, so that none from an earlier run (the
+// comparison.csv and report.html of a `compare`) stays beside the new results
+void removeRunFiles(const RunFiles& files) {
+  for (const std::string* path :
+       {&files.timeseries, &files.comparison, &files.summary, &files.report}) {
+    std::error_code ec;
+    // a folder of that name is nobody's result: left alone, its write fails later
+    if (std::filesystem::is_directory(std::filesystem::symlink_status(*path, ec))) continue;
+    std::filesystem::remove(*path, ec);
+    if (ec)
+      throw std::runtime_error("cannot remove '" + *path + "' of an earlier run: " + ec.message());
+  }
+}
+
+// a folder another live run holds is refused like bad input: nothing is written
+std::unique_ptr<OutputFolderLock> lockOutputFolder(const std::string& out_dir) {
+  try {
+    return std::make_unique<OutputFolderLock>(out_dir);
+  } catch (const OutputFolderBusy& busy) {
+    throw ScenarioError(busy.what());
+  }
+}
+
 bool isInterrupted(const RunOptions& options) {
   return options.interrupted && options.interrupted->load();
 }
 
-// the progress bar and Ctrl-C follow every recorded row (Ctrl-C stops the run at that row)
-void observeRows(ScenarioModel& model, const RunOptions& options, ProgressBar& bar) {
-  model.options.observer = [&bar, &options](const OutputRow& row) {
+bool isTerminated(const RunOptions& options) {
+  return options.interrupt_signal && options.interrupt_signal->load() == SIGTERM;
+}
+
+// the rows of timeseries.csv as the run records them, and the first write that failed
+struct RowSink {
+  TimeSeriesWriter series;
+  std::string error;
+};
+
+// the progress bar, timeseries.csv and Ctrl-C follow every recorded row (Ctrl-C or a row
+// that cannot be written stops the run at that row)
+void observeRows(ScenarioModel& model, const RunOptions& options, ProgressBar& bar, RowSink& sink) {
+  model.options.observer = [&bar, &options, &sink](const OutputRow& row) {
     bar.update(row.time);
+    try {
+      sink.series.addRow(row);
+    } catch (const std::exception& error) {
+      sink.error = error.what();
+      return false;
+    }
     return !isInterrupted(options);
   };
+}
+
+// the rows the observer was not shown (the row that shows a physical stop), then the rename
+void finishTimeSeries(RowSink& sink, const std::vector<OutputRow>& rows) {
+  if (!sink.error.empty()) throw std::runtime_error(sink.error);
+  for (size_t i = sink.series.getRowCount(); i < rows.size(); ++i) sink.series.addRow(rows[i]);
+  sink.series.commit();
 }
 
 std::unique_ptr<ShipSystem> buildShip(const Scenario& scenario, const ScenarioModel& model) {
@@ -54,16 +103,40 @@ std::unique_ptr<ShipSystem> buildShip(const Scenario& scenario, const ScenarioMo
   }
 }
 
-int exitCode(const SimulationResult& result, bool interrupted) {
-  if (interrupted) return kExitInterrupted;
+int exitCode(const SimulationResult& result, const RunOptions& options, bool interrupted) {
+  if (interrupted) return isTerminated(options) ? kExitTerminated : kExitInterrupted;
   return result.stop_reason != StopReason::kCompleted ? kExitPhysicalStop : kExitOk;
 }
 
-std::string outcomeMessage(const SimulationResult& result, bool interrupted) {
-  if (interrupted) return "interrupted; the files written are marked incomplete";
+std::string outcomeMessage(const SimulationResult& result, const RunOptions& options,
+                           bool interrupted) {
+  if (interrupted)
+    return std::string(isTerminated(options) ? "terminated (SIGTERM)" : "interrupted") +
+           "; the files written are marked incomplete";
   if (result.stop_reason != StopReason::kCompleted) return result.stop_message;
   return "";
 }
+
+// runs one write step unless an earlier one failed; keeps the first failure's message
+class WriteSteps {
+ public:
+  // `always`: run even after a failure (summary.json, which records it)
+  template <typename Write>
+  bool run(Write write, bool always = false) {
+    if (!failure_.empty() && !always) return false;
+    try {
+      write();
+      return true;
+    } catch (const std::exception& error) {
+      if (failure_.empty()) failure_ = error.what();
+      return false;
+    }
+  }
+  const std::string& getFailure() const { return failure_; }
+
+ private:
+  std::string failure_;
+};
 
 }  // namespace
 
@@ -71,48 +144,73 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   // build: every input check before anything is written
   ScenarioModel model = buildScenarioModel(scenario);
   ProgressBar bar("simulating " + scenario.name, scenario.simulation.duration, options.progress);
-  observeRows(model, options, bar);
   const std::unique_ptr<ShipSystem> ship = buildShip(scenario, model);
   const StaticConditions conditions =
       computeStaticConditions(scenario, *model.vessel.mesh, *model.plan, model.vessel.lightship);
   const RunFiles files = runFiles(options.out_dir);
+  const std::unique_ptr<OutputFolderLock> lock = lockOutputFolder(options.out_dir);
+  removeRunFiles(files);
   writeSummary(files.summary, makeStartSummary(scenario), false);
 
-  // simulate
+  // simulate, the rows streamed to timeseries.csv as they come
+  RowSink sink{TimeSeriesWriter(model, files.timeseries), ""};
+  observeRows(model, options, bar, sink);
   const SimulationResult result = simulate(*ship, model.options);
   bar.finish();
-  const bool interrupted = isInterrupted(options);
+  bool interrupted = isInterrupted(options);
   RunOutcome outcome;
   outcome.warnings = model.warnings;
-  makeTimeSeriesTable(model, result.rows).write(files.timeseries);
-  outcome.files.push_back(files.timeseries);
+  WriteSteps steps;
+  if (steps.run([&] { finishTimeSeries(sink, result.rows); }))
+    outcome.files.push_back(files.timeseries);
 
   // compare
   ComparisonResult comparison;
   const bool compare = options.compare && !scenario.compare.empty() && !result.rows.empty();
   if (compare) {
     comparison = compareWithModels(scenario, model, result.rows);
-    makeComparisonTable(comparison).write(files.comparison);
-    outcome.files.push_back(files.comparison);
+    if (steps.run([&] { makeComparisonTable(comparison).write(files.comparison); }))
+      outcome.files.push_back(files.comparison);
   }
 
-  // summarise
-  outcome.exit_code = exitCode(result, interrupted);
-  outcome.message = outcomeMessage(result, interrupted);
+  // report: a signal that comes after the simulation still stops the run here
+  interrupted = interrupted || isInterrupted(options);
+  RunRecord record{scenario,
+                   model,
+                   result,
+                   conditions,
+                   compare ? &comparison : nullptr,
+                   interrupted,
+                   exitCode(result, options, interrupted)};
+  const bool report =
+      options.report && !interrupted && steps.getFailure().empty() && steps.run([&] {
+        const ReportStatus status =
+            writeReport(files.report, "shipmotion: " + scenario.name, makeRunReport(record));
+        outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(),
+                                status.warnings.end());
+      });
+
+  // summarise last, with the exit code the command ends with: complete only when the run
+  // was neither interrupted nor short of a file
+  record.interrupted = interrupted = interrupted || isInterrupted(options);
+  record.exit_code =
+      steps.getFailure().empty() ? exitCode(result, options, interrupted) : kExitFailure;
+  JsonValue summary = makeRunSummary(record);
+  if (!steps.getFailure().empty()) {
+    JsonValue status = *summary.find("status");
+    status.set("write_error", steps.getFailure());
+    summary.set("status", status);
+  }
+  const bool complete = !interrupted && steps.getFailure().empty();
+  if (steps.run([&] { writeSummary(files.summary, summary, complete); }, true))
+    outcome.files.push_back(files.summary);
+  if (report) outcome.files.push_back(files.report);
+  outcome.exit_code = steps.getFailure().empty() ? record.exit_code : kExitFailure;
+  outcome.message = steps.getFailure().empty()
+                        ? outcomeMessage(result, options, interrupted)
+                        : "could not write the results: " + steps.getFailure() +
+                              "; summary.json is marked incomplete";
   outcome.summary = summaryValues(result.rows);
-  const RunRecord record{
-      scenario,         model, result, conditions, compare ? &comparison : nullptr, interrupted,
-      outcome.exit_code};
-  writeSummary(files.summary, makeRunSummary(record), !interrupted);
-  outcome.files.push_back(files.summary);
-
-  // report
-  if (options.report && !interrupted) {
-    const ReportStatus status =
-        writeReport(files.report, "shipmotion: " + scenario.name, makeRunReport(record));
-    outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(), status.warnings.end());
-    outcome.files.push_back(files.report);
-  }
   return outcome;
 }
 
@@ -126,6 +224,7 @@ RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& optio
   const StaticConditions conditions = computeStaticConditions(scenario, mesh, plan, lightship);
 
   RunOutcome outcome;
+  const std::unique_ptr<OutputFolderLock> lock = lockOutputFolder(options.out_dir);
   const std::filesystem::path dir(options.out_dir);
   const std::string json_path = (dir / "hydrostatics.json").string();
   const std::string curve_path = (dir / "gz_curve.csv").string();

@@ -17,6 +17,7 @@ constexpr int kExitFailure = 1;        // could not write results, internal erro
 constexpr int kExitBadInput = 2;       // bad scenario or arguments; nothing written
 constexpr int kExitPhysicalStop = 3;   // sinking, capsize or NaN; partial results written
 constexpr int kExitInterrupted = 130;  // Ctrl-C; files written so far marked incomplete
+constexpr int kExitTerminated = 143;   // SIGTERM (scancel, a time limit): as kExitInterrupted
 
 struct RunOptions {
   std::string out_dir;    // results directory (created; files replaced atomically)
@@ -26,6 +27,9 @@ struct RunOptions {
   // set by the SIGINT handler: stop at the next output time, write what there is with
   // "complete": false in summary.json, return kExitInterrupted. May be null.
   const std::atomic<bool>* interrupted = nullptr;
+  // the signal that raised `interrupted`: SIGTERM gives kExitTerminated, anything else (or
+  // null) kExitInterrupted. May be null.
+  const std::atomic<int>* interrupt_signal = nullptr;
 };
 
 struct RunOutcome {
@@ -38,8 +42,12 @@ struct RunOutcome {
 };
 
 // `run` and `compare`: simulate (and compare) the validated scenario into options.out_dir:
-// timeseries.csv, comparison.csv (compare), summary.json, report.html. Must be safe to
-// call from several threads at once on different scenarios (sweeps run cases in parallel).
+// timeseries.csv (streamed while the run goes), comparison.csv (compare), report.html,
+// then summary.json with the exit code the run ends with. The folder is locked for the
+// run (OutputFolderLock: a folder another run holds throws ScenarioError, exit 2) and the
+// files of an earlier run in it are removed first. A file that cannot be written ends
+// the run with kExitFailure and summary.json "complete": false. Must be safe to call from
+// several threads at once on different scenarios (sweeps run cases in parallel).
 RunOutcome runScenario(const Scenario& scenario, const RunOptions& options);
 
 // `hydrostatics`: hydrostatics.json and gz_curve.csv of the loading condition at t = 0

@@ -2,16 +2,64 @@
 // so that identical inputs give identical files.
 #pragma once
 
+#include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace shipmotion {
 
-// writes content to path.tmp, then renames it to path (atomic on POSIX file systems): a
-// reader never sees a half-written file. Creates missing parent directories. Throws
+// a file written under a unique temporary name in its own folder (mkstemp: .NAME.XXXXXX)
+// and renamed to its name by commit() (atomic on POSIX file systems): a reader never sees
+// a half-written file, and two writers of one path never share a temporary, so the file
+// left is one writer's whole file. Creates missing parent directories. Destroyed without
+// commit(), the temporary is removed and the path is left as it was. Every failure throws
 // std::runtime_error naming the path and the system error.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  // appends text (buffered).
+  void write(const std::string& text);
+  // flushes, closes and renames the temporary to the path.
+  void commit();
+  const std::string& getPath() const { return path_; }
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* file_ = nullptr;
+};
+
+// the whole content through an AtomicFile.
 void writeFileAtomic(const std::string& path, const std::string& content);
+
+// thrown by OutputFolderLock when another live process holds the folder.
+class OutputFolderBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// an exclusive lock on an output folder (created if missing) for as long as the object
+// lives: flock(2) on DIR/.shipmotion.lock, which holds the owner's pid and is removed on
+// release. The kernel drops the lock when its process dies, so a killed run never leaves
+// the folder locked. A second lock on the same folder, from this process or another,
+// throws OutputFolderBusy naming the folder and the holder's pid.
+class OutputFolderLock {
+ public:
+  explicit OutputFolderLock(const std::string& dir);
+  ~OutputFolderLock();
+  OutputFolderLock(const OutputFolderLock&) = delete;
+  OutputFolderLock& operator=(const OutputFolderLock&) = delete;
+  // the lock file's name inside the folder.
+  static const char* fileName() { return ".shipmotion.lock"; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
 
 // reads a whole file; throws std::runtime_error naming the path when it cannot.
 std::string readFile(const std::string& path);
@@ -19,6 +67,10 @@ std::string readFile(const std::string& path);
 // a number as a CSV cell: printf "%.10g", "-0" written as "0", non-finite as "nan", "inf",
 // "-inf".
 std::string formatNumber(double value);
+
+// one CSV line: the cells comma separated and "\n"; numbers formatted by formatNumber.
+std::string csvLine(const std::vector<std::string>& cells);
+std::string csvLine(const std::vector<double>& values);
 
 // a table with a header row; column names carry their unit (time_s, roll_deg, ...).
 class CsvTable {
@@ -31,7 +83,7 @@ class CsvTable {
   void addRow(const std::vector<double>& values);
   // cells already formatted (text cells must not contain commas, quotes or newlines).
   void addTextRow(std::vector<std::string> cells);
-  // header and rows, comma separated, "\n" line ends.
+  // header and rows, comma separated, "\n" line ends (each line as csvLine()).
   std::string toString() const;
   void write(const std::string& path) const;
   // parses toString()'s format (no quoting); throws std::runtime_error on ragged rows.

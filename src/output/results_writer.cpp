@@ -58,33 +58,44 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
   return columns;
 }
 
+std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow& row) {
+  std::vector<double> values;
+  values.push_back(row.time);
+  for (int i = 0; i < 3; ++i) values.push_back(row.eta[i]);
+  for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.eta[i]));
+  for (int i = 0; i < 3; ++i) values.push_back(row.nu[i]);
+  for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.nu[i]));
+  values.push_back(row.mass.mass);
+  for (int i = 0; i < 3; ++i) values.push_back(row.mass.p_BG[i]);
+  for (int i = 0; i < 3; ++i) values.push_back(row.mass.I_G_B(i, i));
+  values.insert(values.end(),
+                {row.draft_mid, row.draft_fwd, row.draft_aft, row.GM_T, row.GM_L,
+                 row.GM_T - row.free_surface_correction, row.free_surface_correction,
+                 row.submerged_volume, row.hook_load, static_cast<double>(row.items_on_board)});
+  if (model.vessel.cargo) {
+    for (const CargoItem& item : model.vessel.cargo->getItems())
+      values.push_back(CargoPlan::isAttached(item, row.time) ? 1.0 : 0.0);
+  }
+  for (const LoadChannel& channel : model.load_channels)
+    values.push_back(channel.value->value(row.time));
+  if (model.waves) values.push_back(model.waves->calcElevation(row.eta[0], row.eta[1], row.time));
+  return values;
+}
+
 CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<OutputRow>& rows) {
   CsvTable table(timeSeriesColumns(model));
-  std::vector<double> values;
-  for (const OutputRow& row : rows) {
-    values.clear();
-    values.push_back(row.time);
-    for (int i = 0; i < 3; ++i) values.push_back(row.eta[i]);
-    for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.eta[i]));
-    for (int i = 0; i < 3; ++i) values.push_back(row.nu[i]);
-    for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.nu[i]));
-    values.push_back(row.mass.mass);
-    for (int i = 0; i < 3; ++i) values.push_back(row.mass.p_BG[i]);
-    for (int i = 0; i < 3; ++i) values.push_back(row.mass.I_G_B(i, i));
-    values.insert(values.end(),
-                  {row.draft_mid, row.draft_fwd, row.draft_aft, row.GM_T, row.GM_L,
-                   row.GM_T - row.free_surface_correction, row.free_surface_correction,
-                   row.submerged_volume, row.hook_load, static_cast<double>(row.items_on_board)});
-    if (model.vessel.cargo) {
-      for (const CargoItem& item : model.vessel.cargo->getItems())
-        values.push_back(CargoPlan::isAttached(item, row.time) ? 1.0 : 0.0);
-    }
-    for (const LoadChannel& channel : model.load_channels)
-      values.push_back(channel.value->value(row.time));
-    if (model.waves) values.push_back(model.waves->calcElevation(row.eta[0], row.eta[1], row.time));
-    table.addRow(values);
-  }
+  for (const OutputRow& row : rows) table.addRow(timeSeriesValues(model, row));
   return table;
+}
+
+TimeSeriesWriter::TimeSeriesWriter(const ScenarioModel& model, const std::string& path)
+    : model_(model), file_(path) {
+  file_.write(csvLine(timeSeriesColumns(model)));
+}
+
+void TimeSeriesWriter::addRow(const OutputRow& row) {
+  file_.write(csvLine(timeSeriesValues(model_, row)));
+  ++row_count_;
 }
 
 std::vector<double> gzCurveHeels() {

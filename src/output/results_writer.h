@@ -22,7 +22,27 @@ namespace shipmotion {
 // and wave_elevation_m (the incident wave at the horizontal position of Bo) with waves.
 std::vector<std::string> timeSeriesColumns(const ScenarioModel& model);
 
+// the values of one row of timeseries.csv, in timeSeriesColumns(model) order.
+std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow& row);
+
 CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<OutputRow>& rows);
+
+// timeseries.csv written row by row while the run produces them, so that no formatted table
+// is held in memory (a CsvTable of text cells costs about 2 KB a row): the header at once,
+// each row as it comes, all under a temporary name until commit() (an AtomicFile). The
+// bytes are those of makeTimeSeriesTable(model, rows).toString().
+class TimeSeriesWriter {
+ public:
+  TimeSeriesWriter(const ScenarioModel& model, const std::string& path);
+  void addRow(const OutputRow& row);
+  size_t getRowCount() const { return row_count_; }
+  void commit() { file_.commit(); }
+
+ private:
+  const ScenarioModel& model_;
+  AtomicFile file_;
+  size_t row_count_ = 0;
+};
 
 // heels 0, 1, ..., 80 deg (rad) of gz_curve.csv.
 std::vector<double> gzCurveHeels();

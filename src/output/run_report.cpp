@@ -11,11 +11,11 @@ namespace {
 
 ReportSection resultSection(const RunRecord& run) {
   const SimulationResult& result = run.result;
+  // no wall time: identical runs give identical reports (timing is in summary.json run_info)
   std::string text =
       "Simulated " + formatNumber(result.rows.empty() ? 0.0 : result.rows.back().time) + " s of " +
-      formatNumber(run.scenario.simulation.duration) + " s in " + formatNumber(result.wall_time) +
-      " s of wall time (" + std::to_string(result.steps) + " integrator steps, " +
-      run.model.options.integrator + ").";
+      formatNumber(run.scenario.simulation.duration) + " s (" + std::to_string(result.steps) +
+      " integrator steps, " + run.model.options.integrator + ").";
   if (result.stop_reason != StopReason::kCompleted)
     text += " The run stopped early: " + result.stop_message + ".";
   std::vector<ReportBlock> blocks = {ReportText{text, false}};

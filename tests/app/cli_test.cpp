@@ -4,11 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
+#include "src/app/commands.h"
 #include "src/core/output_files.h"
 
 namespace shipmotion {
@@ -115,6 +124,159 @@ TEST(Cli, SweepShardedInThreeAndMergedEqualsUnsharded) {
   EXPECT_EQ(parsed.getColumns()[1], "cargo[0].mass");
   EXPECT_EQ(parsed.getRow(5)[1], "80000");
   EXPECT_EQ(cli({"sweep", sweep, "--shard", "3/3", "--out", sharded}).code, 2);
+}
+
+const char* kLongDecay = R"(name: long-decay
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+  damping: {roll_damping_ratio: 0.01}
+simulation:
+  duration: 1.0e6
+  output_interval: 1.0
+  initial_offset: {roll_deg: 5.0}
+)";
+
+// starts ./shipmotion with args (output to /dev/null); returns its pid
+pid_t spawnBinary(const std::vector<std::string>& args) {
+  std::vector<std::string> all = {"./shipmotion"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return error == 0 ? pid : -1;
+}
+
+struct SignalCase {
+  const char* name;
+  int signal;
+  int exit_code;
+};
+
+class CliSignal : public ::testing::TestWithParam<SignalCase> {};
+
+TEST_P(CliSignal, StopsTheRunAndKeepsTheRowsSoFarMarkedIncomplete) {
+  // SIGTERM (Slurm's scancel and time limit) like SIGINT: the run stops at the next row,
+  // writes its rows so far and exits 143 (130 for SIGINT)
+  const SignalCase c = GetParam();
+  const std::string file = freshDir(std::string("signal_input_") + c.name) + ".yaml";
+  writeFileAtomic(file, kLongDecay);
+  const std::string dir = freshDir(std::string("signal_") + c.name);
+  const pid_t pid = spawnBinary({"run", file, "--out", dir});
+  ASSERT_GT(pid, 0);
+  // signalled once some rows have reached the disk (the streamed temporary has grown)
+  for (uintmax_t bytes = 0; bytes < 20000;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    int early = 0;
+    ASSERT_EQ(waitpid(pid, &early, WNOHANG), 0) << "the run ended before it was signalled";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      if (entry.path().filename().string().rfind(".timeseries.csv.", 0) == 0)
+        bytes = std::max(bytes, std::filesystem::file_size(entry.path(), ec));
+    }
+  }
+  ASSERT_EQ(kill(pid, c.signal), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), c.exit_code);
+  const std::string summary = readFile(dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u) << summary;
+  EXPECT_NE(summary.find("\"exit_code\": " + std::to_string(c.exit_code) + ","), std::string::npos)
+      << summary;
+  const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
+  ASSERT_GE(rows.getRowCount(), 50u);
+  const std::string last_time = rows.getRow(rows.getRowCount() - 1)[0];
+  EXPECT_NE(summary.find("\"simulated_until_s\": " + last_time + "\n"), std::string::npos)
+      << last_time;
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, CliSignal,
+                         ::testing::Values(SignalCase{"Sigint", SIGINT, kExitInterrupted},
+                                           SignalCase{"Sigterm", SIGTERM, kExitTerminated}),
+                         [](const ::testing::TestParamInfo<SignalCase>& instance) {
+                           return std::string(instance.param.name);
+                         });
+
+TEST(Cli, ASecondRunIntoTheFolderOfALiveRunIsRefused) {
+  const std::string file = freshDir("held_input") + ".yaml";
+  writeFileAtomic(file, kLongDecay);
+  const std::string dir = freshDir("held");
+  const pid_t pid = spawnBinary({"run", file, "--out", dir});
+  ASSERT_GT(pid, 0);
+  while (!std::filesystem::exists(dir + "/summary.json")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    int early = 0;
+    ASSERT_EQ(waitpid(pid, &early, WNOHANG), 0) << "the run ended before the second one";
+  }
+  const std::string before = readFile(dir + "/summary.json");
+  EXPECT_EQ(binary("run " + file + " --out " + dir), kExitBadInput);
+  EXPECT_EQ(binary("run " + kScenarios + "/roll_decay.yaml --out " + dir), kExitBadInput);
+  EXPECT_EQ(readFile(dir + "/summary.json"), before);  // the live run's, untouched
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == kExitInterrupted) << status;
+  // once it has ended the folder is free again
+  EXPECT_EQ(binary("run " + kScenarios + "/roll_decay.yaml --no-report --out " + dir), 0);
+}
+
+TEST(Cli, AnEmptyOutIsAnError) {
+  // `--out=` or `--out ''` would write into the current folder
+  const auto cwd = std::filesystem::current_path();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", kScenarios + "/roll_decay.yaml", "--out="},
+        std::vector<std::string>{"compare", kScenarios + "/roll_decay.yaml", "--out", ""},
+        std::vector<std::string>{"hydrostatics", kScenarios + "/roll_decay.yaml", "--out="},
+        std::vector<std::string>{"sweep", kScenarios + "/cargo_sweep.yaml", "--out="}}) {
+    const Result r = cli(args);
+    EXPECT_EQ(r.code, kExitBadInput) << args[0];
+    EXPECT_NE(r.err.find("--out is empty"), std::string::npos) << r.err;
+  }
+  for (const char* name : {"timeseries.csv", "summary.json", "hydrostatics.json", "sweep.csv"})
+    EXPECT_FALSE(std::filesystem::exists(cwd / name)) << name;
+}
+
+// ./shipmotion under a file size limit of limit_kib (bash's ulimit -f, KiB; SIGXFSZ
+// ignored so that write(2) fails with EFBIG as it would with ENOSPC on a full disk)
+int binaryWithFileSizeLimit(int limit_kib, const std::string& args) {
+  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f " + std::to_string(limit_kib) +
+                              "; exec ./shipmotion " + args + "\" >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Cli, AFullDiskFailsTheRunAndTheSummarySaysSo) {
+  // short_loading: timeseries.csv 14 KiB, summary.json 8 KiB, report.html about 160 KiB
+  const std::string scenario = SHIPMOTION_TEST_DATA_DIR "/golden/short_loading.yaml";
+  struct Case {
+    int limit_kib;
+    const char* failed_file;
+  };
+  for (const Case c : {Case{64, "report.html"}, Case{10, "timeseries.csv"}}) {
+    const std::string dir = freshDir("full_disk_" + std::to_string(c.limit_kib));
+    EXPECT_EQ(binaryWithFileSizeLimit(c.limit_kib, "run " + scenario + " --out " + dir),
+              kExitFailure)
+        << c.failed_file;
+    const std::string summary = readFile(dir + "/summary.json");
+    EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u) << summary;
+    EXPECT_NE(summary.find("\"exit_code\": 1,"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"write_error\": \"cannot write '" + dir + "/" + c.failed_file),
+              std::string::npos)
+        << summary;
+    // no temporaries left behind
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
+  }
 }
 
 }  // namespace

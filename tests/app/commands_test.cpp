@@ -134,11 +134,12 @@ TEST(Commands, IdenticalInputsGiveIdenticalFiles) {
     ASSERT_EQ(cli({"compare", kGolden + "/short_loading.yaml", "--out", dir}).code, 0);
   for (const char* file : {"timeseries.csv", "comparison.csv"})
     EXPECT_EQ(readFile(a + "/" + file), readFile(b + "/" + file)) << file;
-  // apart from the run-info timing
+  // the report too, byte for byte: no wall time in its text
+  EXPECT_EQ(readFile(a + "/report.html"), readFile(b + "/report.html"));
+  EXPECT_FALSE(has(readFile(a + "/report.html"), "wall time"));
+  // summary.json apart from the run-info timing
   EXPECT_EQ(without(readFile(a + "/summary.json"), "wall_time_s"),
             without(readFile(b + "/summary.json"), "wall_time_s"));
-  EXPECT_EQ(without(readFile(a + "/report.html"), "wall time"),
-            without(readFile(b + "/report.html"), "wall time"));
 }
 
 TEST(Commands, PhysicalStopWritesPartialResultsAndExitsThree) {
@@ -227,6 +228,112 @@ simulation:
   EXPECT_LT(rows.getRowCount(), 7201u);
   const std::string last_time = rows.getRow(rows.getRowCount() - 1)[0];
   EXPECT_TRUE(has(summary, "\"simulated_until_s\": " + last_time + "\n")) << last_time;
+}
+
+// the names in dir, sorted
+std::vector<std::string> listDir(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(Commands, ARunReplacesEveryFileOfAnEarlierCompare) {
+  // an interrupted run into the folder of a compare: comparison.csv and report.html of
+  // the compare must not stay beside the new, incomplete results
+  const std::string dir = freshDir("replaced");
+  ASSERT_EQ(cli({"compare", kGolden + "/short_loading.yaml", "--out", dir}).code, 0);
+  ASSERT_EQ(listDir(dir), (std::vector<std::string>{"comparison.csv", "report.html", "summary.json",
+                                                    "timeseries.csv"}));
+  const std::atomic<bool> interrupted{true};
+  RunOptions options;
+  options.out_dir = dir;
+  options.interrupted = &interrupted;
+  const RunOutcome outcome = runScenario(readScenario(kGolden + "/short_loading.yaml"), options);
+  EXPECT_EQ(outcome.exit_code, kExitInterrupted);
+  EXPECT_EQ(listDir(dir), (std::vector<std::string>{"summary.json", "timeseries.csv"}));
+  EXPECT_EQ(CsvTable::parse(readFile(dir + "/timeseries.csv"), "csv").getRowCount(), 1u);
+  // a whole run with --no-report after a compare: no report of the compare stays either
+  ASSERT_EQ(cli({"compare", kGolden + "/short_loading.yaml", "--out", dir}).code, 0);
+  ASSERT_EQ(cli({"run", kGolden + "/short_loading.yaml", "--out", dir, "--no-report"}).code, 0);
+  EXPECT_EQ(listDir(dir), (std::vector<std::string>{"summary.json", "timeseries.csv"}));
+}
+
+TEST(Commands, AReportThatCannotBeWrittenFailsTheRunAndTheSummarySaysSo) {
+  // report.html is a folder with a file in it: the report's rename fails (a real failure
+  // of the write path, as on a full disk), after timeseries.csv was written
+  const std::string dir = freshDir("report_fails");
+  std::filesystem::create_directories(dir + "/report.html");
+  writeFileAtomic(dir + "/report.html/keep", "x");
+  const CliResult r = cli({"run", kGolden + "/short_loading.yaml", "--out", dir});
+  EXPECT_EQ(r.code, kExitFailure) << r.err;
+  EXPECT_TRUE(has(r.err, "report.html")) << r.err;
+  const std::string summary = readFile(dir + "/summary.json");
+  EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u) << summary;
+  EXPECT_TRUE(has(summary, "\"exit_code\": 1,")) << summary;
+  EXPECT_TRUE(has(summary, "\"write_error\": \"cannot ")) << summary;
+  // the time series before it is whole: 41 rows of 1 s over 40 s
+  EXPECT_EQ(CsvTable::parse(readFile(dir + "/timeseries.csv"), "csv").getRowCount(), 41u);
+}
+
+TEST(Commands, AFolderAnotherRunHoldsIsRefusedAndNothingIsWritten) {
+  const std::string dir = freshDir("held");
+  const OutputFolderLock other_run(dir);
+  for (const char* command : {"run", "compare", "hydrostatics"}) {
+    const CliResult r = cli({command, kGolden + "/short_loading.yaml", "--out", dir});
+    EXPECT_EQ(r.code, kExitBadInput) << command;
+    EXPECT_TRUE(has(r.err, "in use by another shipmotion run")) << r.err;
+    EXPECT_TRUE(has(r.err, dir)) << r.err;
+    EXPECT_EQ(listDir(dir), std::vector<std::string>{OutputFolderLock::fileName()}) << command;
+  }
+}
+
+TEST(Commands, TheTimeSeriesIsStreamedWhileTheRunGoes) {
+  // rows reach the disk as they are produced (under the temporary name) instead of being
+  // held as a table until the end: seen here while the run is still going
+  const std::string file = freshDir("streamed_input") + ".yaml";
+  writeFileAtomic(file, R"(name: streamed
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+  damping: {roll_damping_ratio: 0.01}
+simulation:
+  duration: 1.0e6
+  output_interval: 1.0
+  initial_offset: {roll_deg: 5.0}
+)");
+  std::atomic<bool> interrupted{false}, done{false};
+  RunOptions options;
+  options.out_dir = freshDir("streamed");
+  options.report = false;
+  options.interrupted = &interrupted;
+  uintmax_t seen = 0;  // bytes of the growing temporary
+  std::thread user([&] {
+    while (!done && seen < 100000) {
+      std::error_code ec;
+      for (const auto& entry : std::filesystem::directory_iterator(options.out_dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(".timeseries.csv.", 0) == 0)
+          seen = std::max(seen, std::filesystem::file_size(entry.path(), ec));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    interrupted = true;
+  });
+  const RunOutcome outcome = runScenario(readScenario(file), options);
+  done = true;
+  user.join();
+  EXPECT_GE(seen, 100000u) << "no rows on disk before the run ended";
+  EXPECT_EQ(outcome.exit_code, kExitInterrupted);
+  // what was streamed is the file: every row up to the stop, each one whole
+  const CsvTable rows = CsvTable::parse(readFile(options.out_dir + "/timeseries.csv"), "csv");
+  ASSERT_GT(rows.getRowCount(), 100u);
+  for (size_t i = 0; i < rows.getRowCount(); ++i)
+    ASSERT_EQ(std::stod(rows.getRow(i)[0]), static_cast<double>(i)) << i;
+  EXPECT_EQ(listDir(options.out_dir), (std::vector<std::string>{"summary.json", "timeseries.csv"}));
 }
 
 TEST(Commands, ASweepFileIsRunBySweepOnly) {
