@@ -162,6 +162,8 @@ struct SignalCase {
   int exit_code;
 };
 
+void PrintTo(const SignalCase& c, std::ostream* os) { *os << c.name; }
+
 class CliSignal : public ::testing::TestWithParam<SignalCase> {};
 
 TEST_P(CliSignal, StopsTheRunAndKeepsTheRowsSoFarMarkedIncomplete) {
@@ -219,8 +221,9 @@ TEST(Cli, ASecondRunIntoTheFolderOfALiveRunIsRefused) {
     ASSERT_EQ(waitpid(pid, &early, WNOHANG), 0) << "the run ended before the second one";
   }
   const std::string before = readFile(dir + "/summary.json");
-  EXPECT_EQ(binary("run " + file + " --out " + dir), kExitBadInput);
-  EXPECT_EQ(binary("run " + kScenarios + "/roll_decay.yaml --out " + dir), kExitBadInput);
+  // a short run, which would end with 0 if it were let in
+  EXPECT_EQ(binary("run " + kScenarios + "/roll_decay.yaml --no-report --out " + dir),
+            kExitBadInput);
   EXPECT_EQ(readFile(dir + "/summary.json"), before);  // the live run's, untouched
   ASSERT_EQ(kill(pid, SIGINT), 0);
   int status = 0;

@@ -301,10 +301,12 @@ vessel:
   radii_of_gyration: [7.0, 25.0, 25.0]
   damping: {roll_damping_ratio: 0.01}
 simulation:
-  duration: 1.0e6
+  duration: 5.0e4
   output_interval: 1.0
   initial_offset: {roll_deg: 5.0}
 )");
+  // 50,001 rows (about 15 MB) if it ran to the end: the watcher below stops it once it has
+  // seen 100 kB of them on disk, or gives up when the run ends by itself
   std::atomic<bool> interrupted{false}, done{false};
   RunOptions options;
   options.out_dir = freshDir("streamed");
@@ -331,6 +333,8 @@ simulation:
   // what was streamed is the file: every row up to the stop, each one whole
   const CsvTable rows = CsvTable::parse(readFile(options.out_dir + "/timeseries.csv"), "csv");
   ASSERT_GT(rows.getRowCount(), 100u);
+  // cut short: the rows were on disk while the simulation was still going
+  EXPECT_LT(rows.getRowCount(), 50001u);
   for (size_t i = 0; i < rows.getRowCount(); ++i)
     ASSERT_EQ(std::stod(rows.getRow(i)[0]), static_cast<double>(i)) << i;
   EXPECT_EQ(listDir(options.out_dir), (std::vector<std::string>{"summary.json", "timeseries.csv"}));
