@@ -15,19 +15,41 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "src/core/output_files.h"
 #include "src/scenario/scenario.h"
 
 namespace shipmotion {
 
+// A parameter value as plain data (a copy of the YAML value of the sweep file). A sweep
+// holds no yaml-cpp node: nodes that share a memory holder are not safe across threads,
+// and assigning one node into several documents merges their memory (cost and memory
+// growing with every case). Each case builds its own document from this data.
+struct SweepValue {
+  enum class Kind { kNull, kScalar, kSequence, kMap };
+  Kind kind = Kind::kNull;
+  std::string scalar;  // kScalar: the text as written
+  std::string tag;     // "!" for a quoted scalar (not a number), else as parsed
+  std::vector<std::pair<SweepValue, SweepValue>> map;  // kMap: key, value
+  std::vector<SweepValue> items;                       // kSequence
+};
+
+// one step of a scenario key path: a map key, or a list index (key empty)
+struct SweepKeyStep {
+  std::string key;
+  size_t index = 0;
+  std::string index_text;  // the index as written (it may exceed size_t)
+};
+
 struct SweepParameter {
-  std::string key;  // scenario key path, e.g. "cargo[0].mass"
-  std::vector<YAML::Node> values;
+  std::string key;  // scenario key path as written, e.g. "cargo[0].mass"
+  std::vector<SweepKeyStep> steps;
+  std::string location;  // "file:line:column" of the key in the sweep file
+  std::vector<SweepValue> values;
   std::vector<std::string> cells;  // the values as table cells
 };
 
@@ -35,18 +57,26 @@ struct SweepSpec {
   std::string file;  // the sweep file
   std::string name;
   std::string base_file;  // the base scenario, resolved
-  YAML::Node base;        // its parsed document
+  std::string base_text;  // its text, parsed afresh by every case
   std::vector<SweepParameter> parameters;
   bool reports = false;
+  // FNV-1a 64 of the sweep file's and the base scenario's bytes, 16 hex digits; recorded
+  // in every shard table so that --merge refuses shards of other inputs.
+  std::string digest;
 };
+
+// the largest sweep
+constexpr size_t kMaxSweepCases = 100000;
 
 // reads the sweep file and checks that every case is a valid scenario; throws
 // ScenarioError (naming the sweep file, the parameter and the case) otherwise.
 SweepSpec readSweep(const std::string& path);
 
+// the number of cases (the product of the list lengths), saturated at SIZE_MAX.
 size_t getCaseCount(const SweepSpec& spec);
 
-// the scenario of case index, with the parameter cells of that case.
+// the scenario of case index, with the parameter cells of that case. Reads spec only, so
+// several threads may build cases of one spec at once.
 Scenario buildSweepCase(const SweepSpec& spec, size_t index, std::vector<std::string>* cells);
 
 // the cases of shard (0-based) of shards: shard, shard + shards, ...
@@ -62,6 +92,7 @@ struct SweepOptions {
 };
 
 std::string getSweepTablePath(const std::string& out_dir, int shard, int shards);
+// columns of sweep.csv; a shard table has one more, the last: sweep_digest.
 std::vector<std::string> getSweepColumns(const SweepSpec& spec);
 
 // runs this shard's cases and writes its table; returns kExitOk, kExitInterrupted (table
@@ -70,7 +101,8 @@ std::vector<std::string> getSweepColumns(const SweepSpec& spec);
 int runSweep(const SweepSpec& spec, const SweepOptions& options);
 
 // joins DIR/sweep.shard-K-of-N.csv (all K) into DIR/sweep.csv, identical to the
-// unsharded table; throws ScenarioError when shards are missing, repeated or disagree.
+// unsharded table; throws ScenarioError when shards are missing, repeated or disagree, or
+// were made from other inputs (their sweep_digest differs from spec.digest).
 CsvTable mergeSweepShards(const SweepSpec& spec, const std::string& out_dir);
 
 }  // namespace shipmotion
