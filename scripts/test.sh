@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start, command 2: set up, build and run the whole test suite.
-#   SHIPMOTION_SANITIZE=1  also build and run the suite under ASan + UBSan (build-asan/)
+#   SHIPMOTION_SANITIZE=1  also build and run the suite under ASan + UBSan (build-asan/), and
+#                          parallel sweeps under ThreadSanitizer (build-tsan/)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/setup.sh"
@@ -14,4 +15,19 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
     source "$here/setup.sh"
   # leaks inside Simbody's own libraries are suppressed (tests/lsan.supp); ours are errors
   LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs"
+  # parallel sweeps under ThreadSanitizer: only the command and the sweep test are built
+  # (a data race is an error: halt_on_error, exit code 66)
+  BUILD_DIR="$SHIPMOTION_ROOT/build-tsan" BUILD_TARGET=shipmotion_cli \
+    CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_TSAN=ON -DSHIPMOTION_WERROR=OFF -DSHIPMOTION_BENCH=OFF" \
+    source "$here/setup.sh"
+  cmake --build "$SHIPMOTION_ROOT/build-tsan" -j "$jobs" --target sweep_test
+  tsan_out="$(mktemp -d)"
+  (
+    cd "$SHIPMOTION_ROOT/build-tsan"
+    export TSAN_OPTIONS="halt_on_error=1 exitcode=66"
+    ./tests/sweep_test --gtest_filter='SweepCases.ThreadsBuildTheCasesOneThreadBuilds:SweepRun.*'
+    ./shipmotion sweep "$SHIPMOTION_ROOT/tests/data/scenarios/parallel_sweep.yaml" --jobs 2 \
+      --out "$tsan_out/sweep"
+  )
+  rm -rf "$tsan_out"
 fi

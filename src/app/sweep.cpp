@@ -86,7 +86,8 @@ void setAtPath(YAML::Node root, const SweepParameter& p, const YAML::Node& value
                       "'; allowed: " +
                       (node.size() == 0 ? std::string("none (the list is empty)")
                                         : "0 .. " + std::to_string(node.size() - 1) + " (" +
-                                              std::to_string(node.size()) + " elements)"));
+                                              std::to_string(node.size()) +
+                                              (node.size() == 1 ? " element)" : " elements)")));
       if (last) {
         node[step.index] = value;
         return;
@@ -315,7 +316,7 @@ SweepSpec readSweep(const std::string& path) {
   parameters.check(!spec.parameters.empty(), "needs at least one parameter");
   const size_t count = getCaseCount(spec);
   parameters.check(count <= kMaxSweepCases,
-                   (count == SIZE_MAX ? "gives more than " + std::to_string(SIZE_MAX)
+                   (count == SIZE_MAX ? "gives " + std::to_string(SIZE_MAX) + " or more"
                                       : "gives " + std::to_string(count)) +
                        " cases (the product of the list lengths); allowed: at most " +
                        std::to_string(kMaxSweepCases));

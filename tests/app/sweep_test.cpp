@@ -238,7 +238,7 @@ TEST(SweepInput, AListIndexBeyondTheBaseIsBadInputNamingIt) {
   writeText(path, "base: base.yaml\nparameters:\n  loads[99999999999999999999].value: [1.0]\n");
   expectMentions(scenarioErrorOf([&] { readSweep(path); }),
                  {path + ":3:3", "parameters.loads[99999999999999999999]",
-                  "no element [99999999999999999999] in 'loads'", "allowed: 0 .. 0 (1 elements)"});
+                  "no element [99999999999999999999] in 'loads'", "allowed: 0 .. 0 (1 element)"});
   const CliResult r = cli({"validate", path});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.find("failed"), std::string::npos) << r.err;
@@ -266,7 +266,7 @@ TEST(SweepInput, ACaseCountBeyondSizeTIsBadInput) {
   writeText(path, text);
   expectMentions(
       scenarioErrorOf([&] { readSweep(path); }),
-      {path + ":", "parameters", "gives more than 18446744073709551615 cases", "at most 100000"});
+      {path + ":", "parameters", "gives 18446744073709551615 or more cases", "at most 100000"});
   // 317^2 = 100489, just above the maximum
   writeText(path, "base: base.yaml\nparameters:\n  cargo[0].mass: " + values(317, 1, 1) +
                       "\n  loads[0].value: " + values(317, 1, 1) + "\n");
