@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "forces/hull_load_force.h"
-#include "src/hydrostatics/hydrostatics.h"
 
 namespace shipmotion {
 namespace {
@@ -23,6 +22,26 @@ void check(bool ok, const std::string& name, double value, const std::string& ra
 
 }  // namespace
 
+double calcWaterlineLength(const HullMesh& mesh, const HullPose& pose) {
+  const Vector3 r_z = pose.R_WB.row(2).transpose();  // z_W = r_z . p_BoV + z_WBo
+  const double z0 = pose.p_WBo.z();
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  // every edge that reaches or crosses z_W = 0: the x_B of its crossing point
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const Vector3& a = mesh.vertices[t[k]];
+      const Vector3& b = mesh.vertices[t[(k + 1) % 3]];
+      const double za = r_z.dot(a) + z0, zb = r_z.dot(b) + z0;
+      if ((za > 0.0 && zb > 0.0) || (za < 0.0 && zb < 0.0)) continue;
+      const double x = za == zb ? std::max(a.x(), b.x()) : a.x() + za / (za - zb) * (b.x() - a.x());
+      const double x_other = za == zb ? std::min(a.x(), b.x()) : x;
+      lo = std::min(lo, x_other);
+      hi = std::max(hi, x);
+    }
+  }
+  return hi >= lo ? hi - lo : 0.0;
+}
+
 double ittc1957FrictionCoefficient(double reynolds_number) {
   const double log_re = std::log10(std::max(reynolds_number, kMinReynolds));
   return 0.075 / ((log_re - 2.0) * (log_re - 2.0));
@@ -33,7 +52,8 @@ ResistanceLoad::ResistanceLoad(std::shared_ptr<const HullMesh> mesh,
     : mesh_(std::move(mesh)), parameters_(parameters) {
   if (!mesh_) throw std::invalid_argument("resistance: no hull mesh given");
   const ResistanceParameters& p = parameters_;
-  check(p.length > 0.0 && std::isfinite(p.length), "length (m)", p.length, "> 0, finite");
+  check(p.length >= 0.0 && std::isfinite(p.length), "length (m)", p.length,
+        ">= 0, finite (0: the waterline length from the mesh)");
   check(p.form_factor >= 0.0 && std::isfinite(p.form_factor), "form factor k", p.form_factor,
         ">= 0, finite");
   check(p.correlation_allowance >= 0.0 && std::isfinite(p.correlation_allowance),
@@ -46,8 +66,12 @@ ResistanceLoad::ResistanceLoad(std::shared_ptr<const HullMesh> mesh,
 }
 
 double ResistanceLoad::calcResistance(double u, double wetted_area) const {
+  return calcResistance(u, wetted_area, parameters_.length);
+}
+
+double ResistanceLoad::calcResistance(double u, double wetted_area, double length) const {
   const ResistanceParameters& p = parameters_;
-  const double reynolds = std::abs(u) * p.length / p.kinematic_viscosity;
+  const double reynolds = std::abs(u) * length / p.kinematic_viscosity;
   const double C_T =
       (1.0 + p.form_factor) * ittc1957FrictionCoefficient(reynolds) + p.correlation_allowance;
   return 0.5 * p.water_density * wetted_area * C_T * u * std::abs(u);
@@ -61,8 +85,10 @@ Vector6 ResistanceLoad::calcLoad(const HullMotion& motion) const {
   pose.R_WB = motion.R_WB;
   pose.p_WBo = motion.p_WBo;
   const double S = computeSubmerged(*mesh_, pose).wetted_area;
+  const double L =
+      parameters_.length > 0.0 ? parameters_.length : calcWaterlineLength(*mesh_, pose);
   // against the surge speed, along x_B at R
-  const Vector3 F_B(-calcResistance(u, S), 0.0, 0.0);
+  const Vector3 F_B(-calcResistance(u, S, L), 0.0, 0.0);
   tau << F_B, parameters_.p_BoR.cross(F_B);
   return tau;
 }

@@ -4,7 +4,9 @@
 // factor; ITTC Recommended Procedure 7.5-02-02-01):
 //   R(u) = 1/2 rho S C_T u |u|,  C_T = (1 + k) C_F(Re) + C_A,
 //   C_F  = 0.075 / (log10 Re - 2)^2,  Re = |u| L / nu_water,
-// with S the wetted surface of the current pose (computeSubmerged's wetted_area). The line
+// with S the wetted surface of the current pose (computeSubmerged's wetted_area) and L the
+// given length or, when none is given, the waterline length of the current pose
+// (calcWaterlineLength: the hull's extent along x_B where it cuts z_W = 0). The line
 // is used down to Re = 1e5; below it C_F is held at C_F(1e5) (R is then tiny anyway and
 // the line's singularity at Re = 100 is avoided). R acts at the point p_BoR in B.
 //
@@ -20,14 +22,20 @@
 #include "forces/hull_load.h"
 #include "src/core/time_function.h"
 #include "src/geometry/hull_mesh.h"
+#include "src/hydrostatics/hydrostatics.h"
 
 namespace shipmotion {
 
 // C_F = 0.075 / (log10 Re - 2)^2 for Re >= 1e5 (held at 1e5 below).
 double ittc1957FrictionCoefficient(double reynolds_number);
 
+// the hull's extent along x_B (m) where its surface cuts the calm water plane z_W = 0: the
+// waterline length in the hull's own axes; 0 when the hull does not cut the plane.
+double calcWaterlineLength(const HullMesh& mesh, const HullPose& pose);
+
 struct ResistanceParameters {
-  double length = 0.0;                          // L for Re (m), > 0 (e.g. the waterline length)
+  double length = 0.0;                          // L for Re (m), >= 0; 0: the waterline length
+                                                // of the current pose, from the mesh
   double form_factor = 0.0;                     // k in (1 + k), >= 0
   double correlation_allowance = 0.0;           // C_A, >= 0
   double kinematic_viscosity = 1.188e-6;        // nu (m^2/s), > 0 (sea water, 15 deg C)
@@ -42,8 +50,10 @@ class ResistanceLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return "resistance"; }
-  // R (N, >= 0 for u >= 0) at surge speed u (m/s) with wetted surface S (m^2).
+  // R (N, >= 0 for u >= 0) at surge speed u (m/s) with wetted surface S (m^2) and the
+  // length L (m) of the Reynolds number (default: parameters' length).
   double calcResistance(double u, double wetted_area) const;
+  double calcResistance(double u, double wetted_area, double length) const;
   const ResistanceParameters& getParameters() const { return parameters_; }
 
  private:

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "src/hydrostatics/equilibrium.h"
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
 
@@ -98,11 +99,113 @@ TEST(Resistance, SteadySpeedUnderConstantThrustSolvesThrustEqualsResistance) {
   EXPECT_NEAR(result.rows.back().nu[kSurge], u_expected, 1e-4 * u_expected);
 }
 
+// a pose: Bo at depth z below the surface, heeled and trimmed (R_WB = Ry(pitch) Rx(roll))
+HullPose pose(double z, double roll = 0.0, double pitch = 0.0) {
+  HullPose out;
+  out.R_WB = rotationFromRollPitch(roll, pitch);
+  out.p_WBo = Vector3(0.0, 0.0, z);
+  return out;
+}
+
+TEST(Resistance, WaterlineLengthAndWettedSurfaceOfABoxMeshAreTheClosedForm) {
+  const testing::BoxBarge box;
+  for (int divisions : {1, 4}) {
+    const HullMesh mesh = makeBoxHull(box.L, box.B, box.D, divisions);
+    for (double T : {2.0, 5.0, 7.5}) {
+      // L on the waterline at any draft; S = 2 T (L + B) + L B
+      EXPECT_NEAR(calcWaterlineLength(mesh, pose(-T)), box.L, 1e-9 * box.L);
+      EXPECT_NEAR(computeSubmerged(mesh, pose(-T)).wetted_area,
+                  2 * T * (box.L + box.B) + box.L * box.B, 1e-9 * box.L * box.B);
+    }
+    // heeled 10 deg about midship the waterline still runs from end to end: L
+    EXPECT_NEAR(calcWaterlineLength(mesh, pose(-5.0, degToRad(10.0))), box.L, 1e-9 * box.L);
+  }
+  // trimmed by phi about Bo at depth T (bow down): the keel leaves the water aft where
+  // z_W = -T + |x| sin(phi) = 0, x = -T / sin(phi) = -47.8 m, inside the hull; forward the
+  // waterline meets the bow's end face (the deck of a 20 m deep box stays dry), so
+  // L_wl = L/2 + T / sin(phi)
+  const HullMesh deep = makeBoxHull(box.L, box.B, 20.0);
+  const double phi = degToRad(6.0);
+  EXPECT_NEAR(calcWaterlineLength(deep, pose(-5.0, 0.0, phi)), box.L / 2 + 5.0 / std::sin(phi),
+              1e-9 * box.L);
+  // out of the water and fully submerged: no waterline
+  const HullMesh mesh = makeBoxHull(box.L, box.B, box.D);
+  EXPECT_EQ(calcWaterlineLength(mesh, pose(1.0)), 0.0);
+  EXPECT_EQ(calcWaterlineLength(mesh, pose(-11.0)), 0.0);
+}
+
+// the Wigley hull's wetted surface at its design draft T by an independent quadrature:
+// both sides of y = (B/2)(1 - xi^2)(1 - zeta^2), xi = 2x/L, zeta = zd/T over x in
+// [-L/2, L/2], zd in [0, T]: S = 2 int int sqrt(1 + y_x^2 + y_z^2) dx dzd (midpoint rule
+// on n x n cells, error O(1/n^2)).
+double wigleyWettedSurface(double L, double B, double T, int n) {
+  double S = 0.0;
+  const double dx = L / n, dz = T / n;
+  for (int i = 0; i < n; ++i) {
+    const double xi = 2.0 * (-L / 2 + (i + 0.5) * dx) / L;
+    for (int j = 0; j < n; ++j) {
+      const double zeta = (j + 0.5) * dz / T;
+      const double y_x = (B / 2) * (-4.0 * xi / L) * (1 - zeta * zeta);
+      const double y_z = (B / 2) * (1 - xi * xi) * (-2.0 * zeta / T);
+      S += std::sqrt(1 + y_x * y_x + y_z * y_z) * dx * dz;
+    }
+  }
+  return 2.0 * S;
+}
+
+TEST(Resistance, WaterlineLengthAndWettedSurfaceOfAWigleyMeshConvergeToTheHullForm) {
+  const double L = 100.0, B = 10.0, T = 6.25, D = 10.0;
+  const double S_exact = wigleyWettedSurface(L, B, T, 2000);
+  // the quadrature itself has converged: halving the cells changes it by far less than the
+  // mesh errors below
+  EXPECT_NEAR(wigleyWettedSurface(L, B, T, 1000), S_exact, 1e-6 * S_exact);
+  double previous_error = HUGE_VAL;
+  for (int n : {20, 40, 80}) {
+    const HullMesh mesh = makeWigleyHull(L, B, T, D, n, n / 4);
+    // the stem and stern are mesh vertices on the design waterline: L exactly
+    EXPECT_NEAR(calcWaterlineLength(mesh, pose(-T)), L, 1e-9 * L) << n;
+    // flat panels under-estimate a curved surface by O(h^2): within 1 % on the coarsest
+    // mesh, and the error falls by about 4 per halving of the panels
+    const double error = std::fabs(computeSubmerged(mesh, pose(-T)).wetted_area - S_exact);
+    EXPECT_LT(error, 0.01 * S_exact) << n;
+    EXPECT_LT(error, 0.5 * previous_error) << n;
+    previous_error = error;
+  }
+}
+
+TEST(Resistance, WithoutALengthTheWaterlineLengthOfTheCurrentPoseIsUsed) {
+  const testing::BoxBarge box;
+  // 20 m deep, so that trimmed 6 deg the deck stays dry (see above)
+  const auto mesh = std::make_shared<HullMesh>(makeBoxHull(box.L, box.B, 20.0));
+  ResistanceParameters from_mesh = parameters(box);
+  from_mesh.length = 0.0;  // an STL hull without a length key
+  const ResistanceLoad load(mesh, from_mesh);
+  HullMotion motion;
+  motion.p_WBo = box.equilibrium().p_WBo;
+  for (double u : {0.5, 3.0, 8.0}) {
+    motion.nu[kSurge] = u;
+    // the box's waterline length is L: the closed form with L
+    const double R = resistance(box, u, wettedArea(box));
+    EXPECT_NEAR(load.calcLoad(motion)[kSurge], -R, 1e-9 * R);
+  }
+  // trimmed 6 deg the waterline is L/2 + T / sin(6 deg) = 97.8 m: a smaller Re, a larger C_F
+  motion.R_WB = rotationFromRollPitch(0.0, degToRad(6.0));
+  motion.nu[kSurge] = 3.0;
+  const double L_wl = box.L / 2 + box.T / std::sin(degToRad(6.0));
+  const double S = computeSubmerged(*mesh, pose(-box.T, 0.0, degToRad(6.0))).wetted_area;
+  const double R = load.calcResistance(3.0, S, L_wl);
+  EXPECT_NEAR(R,
+              0.5 * box.rho * S * (1 + kFormFactor) * 0.075 /
+                  std::pow(std::log10(3.0 * L_wl / kNu) - 2, 2) * 9.0,
+              1e-9 * R);
+  EXPECT_NEAR(load.calcLoad(motion)[kSurge], -R, 1e-9 * R);
+}
+
 TEST(Resistance, RejectsBadInput) {
   const testing::BoxBarge box;
   const auto mesh = std::make_shared<HullMesh>(makeBoxHull(box.L, box.B, box.D));
   ResistanceParameters p = parameters(box);
-  p.length = 0.0;
+  p.length = -1.0;
   try {
     ResistanceLoad load(mesh, p);
     FAIL() << "no throw";
@@ -110,7 +213,7 @@ TEST(Resistance, RejectsBadInput) {
     const std::string what = e.what();
     EXPECT_NE(what.find("resistance"), std::string::npos);
     EXPECT_NE(what.find("length"), std::string::npos);
-    EXPECT_NE(what.find("> 0"), std::string::npos);
+    EXPECT_NE(what.find(">= 0"), std::string::npos);
   }
   p = parameters(box);
   p.form_factor = -0.1;
