@@ -58,7 +58,8 @@ const std::vector<Usage>& usages() {
        1},
       {"validate",
        "shipmotion validate SCENARIO [--echo]",
-       "Checks the scenario file only; writes nothing. --echo prints the scenario with its\n"
+       "Checks the scenario file and builds the model as run does (so that what run\n"
+       "refuses, validate refuses); writes nothing. --echo prints the scenario with its\n"
        "defaults filled in, as JSON.",
        {"--echo"},
        {},
@@ -226,6 +227,9 @@ int runCommand(const std::string& command, const Arguments& args, std::ostream& 
   }
   const Scenario scenario = readScenario(path);
   if (command == "validate") {
+    // build the model as run does, so that validate and run can never disagree
+    for (const std::string& w : checkScenario(scenario))
+      err << "shipmotion validate: warning: " << w << "\n";
     if (args.flags.count("--echo")) out << scenarioToJson(scenario).dump();
     out << path << ": ok (" << scenario.cargo.size() << " cargo items, " << scenario.loads.size()
         << " loads, " << scenario.simulation.duration << " s)\n";

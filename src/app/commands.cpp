@@ -65,16 +65,37 @@ std::string outcomeMessage(const SimulationResult& result, bool interrupted) {
   return "";
 }
 
+// what a run builds before it writes anything: every input check (`validate` builds it too)
+struct BuiltRun {
+  ScenarioModel model;
+  std::unique_ptr<ShipSystem> ship;
+  StaticConditions conditions;
+};
+
+BuiltRun buildRun(const Scenario& scenario) {
+  BuiltRun built;
+  built.model = buildScenarioModel(scenario);
+  built.ship = buildShip(scenario, built.model);
+  const ScenarioModel& model = built.model;
+  built.conditions =
+      computeStaticConditions(scenario, *model.vessel.mesh, *model.plan, model.vessel.lightship);
+  return built;
+}
+
 }  // namespace
+
+std::vector<std::string> checkScenario(const Scenario& scenario) {
+  return buildRun(scenario).model.warnings;
+}
 
 RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   // build: every input check before anything is written
-  ScenarioModel model = buildScenarioModel(scenario);
+  BuiltRun built = buildRun(scenario);
+  ScenarioModel& model = built.model;
   ProgressBar bar("simulating " + scenario.name, scenario.simulation.duration, options.progress);
   observeRows(model, options, bar);
-  const std::unique_ptr<ShipSystem> ship = buildShip(scenario, model);
-  const StaticConditions conditions =
-      computeStaticConditions(scenario, *model.vessel.mesh, *model.plan, model.vessel.lightship);
+  const std::unique_ptr<ShipSystem>& ship = built.ship;
+  const StaticConditions& conditions = built.conditions;
   const RunFiles files = runFiles(options.out_dir);
   writeSummary(files.summary, makeStartSummary(scenario), false);
 
@@ -144,6 +165,7 @@ RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& optio
   }
   curve.write(curve_path);
   outcome.files = {json_path, curve_path};
+  outcome.warnings = conditions.warnings;
   if (!conditions.after_error.empty())
     outcome.warnings.push_back("no equilibrium with all cargo on board: " + conditions.after_error);
   return outcome;

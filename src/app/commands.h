@@ -42,6 +42,11 @@ struct RunOutcome {
 // call from several threads at once on different scenarios (sweeps run cases in parallel).
 RunOutcome runScenario(const Scenario& scenario, const RunOptions& options);
 
+// `validate`: everything `run` and `compare` build before they write (the model, the Simbody
+// system, the static conditions), so that the two can never disagree; writes nothing.
+// Returns the warnings a run would print; throws ScenarioError as a run would.
+std::vector<std::string> checkScenario(const Scenario& scenario);
+
 // `hydrostatics`: hydrostatics.json and gz_curve.csv of the loading condition at t = 0
 // and after all cargo is on board.
 RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& options);

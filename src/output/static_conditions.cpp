@@ -10,6 +10,26 @@
 
 namespace shipmotion {
 
+namespace {
+
+// an unstable condition (GM_T < 0): its warning, and angle_of_loll_deg [starboard, port]
+// (null where GZ does not return to zero within 90 deg) in its JSON block
+void addAngleOfLoll(const HullMesh& mesh, const MassProperties& loading,
+                    const HydrostaticTable& table, double rho, double g, const std::string& when,
+                    JsonValue* json, std::vector<std::string>* warnings, AngleOfLoll* loll_out) {
+  AngleOfLoll& loll = *loll_out;
+  const std::vector<std::string> found =
+      checkInitialStability(mesh, loading, table, rho, g, when, &loll);
+  warnings->insert(warnings->end(), found.begin(), found.end());
+  if (!(table.GM_T < 0.0)) return;
+  JsonValue angles = JsonValue::array();
+  angles.push(loll.found_starboard ? JsonValue(radToDeg(loll.starboard)) : JsonValue());
+  angles.push(loll.found_port ? JsonValue(radToDeg(loll.port)) : JsonValue());
+  json->set("angle_of_loll_deg", angles);
+}
+
+}  // namespace
+
 StaticConditions computeStaticConditions(const Scenario& scenario, const HullMesh& mesh,
                                          const CargoPlan& plan, const MassProperties& lightship) {
   const double rho = scenario.environment.water_density;
@@ -35,9 +55,13 @@ StaticConditions computeStaticConditions(const Scenario& scenario, const HullMes
   }
   JsonValue before_json = hydrostaticTableToJson(out.before, before, out.before_curve);
   before_json.setFirst("time_s", 0.0);
+  addAngleOfLoll(mesh, before, out.before, rho, g, "at t = 0", &before_json, &out.warnings,
+                 &out.before_loll);
   JsonValue after_json = JsonValue::object();
   if (out.after_error.empty()) {
     after_json = hydrostaticTableToJson(out.after, out.after_loading, out.after_curve);
+    addAngleOfLoll(mesh, out.after_loading, out.after, rho, g, "with all cargo on board",
+                   &after_json, &out.warnings, &out.after_loll);
   } else {
     after_json.set("error", out.after_error);
   }
@@ -87,6 +111,17 @@ ReportTable makeLoadingTable(const StaticConditions& conditions) {
   row("GM_T solid (m)", b.GM_T, a.GM_T);
   row("GM_T fluid (m)", b.GM_T_fluid, a.GM_T_fluid);
   row("GM_L (m)", b.GM_L, a.GM_L);
+  const auto loll = [](const AngleOfLoll& l) {
+    if (!l.found_starboard && !l.found_port) return std::string("-");
+    const auto one = [](bool found, double heel) {
+      return found ? formatNumber(radToDeg(heel)) : std::string("none");
+    };
+    return one(l.found_starboard, l.starboard) + " / " + one(l.found_port, l.port);
+  };
+  // only for an unstable condition (GM_T < 0)
+  if (b.GM_T < 0.0 || (conditions.after_error.empty() && a.GM_T < 0.0))
+    table.rows.push_back({"angle of loll, starboard / port (deg)", loll(conditions.before_loll),
+                          conditions.after_error.empty() ? loll(conditions.after_loll) : "-"});
   row("TPC (t/cm)", b.TPC, a.TPC);
   row("MCT1cm (t m/cm)", b.MCT1cm, a.MCT1cm);
   return table;

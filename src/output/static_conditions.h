@@ -9,6 +9,7 @@
 #include "src/core/mass_properties.h"
 #include "src/core/output_files.h"
 #include "src/geometry/hull_mesh.h"
+#include "src/hydrostatics/angle_of_loll.h"
 #include "src/hydrostatics/hydrostatic_table.h"
 #include "src/loading/cargo_plan.h"
 #include "src/output/report.h"
@@ -23,8 +24,10 @@ struct StaticConditions {
   double after_time = 0.0;  // s
   HydrostaticTable after;
   std::vector<GzPoint> after_curve;
-  std::string after_error;  // no equilibrium after loading (the run may still show why)
-  JsonValue json;           // {"before_loading": ..., "after_loading": ...}
+  std::string after_error;              // no equilibrium after loading (the run may still show why)
+  std::vector<std::string> warnings;    // unstable conditions (GM_T < 0) with their angle of loll
+  AngleOfLoll before_loll, after_loll;  // found_* false unless GM_T < 0 and GZ returns to 0
+  JsonValue json;                       // {"before_loading": ..., "after_loading": ...}
 };
 
 // throws ScenarioError when the condition at t = 0 has no equilibrium; the condition after

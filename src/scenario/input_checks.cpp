@@ -66,12 +66,19 @@ bool boolOr(const InputNode& node, const std::string& key, bool fallback) {
   return child ? child->asBool() : fallback;
 }
 
-void checkName(const InputNode& node, const std::string& name, const std::string& what) {
+bool isValidName(const std::string& name) {
   bool ok = !name.empty() && name.size() <= 64;
   for (char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
       ok = false;
-  if (!ok) node.fail(what + " must be 1-64 characters of letters, digits, '_', '-' or '.'");
+  // "." and ".." would name the output folder itself or its parent
+  return ok && name != "." && name != "..";
+}
+
+void checkName(const InputNode& node, const std::string& name, const std::string& what) {
+  if (!isValidName(name))
+    node.fail(what +
+              " must be 1-64 characters of letters, digits, '_', '-' or '.', and not '.' or '..'");
 }
 
 void checkUniqueName(const InputNode& item, const std::string& name, const std::string& what,

@@ -46,7 +46,9 @@ long long wholeNumber(const InputNode& node, long long lo, long long hi,
 // optional true or false, fallback when the key is missing.
 bool boolOr(const InputNode& node, const std::string& key, bool fallback);
 
-// names used in column and directory names
+// names used in column and directory names: 1-64 of A-Za-z0-9_-. and not "." or ".." (which
+// would leave the output folder)
+bool isValidName(const std::string& name);
 void checkName(const InputNode& node, const std::string& name, const std::string& what);
 // fails at the list item's name unless name is new to names (what: "cargo", "tank", ...);
 // adds it.

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "forces/added_mass.h"
 #include "forces/external_load.h"
 #include "forces/resistance_force.h"
 #include "forces/wave_load.h"
 #include "forces/wind_load.h"
+#include "src/core/output_files.h"
 #include "src/hydrostatics/equilibrium.h"
 #include "src/scenario/yaml_input.h"
 
@@ -42,7 +44,75 @@ std::string describe(const MassProperties& loading) {
   return out.str();
 }
 
+// a number the hydrostatics derive from the input that overflowed (a hull of 1e300 m)
+void checkInitialTable(const Scenario& scenario, const ScenarioModel& model) {
+  const HydrostaticTable& t = model.initial_table;
+  const std::pair<const char*, double> values[] = {
+      {"volume (m^3)", t.volume}, {"draft (m)", t.draft_mid},
+      {"BM_T (m)", t.BM_T},       {"BM_L (m)", t.BM_L},
+      {"C33 (N/m)", t.C33},       {"C44 (N m/rad)", t.C44},
+      {"C55 (N m/rad)", t.C55},   {"wetted area (m^2)", t.wetted_area}};
+  for (const auto& [name, value] : values) {
+    if (std::isfinite(value)) continue;
+    fail(scenario, "vessel.hull: the hydrostatics of the loading condition at t = 0 (" +
+                       describe(model.initial_loading) + ") give " + name + " = " +
+                       formatNumber(value) +
+                       ": not a finite number; the hull's dimensions or the masses are too large");
+  }
+}
+
+// STL hulls: each tank's box within the mesh's bounding box (box and Wigley hulls are
+// checked exactly by the reader)
+void checkTanksInMesh(const Scenario& scenario, const HullMesh& mesh) {
+  if (scenario.vessel.hull.type != HullSpec::Type::kStl || mesh.vertices.empty()) return;
+  Vector3 lo = mesh.vertices.front(), hi = lo;
+  for (const Vector3& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  for (size_t i = 0; i < scenario.tanks.size(); ++i) {
+    const TankSpec& tank = scenario.tanks[i];
+    const Vector3 t_lo = tank.centre - tank.size / 2, t_hi = tank.centre + tank.size / 2;
+    if ((t_lo.array() >= lo.array()).all() && (t_hi.array() <= hi.array()).all()) continue;
+    std::ostringstream out;
+    out << "tanks[" << i << "].centre = [" << tank.centre.x() << ", " << tank.centre.y() << ", "
+        << tank.centre.z() << "]: the tank box (size [" << tank.size.x() << ", " << tank.size.y()
+        << ", " << tank.size.z() << "] m) must lie inside the hull, but it "
+        << "leaves the hull mesh's bounding box [" << lo.x() << ", " << lo.y() << ", " << lo.z()
+        << "] .. [" << hi.x() << ", " << hi.y() << ", " << hi.z() << "] m";
+    fail(scenario, out.str());
+  }
+}
+
 }  // namespace
+
+std::vector<std::string> checkInitialStability(const HullMesh& mesh, const MassProperties& loading,
+                                               const HydrostaticTable& table, double rho, double g,
+                                               const std::string& when, AngleOfLoll* loll_out) {
+  std::vector<std::string> warnings;
+  if (table.GM_T < 0.0) {
+    const AngleOfLoll loll =
+        computeAngleOfLoll(mesh, loading.mass, loading.p_BG, table.heel, rho, g);
+    if (loll_out) *loll_out = loll;
+    const auto side = [](bool found, double heel, const char* name) {
+      return found ? formatNumber(radToDeg(heel)) + " deg to " + name
+                   : std::string("none to ") + name + " within 90 deg";
+    };
+    warnings.push_back("GM_T = " + formatNumber(table.GM_T) + " m < 0 " + when +
+                       ": the equilibrium at heel " + formatNumber(radToDeg(table.heel)) +
+                       " deg is unstable and the hull lolls; the angle of loll, where GZ "
+                       "returns to zero, is " +
+                       side(loll.found_starboard, loll.starboard, "starboard") + " and " +
+                       side(loll.found_port, loll.port, "port") +
+                       " (the linear model B needs GM_T > 0)");
+  } else if (table.GM_T_fluid < 0.0) {
+    warnings.push_back("GM_T fluid = " + formatNumber(table.GM_T_fluid) + " m < 0 " + when +
+                       " (GM_T solid = " + formatNumber(table.GM_T) +
+                       " m): with the free surfaces of the slack tanks the equilibrium is "
+                       "unstable, but the simulation moves tank water as a solid block");
+  }
+  return warnings;
+}
 
 MassProperties calcSupportedLoading(const CargoPlan& plan, const MassProperties& lightship,
                                     double t, double tank_time) {
@@ -99,10 +169,17 @@ HullMesh buildHullMesh(const Scenario& scenario) {
       case HullSpec::Type::kWigley:
         return makeWigleyHull(hull.length, hull.beam, hull.draft, hull.depth,
                               hull.resolution > 0 ? hull.resolution : 40);
-      case HullSpec::Type::kStl: return readStl(hull.file);
+      case HullSpec::Type::kStl: break;
     }
   } catch (const std::exception& error) {
     fail(scenario, std::string("vessel.hull: ") + error.what());
+  }
+  if (hull.type == HullSpec::Type::kStl) {
+    try {
+      return readStl(hull.file);
+    } catch (const std::exception& error) {
+      fail(scenario, "vessel.hull.file = " + hull.file + ": " + error.what());
+    }
   }
   fail(scenario, "vessel.hull: unknown hull type");
 }
@@ -183,6 +260,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   vm.damping.quadratic = vessel.damping.quadratic;
   vm.damping.p_BR = vm.lightship.p_BG;
 
+  checkTanksInMesh(scenario, *vm.mesh);
   auto plan = std::make_shared<CargoPlan>(buildCargoPlan(scenario));
   if (!plan->empty()) vm.cargo = plan;
   model.plan = plan;
@@ -198,6 +276,11 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
     fail(scenario, "the loading condition at t = 0 (" + describe(model.initial_loading) +
                        "): " + error.what());
   }
+
+  checkInitialTable(scenario, model);
+  const std::vector<std::string> unstable = checkInitialStability(
+      *vm.mesh, model.initial_loading, model.initial_table, rho, g, "at t = 0");
+  model.warnings.insert(model.warnings.end(), unstable.begin(), unstable.end());
 
   if (vessel.damping.roll_damping_ratio) {
     const double zeta = *vessel.damping.roll_damping_ratio;
@@ -289,6 +372,8 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   }
   if (vessel.surge_form_factor >= 0.0) {
     ResistanceParameters resistance;
+    // box and Wigley: L; STL: the `length` key, else 0, the waterline length from the mesh
+    // at the current pose
     resistance.length = vessel.hull.length;
     resistance.form_factor = vessel.surge_form_factor;
     resistance.water_density = rho;

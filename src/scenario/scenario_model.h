@@ -10,6 +10,8 @@
 //   crane has its hook on the hull vertically above the item's centre of gravity;
 // - the start pose is the floating equilibrium of the loading condition at t = 0, then the
 //   initial offset: roll and pitch added as a rotation about G, heave added to z;
+// - a loading condition at t = 0 with GM_T < 0 (or GM_T fluid < 0) is warned about, with its
+//   angle of loll;
 // - waves load the hull by Froude-Krylov (forces/wave_load.h); surge_form_factor >= 0 adds
 //   the calm-water resistance at half the draft at t = 0.
 #pragma once
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "src/hydrostatics/angle_of_loll.h"
 #include "src/hydrostatics/hydrostatic_table.h"
 #include "src/loading/cargo_plan.h"
 #include "src/scenario/scenario.h"
@@ -71,6 +74,13 @@ MassProperties calcAllOnBoardLoading(const CargoPlan& plan, const MassProperties
 // or for wind the upright heeling moment P(t) A Z (forces/wind_load.h), which the
 // analytical models take as a heeling moment.
 TimeFunctionPtr calcLoadValue(const LoadSpec& load);
+
+// warnings for a loading condition (when: "at t = 0") whose equilibrium is unstable: GM_T < 0,
+// with the angle of loll on each side (*loll_out when not null), or GM_T fluid < 0.
+std::vector<std::string> checkInitialStability(const HullMesh& mesh, const MassProperties& loading,
+                                               const HydrostaticTable& table, double rho, double g,
+                                               const std::string& when,
+                                               AngleOfLoll* loll_out = nullptr);
 
 // the hull mesh of the scenario; throws ScenarioError.
 HullMesh buildHullMesh(const Scenario& scenario);

@@ -30,7 +30,14 @@ std::string readScenarioName(const InputNode& root, const std::string& file) {
     return out;
   }
   const std::string stem = std::filesystem::path(file).stem().string();
-  return stem.empty() || stem == "<string>" ? "scenario" : stem;
+  if (stem.empty() || stem == "<string>") return "scenario";
+  // the stem names the output folder out/<name>/: it must be a valid name as well
+  if (!scenario_input::isValidName(stem))
+    throw ScenarioError(file + ": name = '" + stem +
+                        "' (the file name's stem, as the scenario has no 'name' key): must be "
+                        "1-64 characters of letters, digits, '_', '-' or '.', and not '.' or "
+                        "'..'; add a 'name' key");
+  return stem;
 }
 
 std::vector<std::string> readCompare(const std::optional<InputNode>& node) {

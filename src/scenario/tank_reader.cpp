@@ -3,6 +3,7 @@
 #include "src/scenario/section_readers.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -31,13 +32,35 @@ TankSpec readTank(const InputNode& node, double default_density) {
   return t;
 }
 
-// box hulls: the tank's box inside the hull's
+// the Wigley hull's least half-breadth over the tank's x and z ranges: the half-breadth
+// (B/2) f(x) g(z), f = 1 - (2x/L)^2, g = 1 - ((T - z)/T)^2 below the design draft T and 1
+// above it (wall-sided to the deck), is separable with f and g concave, so its least value
+// over the rectangle is at the corners: (B/2) min f(x_lo, x_hi) min g(z_lo, z_hi).
+double leastWigleyHalfBreadth(const Vector3& lo, const Vector3& hi, const HullSpec& h) {
+  const auto f = [&](double x) { return 1.0 - (2.0 * x / h.length) * (2.0 * x / h.length); };
+  const auto g = [&](double z) {
+    const double depth_below = std::max(h.draft - z, 0.0) / h.draft;
+    return 1.0 - depth_below * depth_below;
+  };
+  return h.beam / 2 * std::min(f(lo.x()), f(hi.x())) * std::min(g(lo.z()), g(hi.z()));
+}
+
+// box and Wigley hulls: the tank's box inside the hull (STL: checked against the mesh when
+// the model is built)
 void checkTankInHull(const InputNode& tank_node, const TankSpec& t, const HullSpec& h) {
-  if (h.type != HullSpec::Type::kBox) return;
+  if (h.type == HullSpec::Type::kStl) return;
   const Vector3 lo = t.centre - t.size / 2, hi = t.centre + t.size / 2;
   if (lo.x() < -h.length / 2 || hi.x() > h.length / 2 || lo.y() < -h.beam / 2 ||
       hi.y() > h.beam / 2 || lo.z() < 0.0 || hi.z() > h.depth)
     tank_node.child("centre", "").fail("the tank box must lie inside the hull");
+  if (h.type != HullSpec::Type::kWigley) return;
+  const double half_breadth = leastWigleyHalfBreadth(lo, hi, h);
+  const double y = std::max(std::fabs(lo.y()), std::fabs(hi.y()));
+  if (y > half_breadth)
+    tank_node.child("centre", "")
+        .fail("the tank box must lie inside the Wigley hull: it reaches |y| = " + formatNumber(y) +
+              " m, but the hull's half-breadth (B/2)(1 - (2x/L)^2)(1 - ((T - z)/T)^2) is only " +
+              formatNumber(half_breadth) + " m at the tank's corners");
 }
 
 TransferSpec readTransfer(const InputNode& node, const std::vector<TankSpec>& tanks) {

@@ -4,9 +4,13 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "src/core/output_files.h"
+
 namespace shipmotion {
 
 namespace {
+
+constexpr double kMinLoadPeriod = 1e-3;  // s, shortest sine or cosine period of a load
 
 // calls a time-function factory, turning its std::invalid_argument into a located error.
 template <typename Make>
@@ -68,7 +72,11 @@ TimeFunctionPtr readTimeFunction(const InputNode& node) {
     const double amplitude = requiredNumber(node, "amplitude", "amplitude");
     const InputNode period_node = node.child("period", "period in s, > 0");
     const double period = period_node.asDouble();
-    period_node.check(period > 0.0, "must be > 0 (period in s)");
+    // a shorter period is aliased to nothing by the integrator's steps and excites no
+    // rigid-body motion (ship natural periods are seconds)
+    period_node.check(period >= kMinLoadPeriod,
+                      "must be >= " + formatNumber(kMinLoadPeriod) +
+                          " s (a faster load is aliased by the integrator's steps)");
     const double phase = degToRad(optionalNumber(node, "phase_deg", 0.0));
     const double mean = optionalNumber(node, "mean", 0.0);
     return located(period_node, [&] {

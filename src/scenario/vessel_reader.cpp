@@ -7,22 +7,42 @@
 
 #include <Eigen/Cholesky>
 
+#include "src/core/output_files.h"
 #include "src/scenario/input_checks.h"
 
 namespace shipmotion::scenario_input {
 
 namespace {
 
+// the largest products of the dimensions the hydrostatics form (the volume L B D, the
+// waterplane's second moments B L^3 / 12 and L B^3 / 12, the hull's inertia rho L B D L^2)
+// must be finite numbers: a dimension that overflows them fails at its key.
+void checkHullSize(const InputNode& node, const HullSpec& h) {
+  const double L = h.length, B = h.beam, D = h.depth;
+  const double rho = 2000.0;  // the densest water allowed (kg/m^3)
+  const double products[] = {L * B * D, B * L * L * L, L * B * B * B, rho * L * B * D * L * L,
+                             rho * L * B * D * (B * B + D * D)};
+  for (double product : products) {
+    if (std::isfinite(product)) continue;
+    const char* key = L >= B && L >= D ? "length" : B >= D ? "beam" : "depth";
+    node.child(key, "").fail(
+        "the hull's volume, waterplane moments and inertia (up to rho L^3 B D = " +
+        formatNumber(product) + ") must be finite numbers: the dimension is too large");
+  }
+}
+
 HullSpec readHull(const InputNode& node) {
   node.requireMap("hull: {type: box|wigley|stl, ...}");
   HullSpec hull;
   const std::string type = node.child("type", "hull type").asChoice({"box", "wigley", "stl"});
   if (type == "stl") {
-    node.checkKeys({"type", "file"});
+    node.checkKeys({"type", "file", "length"});
     hull.type = HullSpec::Type::kStl;
     const InputNode file = node.child("file", "STL file, relative to the scenario file");
     hull.file = resolvePath(node, file.asString());
     if (!std::filesystem::is_regular_file(hull.file)) file.fail("no such file: " + hull.file);
+    // the resistance's length; 0: the waterline length from the mesh at the current pose
+    hull.length = rangedNumberOr(node, "length", positive("m, waterline length"), 0.0);
     return hull;
   }
   if (type == "box") {
@@ -40,6 +60,7 @@ HullSpec readHull(const InputNode& node) {
   }
   if (const auto r = node.optionalChild("resolution"))
     hull.resolution = static_cast<int>(wholeNumber(*r, 0, 10000, " (default)"));
+  checkHullSize(node, hull);
   return hull;
 }
 
@@ -77,6 +98,15 @@ Matrix3 readVesselInertia(const InputNode& node, double mass, const HullSpec& hu
   }
   Matrix3 inertia = Matrix3::Zero();
   for (int i = 0; i < 3; ++i) inertia(i, i) = mass * r[i] * r[i];
+  if (!inertia.allFinite()) {
+    // blame the radii when given, else the hull's length behind the default radii
+    const InputNode at = has_radii ? node.child("radii_of_gyration", "")
+                                   : node.child("hull", "").child("length", "");
+    at.fail("the inertia m r^2 = " + formatNumber(inertia.maxCoeff()) +
+            " kg m^2 (m = " + formatNumber(mass) + " kg, r = " + formatNumber(r.maxCoeff()) +
+            " m) is not a finite number" +
+            (has_radii ? "" : "; the default radii are 0.35 B, 0.25 L, 0.25 L"));
+  }
   return inertia;
 }
 

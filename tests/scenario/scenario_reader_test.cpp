@@ -165,7 +165,7 @@ TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
       {"name: base",
        "name: base\nloads:\n  - {type: heeling_moment, value: {type: sine, amplitude: 1, period: "
        "0}}",
-       {"loads[0].value.period = 0", "> 0"}},
+       {"loads[0].value.period = 0", ">= 0.001 s"}},
       {"name: base",
        "name: base\nloads:\n  - {type: heeling, value: 5}",
        {"loads[0].type = heeling", "did you mean 'heeling_moment'?"}},
@@ -206,6 +206,29 @@ TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
        "  hull: {type: stl, file: nowhere.stl}",
        {"vessel.hull.file = nowhere.stl", "no such file"}},
       {"name: base", "name: base/../x", {"name = base/../x", "letters, digits"}},
+      // names that would write into the output folder's parent or the folder itself
+      {"name: base", "name: \"..\"", {"case.yaml:1:7: name = \"..\"", "not '.' or '..'"}},
+      {"name: base", "name: \".\"", {"case.yaml:1:7: name = \".\"", "not '.' or '..'"}},
+      {"name: base", "name: ..", {"name = ..", "not '.' or '..'"}},
+      // derived quantities that overflow fail at the key that caused them
+      {"  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+       "  hull: {type: box, length: 1e300, beam: 20.0, depth: 10.0}",
+       {"case.yaml:3:", "vessel.hull.length = 1e300", "must be finite numbers"}},
+      {"  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+       "  hull: {type: box, length: 100.0, beam: 1e200, depth: 10.0}",
+       {"vessel.hull.beam = 1e200", "must be finite numbers"}},
+      {"  centre_of_gravity: [0.0, 0.0, 6.0]",
+       "  centre_of_gravity: [0.0, 0.0, 6.0]\n  radii_of_gyration: [1e160, 1e160, 1e160]",
+       {"case.yaml:6:", "vessel.radii_of_gyration", "not a finite number"}},
+      // a load faster than anything the integrator resolves
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling_moment, value: {type: sine, amplitude: 1e6, "
+       "period: 1e-300}}",
+       {"case.yaml:3:", "loads[0].value.period = 1e-300", "must be >= 0.001 s"}},
+      {"name: base",
+       "name: base\nloads:\n  - {type: heeling_moment, value: {type: cosine, amplitude: 1e6, "
+       "period: 0.0005}}",
+       {"loads[0].value.period = 0.0005", "must be >= 0.001 s"}},
       {"    centre_of_gravity: [10.0, 5.0, 11.3]",
        "    centre_of_gravity: [10.0, 12.0, 11.3]",
        {"case.yaml:10:24: cargo[0].centre_of_gravity = [10.0, 12.0, 11.3]: ",
@@ -266,6 +289,58 @@ TEST(ScenarioReader, CargoOverAWigleyHullIsCheckedAgainstTheHalfBreadthAtItsX) {
       replaced(outside, "    load: {time: 10.0, duration: 20.0}",
                "    load: {time: 10.0, duration: 20.0}\n    allow_outside_footprint: true"),
       "case.yaml"));
+}
+
+TEST(ScenarioReader, TanksInAWigleyHullAreCheckedAgainstItsForm) {
+  // L = 100, B = 10, T = 4, D = 6: half-breadth (B/2)(1 - (2x/L)^2)(1 - ((T - z)/T)^2) below
+  // the draft, wall-sided above it
+  const std::string wigley = replaced(
+      replaced(replaced(kBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+                        "{type: wigley, length: 100.0, beam: 10.0, draft: 4.0, depth: 6.0}"),
+               "  mass: 1.025e7", "  mass: 1.0e6"),
+      "[-10.0, 5.0, 11.3]", "[-10.0, 2.0, 8.0]");
+  const auto withTank = [&](const std::string& centre, const std::string& size) {
+    return replaced(
+        replaced(wigley, "[10.0, 5.0, 11.3]", "[10.0, 2.0, 8.0]"), "simulation:",
+        "tanks:\n  - {name: t1, centre: " + centre + ", size: " + size + "}\nsimulation:");
+  };
+  // the example: 500 m outside the hull
+  EXPECT_NE(errorOf(withTank("[500, 0, 3]", "[4, 2, 2]")).find("tanks[0].centre = [500, 0, 3]"),
+            std::string::npos);
+  // inside the 100 x 10 x 6 box around the hull, but outside its form: at x from -2 to 2 and
+  // z from 2 to 4 the least half-breadth is 5 (1 - (4/100)^2)(1 - (2/4)^2) = 3.744 m (x = 2,
+  // z = 2); a tank to |y| = 4 leaves it
+  const std::string message = errorOf(withTank("[0, 3, 3]", "[4, 2, 2]"));
+  EXPECT_NE(message.find("tanks[0].centre = [0, 3, 3]"), std::string::npos) << message;
+  EXPECT_NE(message.find("inside the Wigley hull"), std::string::npos) << message;
+  EXPECT_NE(message.find("|y| = 4 m"), std::string::npos) << message;
+  EXPECT_NE(message.find("only 3.744 m"), std::string::npos) << message;
+  // to |y| = 3.7 it is inside; at x from 23 to 27 the breadth falls by (1 - 0.54^2) = 0.7084:
+  // 3.75 x 0.7084 = 2.66 m < 3.7 m
+  EXPECT_NO_THROW(readScenarioFromString(withTank("[0, 2.7, 3]", "[4, 2, 2]"), "case.yaml"));
+  EXPECT_NE(errorOf(withTank("[25, 2.7, 3]", "[4, 2, 2]")).find("inside the Wigley hull"),
+            std::string::npos);
+  // above the draft the hull is wall-sided: the waterline half-breadth 5 m at midship
+  EXPECT_NO_THROW(readScenarioFromString(withTank("[0, 3.9, 5]", "[4, 2, 2]"), "case.yaml"));
+}
+
+TEST(ScenarioReader, AFileStemThatWouldLeaveTheOutputFolderIsRefused) {
+  // "...yaml" has the stem "..": without a name key, results would go to out/../
+  const auto dir = std::filesystem::temp_directory_path() / "shipmotion_reader_test_stem";
+  std::filesystem::create_directories(dir);
+  const std::string body = replaced(kBase, "name: base\n", "");
+  for (const char* file : {"...yaml", "..yaml"}) {
+    const auto path = dir / file;
+    std::ofstream(path) << body;
+    const std::string message = errorOfFile(path.string());
+    EXPECT_NE(message.find(path.string() + ": name = '"), std::string::npos) << message;
+    EXPECT_NE(message.find("file name's stem"), std::string::npos) << message;
+    EXPECT_NE(message.find("add a 'name' key"), std::string::npos) << message;
+  }
+  // with a name key the file name does not matter
+  std::ofstream(dir / "...yaml") << kBase;
+  EXPECT_EQ(readScenario((dir / "...yaml").string()).name, "base");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioReader, CargoOverAnStlHullIsNotChecked) {
