@@ -46,9 +46,7 @@ TEST(AngleOfLoll, BoxBargeMatchesTheWallSidedClosedForm) {
       EXPECT_NEAR(loll.port, -expected, 1e-7) << KG;
       // and GZ there is zero, after being negative (heeling) just short of it
       const auto gz = [&](double heel) {
-        return computeGzCurve(mesh, mass, Vector3(0, 0, KG), {heel}, water.rho, water.g)
-            .front()
-            .GZ;
+        return computeGzCurve(mesh, mass, Vector3(0, 0, KG), {heel}, water.rho, water.g).front().GZ;
       };
       EXPECT_NEAR(gz(loll.starboard), 0.0, 1e-7);
       EXPECT_LT(gz(0.5 * loll.starboard), 0.0);

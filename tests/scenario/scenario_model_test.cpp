@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include "forces/resistance_force.h"
 
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
@@ -166,6 +169,28 @@ TEST(ScenarioModel, BadCombinationsNameTheFileAndTheValue) {
     EXPECT_NE(message.find("roll_damping_ratio = 0.05"), std::string::npos) << message;
     EXPECT_NE(message.find("GM_T = -0.33"), std::string::npos) << message;
   }
+}
+
+// the resistance of an STL hull: the `length` key, else 0 (the waterline length of the
+// current pose, from the mesh: forces/resistance_force.h)
+TEST(ScenarioModel, AnStlHullsResistanceTakesItsLengthKeyOrTheMesh) {
+  const auto stl = std::filesystem::temp_directory_path() / "shipmotion_model_test_box.stl";
+  writeStlAscii(makeBoxHull(100.0, 20.0, 10.0), stl.string());
+  const auto lengthOf = [&](const std::string& hull) {
+    std::string text = kBox;
+    const std::string box = "{type: box, length: 100.0, beam: 20.0, depth: 10.0}";
+    text.replace(text.find(box), box.size(), hull);
+    const ScenarioModel model = buildScenarioModel(read(text));
+    for (const auto& load : model.vessel.loads)
+      if (const auto* r = dynamic_cast<const ResistanceLoad*>(load.get()))
+        return r->getParameters().length;
+    ADD_FAILURE() << "no resistance in " << hull;
+    return -1.0;
+  };
+  EXPECT_EQ(lengthOf("{type: stl, file: " + stl.string() + "}"), 0.0);
+  EXPECT_EQ(lengthOf("{type: stl, file: " + stl.string() + ", length: 97.5}"), 97.5);
+  EXPECT_EQ(lengthOf("{type: box, length: 100.0, beam: 20.0, depth: 10.0}"), 100.0);
+  std::filesystem::remove(stl);
 }
 
 }  // namespace
