@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "src/hydrostatics/equilibrium.h"
 #include "src/simulation/simulator.h"
@@ -199,6 +201,23 @@ TEST(Resistance, WithoutALengthTheWaterlineLengthOfTheCurrentPoseIsUsed) {
                   std::pow(std::log10(3.0 * L_wl / kNu) - 2, 2) * 9.0,
               1e-9 * R);
   EXPECT_NEAR(load.calcLoad(motion)[kSurge], -R, 1e-9 * R);
+}
+
+// a real hull: the DTMB 5415 destroyer at full scale (NavalToolbox's mesh, x from the aft
+// perpendicular, z from the baseline; /work/shared/reference/hulls/SOURCES.md), upright at
+// its design draft T = 6.15 m. Published particulars (Larsson, Stern, Visonneau (eds.),
+// Numerical Ship Hydrodynamics, Gothenburg 2010 workshop, DTMB 5415 full scale):
+// L_wl = 142.18 m, wetted surface without rudder 2972.6 m^2. The mesh's own accuracy
+// (flat panels over a curved hull, its stem and transom as meshed) allows about 0.2 % on the
+// length and 1 % on the surface (the mesh gives 142.26 m and 2985 m^2).
+TEST(Resistance, WaterlineLengthAndWettedSurfaceOfTheDtmb5415MatchItsParticulars) {
+  const std::string dir = SHIPMOTION_SOURCE_DIR "/../shared/reference/hulls/navaltoolbox-dtmb5415";
+  if (!std::filesystem::is_directory(dir))
+    GTEST_SKIP() << "deliberate skip: the reference hull folder " << dir << " is missing";
+  const HullMesh mesh = readStl(dir + "/dtmb5415.stl");
+  const HullPose upright = pose(-6.15);
+  EXPECT_NEAR(calcWaterlineLength(mesh, upright), 142.18, 0.002 * 142.18);
+  EXPECT_NEAR(computeSubmerged(mesh, upright).wetted_area, 2972.6, 0.01 * 2972.6);
 }
 
 TEST(Resistance, RejectsBadInput) {
