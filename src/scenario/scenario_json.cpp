@@ -75,6 +75,8 @@ JsonValue hullToJson(const HullSpec& h) {
     hull.set("length", h.length).set("beam", h.beam).set("depth", h.depth);
     if (h.type == HullSpec::Type::kWigley) hull.set("draft", h.draft);
     hull.set("resolution", h.resolution);
+  } else if (h.length > 0.0) {
+    hull.set("length", h.length);  // else the waterline length from the mesh
   }
   return hull;
 }
