@@ -139,6 +139,41 @@ class WriteSteps {
   std::string failure_;
 };
 
+// report.html unless the run was interrupted or a file is already missing
+bool writeRunReport(const RunRecord& record, const RunFiles& files, WriteSteps& steps,
+                    RunOutcome& outcome) {
+  if (record.interrupted || !steps.getFailure().empty()) return false;
+  return steps.run([&] {
+    const ReportStatus status =
+        writeReport(files.report, "shipmotion: " + record.scenario.name, makeRunReport(record));
+    outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(), status.warnings.end());
+  });
+}
+
+// summary.json, written last with the exit code the command ends with: complete only when
+// the run was neither interrupted nor short of a file; sets the outcome's code and message
+void writeRunSummary(RunRecord& record, const RunOptions& options, const RunFiles& files,
+                     WriteSteps& steps, RunOutcome& outcome) {
+  record.interrupted = record.interrupted || isInterrupted(options);
+  record.exit_code = steps.getFailure().empty()
+                         ? exitCode(record.result, options, record.interrupted)
+                         : kExitFailure;
+  JsonValue summary = makeRunSummary(record);
+  if (!steps.getFailure().empty()) {
+    JsonValue status = *summary.find("status");
+    status.set("write_error", steps.getFailure());
+    summary.set("status", status);
+  }
+  const bool complete = !record.interrupted && steps.getFailure().empty();
+  if (steps.run([&] { writeSummary(files.summary, summary, complete); }, true))
+    outcome.files.push_back(files.summary);
+  outcome.exit_code = steps.getFailure().empty() ? record.exit_code : kExitFailure;
+  outcome.message = steps.getFailure().empty()
+                        ? outcomeMessage(record.result, options, record.interrupted)
+                        : "could not write the results: " + steps.getFailure() +
+                              "; summary.json is marked incomplete";
+}
+
 // what a run builds before it writes anything: every input check (`validate` builds it too)
 struct BuiltRun {
   ScenarioModel model;
@@ -179,7 +214,7 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   observeRows(model, options, bar, sink);
   const SimulationResult result = simulate(*ship, model.options);
   bar.finish();
-  bool interrupted = isInterrupted(options);
+  const bool interrupted = isInterrupted(options);
   RunOutcome outcome;
   outcome.warnings = model.warnings;
   WriteSteps steps;
@@ -195,43 +230,19 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
       outcome.files.push_back(files.comparison);
   }
 
-  // report: a signal that comes after the simulation still stops the run here
-  interrupted = interrupted || isInterrupted(options);
+  // report (a signal that comes after the simulation still stops the run here), then
+  // summarise last, with the exit code the command ends with
   RunRecord record{scenario,
                    model,
                    result,
                    conditions,
                    compare ? &comparison : nullptr,
-                   interrupted,
-                   exitCode(result, options, interrupted)};
-  const bool report =
-      options.report && !interrupted && steps.getFailure().empty() && steps.run([&] {
-        const ReportStatus status =
-            writeReport(files.report, "shipmotion: " + scenario.name, makeRunReport(record));
-        outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(),
-                                status.warnings.end());
-      });
-
-  // summarise last, with the exit code the command ends with: complete only when the run
-  // was neither interrupted nor short of a file
-  record.interrupted = interrupted = interrupted || isInterrupted(options);
-  record.exit_code =
-      steps.getFailure().empty() ? exitCode(result, options, interrupted) : kExitFailure;
-  JsonValue summary = makeRunSummary(record);
-  if (!steps.getFailure().empty()) {
-    JsonValue status = *summary.find("status");
-    status.set("write_error", steps.getFailure());
-    summary.set("status", status);
-  }
-  const bool complete = !interrupted && steps.getFailure().empty();
-  if (steps.run([&] { writeSummary(files.summary, summary, complete); }, true))
-    outcome.files.push_back(files.summary);
+                   interrupted || isInterrupted(options),
+                   kExitOk};
+  record.exit_code = exitCode(result, options, record.interrupted);
+  const bool report = options.report && writeRunReport(record, files, steps, outcome);
+  writeRunSummary(record, options, files, steps, outcome);
   if (report) outcome.files.push_back(files.report);
-  outcome.exit_code = steps.getFailure().empty() ? record.exit_code : kExitFailure;
-  outcome.message = steps.getFailure().empty()
-                        ? outcomeMessage(result, options, interrupted)
-                        : "could not write the results: " + steps.getFailure() +
-                              "; summary.json is marked incomplete";
   outcome.summary = summaryValues(result);
   return outcome;
 }

@@ -12,6 +12,7 @@
 #include "src/app/commands.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -73,7 +74,7 @@ Expected expectedWith(const std::vector<Item>& on_board) {
 
 TEST(CargoInertiaColumns, FollowTheItemsOnBoardAboutTheCurrentG) {
   const std::string dir =
-      (std::filesystem::temp_directory_path() / "shipmotion_inertia_columns").string();
+      (::shipmotion::testing::testTempRoot() / "shipmotion_inertia_columns").string();
   std::filesystem::remove_all(dir);
   RunOptions options;
   options.out_dir = dir;

@@ -19,6 +19,7 @@
 
 #include "src/app/commands.h"
 #include "src/core/output_files.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -27,7 +28,7 @@ const std::string kScenarios = SHIPMOTION_SOURCE_DIR "/scenarios";
 const std::string kData = SHIPMOTION_TEST_DATA_DIR "/scenarios";
 
 std::string freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("shipmotion_cli_test_" + name);
+  const auto dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_cli_test_" + name);
   std::filesystem::remove_all(dir);
   return dir.string();
 }

@@ -16,6 +16,7 @@
 #include "src/app/cli.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -24,7 +25,7 @@ const std::string kScenarios = SHIPMOTION_SOURCE_DIR "/scenarios";
 const std::string kGolden = SHIPMOTION_TEST_DATA_DIR "/golden";
 
 std::string freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("shipmotion_commands_test_" + name);
+  const auto dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_commands_test_" + name);
   std::filesystem::remove_all(dir);
   return dir.string();
 }

@@ -21,6 +21,7 @@
 #include "src/app/commands.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -57,7 +58,7 @@ const GoldenRun& goldenRun() {
     GoldenRun result;
     try {
       const std::string out_dir =
-          (std::filesystem::temp_directory_path() / "shipmotion_regression").string();
+          (::shipmotion::testing::testTempRoot() / "shipmotion_regression").string();
       std::filesystem::remove_all(out_dir);
       RunOptions options;
       options.out_dir = out_dir;

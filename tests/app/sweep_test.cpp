@@ -18,6 +18,7 @@
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
+#include "tests/support/temp_dir.h"
 
 // Every allocation of this test program is counted (operator new replaced): the cost and
 // the memory of building cases are measured in allocations, not in wall time.
@@ -47,7 +48,7 @@ namespace {
 long long liveAllocations() { return g_allocations.load() - g_frees.load(); }
 
 std::string freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("shipmotion_sweep_test_" + name);
+  const auto dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_sweep_test_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

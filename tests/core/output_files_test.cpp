@@ -14,12 +14,13 @@
 #include <limits>
 #include <string>
 #include <vector>
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
 
 std::string tempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("shipmotion_output_test_" + name);
+  const auto dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_output_test_" + name);
   std::filesystem::remove_all(dir);
   return dir.string();
 }

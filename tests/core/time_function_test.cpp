@@ -13,6 +13,7 @@
 
 #include "src/core/conventions.h"
 #include "tests/support/expect_invalid.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -256,7 +257,7 @@ TEST(TimeFunction, DecomposeOfUserFunctionIsEmpty) {
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = (::shipmotion::testing::testTempRoot().string() + "/") + name;
   std::ofstream(path) << text;
   return path;
 }

@@ -11,13 +11,15 @@
 #include <gtest/gtest.h>
 
 #include "src/hydrostatics/hydrostatics.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
 
 // a fresh file name in the test's temporary directory
 std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "shipmotion_hull_mesh_test_" + name;
+  return (::shipmotion::testing::testTempRoot().string() + "/") + "shipmotion_hull_mesh_test_" +
+         name;
 }
 
 // expects validateHullMesh to throw with every fragment in the message

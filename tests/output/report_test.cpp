@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "src/core/output_files.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -29,7 +30,7 @@ std::vector<ReportSection> sampleSections() {
 
 TEST(Report, EmbedsSvgWithSeriesNames) {
   const std::string path =
-      (std::filesystem::temp_directory_path() / "shipmotion_report_test" / "report.html").string();
+      (::shipmotion::testing::testTempRoot() / "shipmotion_report_test" / "report.html").string();
   const ReportStatus status = writeReport(path, "Test report", sampleSections());
   EXPECT_EQ(status.plots_drawn, 1);
   EXPECT_EQ(status.plots_missing, 0);

@@ -17,6 +17,7 @@
 
 #include "src/core/output_files.h"
 #include "src/paper/paper_figures.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -177,7 +178,7 @@ TEST(PaperFiguresProgram, WritesTheReportAndOneCsvPerFigure) {
   namespace fs = std::filesystem;
   // built with this test (tests/CMakeLists.txt): its absence is a build error, not a skip
   ASSERT_TRUE(fs::exists("paper_figures")) << "./paper_figures is missing from the build folder";
-  const fs::path dir = fs::temp_directory_path() / "shipmotion_paper_figures_test";
+  const fs::path dir = ::shipmotion::testing::testTempRoot() / "shipmotion_paper_figures_test";
   fs::remove_all(dir);
   const std::string log = (dir.string() + ".log");
   ASSERT_EQ(runProgram("--out " + dir.string() + " --fig4-duration 30", log), 0) << readFile(log);
@@ -214,7 +215,8 @@ TEST(PaperFiguresProgram, BadArgumentsExitWithTwo) {
   namespace fs = std::filesystem;
   // built with this test (tests/CMakeLists.txt): its absence is a build error, not a skip
   ASSERT_TRUE(fs::exists("paper_figures")) << "./paper_figures is missing from the build folder";
-  const std::string log = (fs::temp_directory_path() / "shipmotion_paper_figures_bad.log").string();
+  const std::string log =
+      (::shipmotion::testing::testTempRoot() / "shipmotion_paper_figures_bad.log").string();
   EXPECT_EQ(runProgram("--bogus", log), 2);
   EXPECT_NE(readFile(log).find("unknown argument '--bogus'"), std::string::npos) << readFile(log);
   EXPECT_EQ(runProgram("--out", log), 2);

@@ -17,6 +17,7 @@
 #include "src/app/cli.h"
 #include "src/core/output_files.h"
 #include "src/geometry/hull_mesh.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -36,7 +37,7 @@ CliResult cli(const std::vector<std::string>& args) {
 
 // a fresh folder under the temporary directory
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("shipmotion_end_to_end_" + name);
+  const fs::path dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_end_to_end_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

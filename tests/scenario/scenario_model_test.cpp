@@ -11,6 +11,7 @@
 
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -174,7 +175,7 @@ TEST(ScenarioModel, BadCombinationsNameTheFileAndTheValue) {
 // the resistance of an STL hull: the `length` key, else 0 (the waterline length of the
 // current pose, from the mesh: forces/resistance_force.h)
 TEST(ScenarioModel, AnStlHullsResistanceTakesItsLengthKeyOrTheMesh) {
-  const auto stl = std::filesystem::temp_directory_path() / "shipmotion_model_test_box.stl";
+  const auto stl = ::shipmotion::testing::testTempRoot() / "shipmotion_model_test_box.stl";
   writeStlAscii(makeBoxHull(100.0, 20.0, 10.0), stl.string());
   const auto lengthOf = [&](const std::string& hull) {
     std::string text = kBox;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 #include <vector>
+#include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
@@ -326,7 +327,7 @@ TEST(ScenarioReader, TanksInAWigleyHullAreCheckedAgainstItsForm) {
 
 TEST(ScenarioReader, AFileStemThatWouldLeaveTheOutputFolderIsRefused) {
   // "...yaml" has the stem "..": without a name key, results would go to out/../
-  const auto dir = std::filesystem::temp_directory_path() / "shipmotion_reader_test_stem";
+  const auto dir = ::shipmotion::testing::testTempRoot() / "shipmotion_reader_test_stem";
   std::filesystem::create_directories(dir);
   const std::string body = replaced(kBase, "name: base\n", "");
   for (const char* file : {"...yaml", "..yaml"}) {
@@ -345,7 +346,7 @@ TEST(ScenarioReader, AFileStemThatWouldLeaveTheOutputFolderIsRefused) {
 
 TEST(ScenarioReader, CargoOverAnStlHullIsNotChecked) {
   // the reader does not know an STL hull's plan: any (x, y) is accepted
-  const auto stl = std::filesystem::temp_directory_path() / "shipmotion_reader_test_cube.stl";
+  const auto stl = ::shipmotion::testing::testTempRoot() / "shipmotion_reader_test_cube.stl";
   {
     std::ofstream out(stl);
     out << "solid cube\n";
