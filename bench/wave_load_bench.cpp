@@ -1,16 +1,17 @@
 // Cost of one Froude-Krylov load evaluation (forces/wave_load.h) on the box barge (12
-// triangles) and a Wigley hull (2638 triangles), in a regular sea and in a 100-component
-// JONSWAP sea. CPU time per evaluation, one core:
-//                         refined mesh, 7-point rule   exact per triangle + waterline band
-//   box, regular                 73 us                        10 us
-//   box, 100 components         136 ms                       0.47 ms
-//   Wigley, regular             435 us                       240 us
-//   Wigley, 100 components       82 ms                        22 ms
-// The exact integrals cost (triangles below z = 0) x (components); the band costs its
-// waterline cells. "panels" is the count of hull triangles integrated exactly.
+// triangles), a Wigley hull (2638 triangles) and a finer Wigley mesh of 10,078 triangles
+// written to an STL file and read back (standing for a user's STL hull), in a regular sea and
+// in a 100-component JONSWAP sea; the fast path (calcLoad) beside the reference path
+// (calcLoadReference, the per-triangle, per-component integrals) in the same program, so the
+// ratio is measured side by side. CPU time per evaluation, one core; counters: hull triangles
+// ("panels"), triangles with a vertex below z = 0 ("wetted"), and the time per wetted triangle
+// and component ("ns_per_tri_comp").
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <string>
 
 #include "forces/wave_load.h"
 
@@ -34,38 +35,102 @@ std::shared_ptr<WaveField> irregularSea() {
   return std::make_shared<WaveField>(makeIrregularWaveField(sea));
 }
 
+const HullMesh& boxHull() {
+  static const HullMesh mesh = makeBoxHull(100, 20, 10);
+  return mesh;
+}
+const HullMesh& wigleyHull() {
+  static const HullMesh mesh = makeWigleyHull(100, 10, 6.25, 10);
+  return mesh;
+}
+// a Wigley hull of 10,078 triangles, through an STL file as a user's hull would come
+const HullMesh& stlHull() {
+  static const HullMesh mesh = [] {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "shipmotion_wave_load_bench.stl").string();
+    writeStlBinary(makeWigleyHull(100, 10, 6.25, 10, 80, 20), path);
+    HullMesh read = readStl(path);
+    std::remove(path.c_str());
+    return read;
+  }();
+  return mesh;
+}
+
+enum class Path { kFast, kReference };
+
 void runLoad(benchmark::State& state, const HullMesh& mesh, double draft,
-             std::shared_ptr<WaveField> field) {
+             std::shared_ptr<WaveField> field, Path path) {
+  const size_t components = field->getComponents().size();
   const FroudeKrylovLoad load(std::make_shared<HullMesh>(mesh), std::move(field), 1025.0);
   HullMotion motion;
   motion.p_WBo = Vector3(0.0, 0.0, -draft);
+  size_t wetted = 0;
+  for (const auto& t : mesh.triangles) {
+    bool wet = false;
+    for (int i : t) wet = wet || mesh.vertices[i].z() - draft < 0.0;
+    wetted += wet ? 1 : 0;
+  }
   double t = 0.0;
   for (auto _ : state) {
     motion.time = t;
-    benchmark::DoNotOptimize(load.calcLoad(motion));
+    benchmark::DoNotOptimize(path == Path::kFast ? load.calcLoad(motion)
+                                                 : load.calcLoadReference(motion));
     t += 0.1;
   }
   state.counters["panels"] = static_cast<double>(load.getPanelCount());
-  state.counters["panel_size_m"] = load.getPanelSize();
+  state.counters["wetted"] = static_cast<double>(wetted);
+  state.counters["ns_per_tri_comp"] = benchmark::Counter(
+      1e-9 * static_cast<double>(state.iterations()) * double(wetted) * double(components),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_BoxRegular(benchmark::State& state) {
-  runLoad(state, makeBoxHull(100, 20, 10), 5.0, regularSea());
+void BM_BoxRegular(benchmark::State& s) { runLoad(s, boxHull(), 5.0, regularSea(), Path::kFast); }
+void BM_BoxRegularReference(benchmark::State& s) {
+  runLoad(s, boxHull(), 5.0, regularSea(), Path::kReference);
 }
-void BM_BoxIrregular100(benchmark::State& state) {
-  runLoad(state, makeBoxHull(100, 20, 10), 5.0, irregularSea());
+void BM_BoxIrregular100(benchmark::State& s) {
+  runLoad(s, boxHull(), 5.0, irregularSea(), Path::kFast);
 }
-void BM_WigleyRegular(benchmark::State& state) {
-  runLoad(state, makeWigleyHull(100, 10, 6.25, 10), 6.25, regularSea());
+void BM_BoxIrregular100Reference(benchmark::State& s) {
+  runLoad(s, boxHull(), 5.0, irregularSea(), Path::kReference);
 }
-void BM_WigleyIrregular100(benchmark::State& state) {
-  runLoad(state, makeWigleyHull(100, 10, 6.25, 10), 6.25, irregularSea());
+void BM_WigleyRegular(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, regularSea(), Path::kFast);
+}
+void BM_WigleyRegularReference(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, regularSea(), Path::kReference);
+}
+void BM_WigleyIrregular100(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, irregularSea(), Path::kFast);
+}
+void BM_WigleyIrregular100Reference(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, irregularSea(), Path::kReference);
+}
+void BM_Stl10kRegular(benchmark::State& s) {
+  runLoad(s, stlHull(), 6.25, regularSea(), Path::kFast);
+}
+void BM_Stl10kRegularReference(benchmark::State& s) {
+  runLoad(s, stlHull(), 6.25, regularSea(), Path::kReference);
+}
+void BM_Stl10kIrregular100(benchmark::State& s) {
+  runLoad(s, stlHull(), 6.25, irregularSea(), Path::kFast);
+}
+void BM_Stl10kIrregular100Reference(benchmark::State& s) {
+  runLoad(s, stlHull(), 6.25, irregularSea(), Path::kReference);
 }
 
 BENCHMARK(BM_BoxRegular)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoxRegularReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoxIrregular100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BoxIrregular100Reference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WigleyRegular)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WigleyRegularReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WigleyIrregular100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WigleyIrregular100Reference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Stl10kRegular)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stl10kRegularReference)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Stl10kIrregular100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Stl10kIrregular100Reference)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shipmotion

@@ -304,6 +304,29 @@ DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3], const C
   return out;
 }
 
+void addTriangleTerms(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
+                      const Complex* const E2[3], const int* terms, size_t count, double& s0,
+                      double s[3]) {
+  const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
+  Complex D, Dm[3];
+  for (size_t n = 0; n < count; ++n) {
+    const size_t j = size_t(terms[n]);
+    const Term& c = (*sea.terms)[j];
+    const double t1 = c.kx * e1.x() + c.ky * e1.y(), t2 = c.kx * e2.x() + c.ky * e2.y();
+    const double w = sea.weight[j];
+    const Complex Ev[3] = {E[0][j], E[1][j], E[2][j]};
+    divideTriangle(Complex(c.k * e1.z(), t1), Complex(c.k * e2.z(), t2), Ev, D, Dm);
+    s0 += w * D.real();
+    for (int i = 0; i < 3; ++i) s[i] += w * Dm[i].real();
+    if (!sea.deep) {
+      const Complex Iv[3] = {E2[0][j], E2[1][j], E2[2][j]};
+      divideTriangle(Complex(-c.k * e1.z(), t1), Complex(-c.k * e2.z(), t2), Iv, D, Dm);
+      s0 += w * D.real();
+      for (int i = 0; i < 3; ++i) s[i] += w * Dm[i].real();
+    }
+  }
+}
+
 void addDynamicHead(const DynamicHeadIntegral& I, const Vector3 q[3], double rho_g,
                     const Vector3& p_WBo, LoadSum& sum) {
   const Vector3 N = (q[1] - q[0]).cross(q[2] - q[0]);

@@ -46,6 +46,12 @@ double calcPointExp(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* 
 DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
                                 const Complex* const E2[3]);
 
+// adds to s0 and s[3] the terms j = terms[0 .. count-1] of sumTriangle's sums (before the
+// factor 2 A): sum_j w_j Re e[f0, f1, f2] and sum_j w_j Re e[f_i, f0, f1, f2], as sumTriangle.
+void addTriangleTerms(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
+                      const Complex* const E2[3], const int* terms, size_t count, double& s0,
+                      double s[3]);
+
 // running force and moment about Bo, both in W
 struct LoadSum {
   Vector3 F_W = Vector3::Zero();

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "forces/froude_krylov_closed_sum.h"
 #include "forces/froude_krylov_integrals.h"
 #include "forces/hull_load_force.h"
 
@@ -20,14 +21,17 @@ using froude_krylov::addBandGrid;
 using froude_krylov::addDynamicHead;
 using froude_krylov::calcPointExp;
 using froude_krylov::CellVertex;
+using froude_krylov::ClosedOrder;
 using froude_krylov::Complex;
 using froude_krylov::LoadSum;
 using froude_krylov::SeaTerms;
 using froude_krylov::sumTriangle;
+using froude_krylov::sumTriangleFast;
 using Term = WaveSnapshot::Term;
 
 // per mesh vertex, for one evaluation: position in W, exponentials (if below z = 0) and zeta
-// (when needed), each computed once; and the exponentials at two cut points
+// (when needed), each computed once; and the exponentials at two cut points. With `closed`
+// (the fast path) also the closed-form prefix sums at each wet vertex and cut point.
 struct HullVertices {
   size_t N = 0;  // terms of the sea
   std::vector<Vector3> q_W;
@@ -35,9 +39,19 @@ struct HullVertices {
   std::vector<double> zeta;
   std::vector<char> state;             // 0 nothing, 1 zeta, 2 zeta and exponentials
   std::vector<Complex> cut_E, cut_E2;  // exponentials at two cut points
+  const ClosedOrder* closed = nullptr;
+  size_t stride = 0;  // prefix sums per point
+  std::vector<Complex> prefix, cut_prefix;
 
-  void reset(const SeaTerms& sea, const HullMesh& mesh, const HullMotion& motion) {
+  void reset(const SeaTerms& sea, const HullMesh& mesh, const HullMotion& motion,
+             const ClosedOrder* closed_order) {
     N = sea.size();
+    closed = closed_order;
+    if (closed) {
+      stride = closed->getStride(sea);
+      prefix.resize(mesh.vertices.size() * stride);
+      cut_prefix.resize(2 * stride);
+    }
     const size_t n_vertices = mesh.vertices.size();
     q_W.resize(n_vertices);
     E.resize(n_vertices * N);
@@ -51,6 +65,9 @@ struct HullVertices {
   void ensureExp(const SeaTerms& sea, int v) {
     if (state[v] == 2) return;
     zeta[v] = calcPointExp(sea, q_W[v], &E[v * N], sea.deep ? nullptr : &E2[v * N]);
+    if (closed) {
+      closed->calcPrefixSums(sea, &E[v * N], sea.deep ? nullptr : &E2[v * N], &prefix[v * stride]);
+    }
     state[v] = 2;
   }
   void ensureZeta(const SeaTerms& sea, int v) {
@@ -64,14 +81,23 @@ struct HullVertices {
   }
 };
 
-// one evaluation of the load: the sea at the time, the hull's vertices, the running sum
+// one evaluation of the load: the sea at the time, the hull's vertices, the running sum;
+// slope_bound > 0 on the fast path only
 struct Evaluation {
   const SeaTerms& sea;
   HullVertices& vertices;
   double rho_g;          // N/m^3
   const Vector3& p_WBo;  // m, in W
+  double slope_bound;    // sum a_j k_j: |grad zeta| <= slope_bound; 0 on the reference path
   LoadSum sum;
 };
+
+// int h_w dS over the triangle p from its exponentials (and, fast path, prefix sums)
+DynamicHeadIntegral sumPiece(const Evaluation& ev, const Vector3 p[3], const Complex* const E[3],
+                             const Complex* const E2[3], const Complex* const prefix[3]) {
+  if (ev.vertices.closed) return sumTriangleFast(ev.sea, *ev.vertices.closed, p, E, E2, prefix);
+  return sumTriangle(ev.sea, p, E, E2);
+}
 
 // adds -rho g int h_w n dS over the part below z = 0 of the mesh triangle t (q its vertices in
 // W): exact, on the triangle clipped at z = 0 (a vertex at 0 counts as dry)
@@ -86,12 +112,14 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   }
   const Complex* Ev[3];
   const Complex* E2v[3];
+  const Complex* Pv[3];
   for (int i = 0; i < 3; ++i) {
     Ev[i] = &hv.E[t[i] * N];
     E2v[i] = sea.deep ? nullptr : &hv.E2[t[i] * N];
+    Pv[i] = hv.closed ? &hv.prefix[t[i] * hv.stride] : nullptr;
   }
   if (n_wet == 3) {
-    addDynamicHead(sumTriangle(sea, q, Ev, E2v), q, ev.rho_g, ev.p_WBo, ev.sum);
+    addDynamicHead(sumPiece(ev, q, Ev, E2v, Pv), q, ev.rho_g, ev.p_WBo, ev.sum);
     return;
   }
   int i0 = 0;  // the odd one out
@@ -109,19 +137,35 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   calcPointExp(sea, ac, Eac, &hv.cut_E2[N]);
   const Complex* E2ab = &hv.cut_E2[0];
   const Complex* E2ac = &hv.cut_E2[N];
-  auto piece = [&](const Vector3& a, const Complex* Ea, const Complex* E2a, const Vector3& b,
-                   const Complex* Eb, const Complex* E2b, const Vector3& c, const Complex* Ec,
-                   const Complex* E2c) {
-    const Vector3 p[3] = {a, b, c};
-    const Complex* Ep[3] = {Ea, Eb, Ec};
-    const Complex* E2p[3] = {E2a, E2b, E2c};
-    addDynamicHead(sumTriangle(sea, p, Ep, E2p), p, ev.rho_g, ev.p_WBo, ev.sum);
+  const Complex* Pab = nullptr;
+  const Complex* Pac = nullptr;
+  if (hv.closed) {
+    hv.closed->calcPrefixSums(sea, Eab, E2ab, &hv.cut_prefix[0]);
+    hv.closed->calcPrefixSums(sea, Eac, E2ac, &hv.cut_prefix[hv.stride]);
+    Pab = &hv.cut_prefix[0];
+    Pac = &hv.cut_prefix[hv.stride];
+  }
+  struct Point {
+    const Vector3& p;
+    const Complex* E;
+    const Complex* E2;
+    const Complex* prefix;
   };
+  auto piece = [&](const Point& a, const Point& b, const Point& c) {
+    const Vector3 p[3] = {a.p, b.p, c.p};
+    const Complex* Ep[3] = {a.E, b.E, c.E};
+    const Complex* E2p[3] = {a.E2, b.E2, c.E2};
+    const Complex* Pp[3] = {a.prefix, b.prefix, c.prefix};
+    addDynamicHead(sumPiece(ev, p, Ep, E2p, Pp), p, ev.rho_g, ev.p_WBo, ev.sum);
+  };
+  const Point cut_ab{ab, Eab, E2ab, Pab}, cut_ac{ac, Eac, E2ac, Pac};
+  const Point v0{q[i0], Ev[i0], E2v[i0], Pv[i0]}, v1{q[i1], Ev[i1], E2v[i1], Pv[i1]},
+      v2{q[i2], Ev[i2], E2v[i2], Pv[i2]};
   if (n_wet == 1) {  // i0 wet
-    piece(q[i0], Ev[i0], E2v[i0], ab, Eab, E2ab, ac, Eac, E2ac);
+    piece(v0, cut_ab, cut_ac);
   } else {  // i0 dry
-    piece(ab, Eab, E2ab, q[i1], Ev[i1], E2v[i1], q[i2], Ev[i2], E2v[i2]);
-    piece(ab, Eab, E2ab, q[i2], Ev[i2], E2v[i2], ac, Eac, E2ac);
+    piece(cut_ab, v1, v2);
+    piece(cut_ab, v2, cut_ac);
   }
 }
 
@@ -141,9 +185,21 @@ void addWaterlineBand(Evaluation& ev, const std::array<int, 3>& t, const Vector3
       cell[i] = {q[i], ev.vertices.zeta[t[i]]};
     }
     addBandCell(cell, 3, ev.rho_g, ev.p_WBo, ev.sum);
-  } else {
-    addBandGrid(ev.sea, q, panel_size, bound, ev.rho_g, ev.p_WBo, ev.sum);
+    return;
   }
+  if (ev.slope_bound > 0.0) {
+    // fast path: zeta~ at the grid nodes lies within slope_bound R of zeta at vertex 0, R the
+    // farthest a node can be from it (nodes fill the triangle's horizontal bounding box, a
+    // vertical triangle's half a cell either side); where the triangle is below both 0 and
+    // that range, or above both, every cell is skipped by addBandGrid too: skip it whole
+    ev.vertices.ensureZeta(ev.sea, t[0]);
+    const double R = 1.5 * std::max(extent, panel_size);
+    const double zeta0 = ev.vertices.zeta[t[0]], spread = ev.slope_bound * R + 1e-9 * bound;
+    const double z_min = std::min({q[0].z(), q[1].z(), q[2].z()});
+    const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
+    if (z_max < std::min(0.0, zeta0 - spread) || z_min >= std::max(0.0, zeta0 + spread)) return;
+  }
+  addBandGrid(ev.sea, q, panel_size, bound, ev.rho_g, ev.p_WBo, ev.sum);
 }
 
 }  // namespace
@@ -188,6 +244,14 @@ FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
 }
 
 Vector6 FroudeKrylovLoad::calcLoad(const HullMotion& motion) const {
+  return calcLoadOnPath(motion, true);
+}
+
+Vector6 FroudeKrylovLoad::calcLoadReference(const HullMotion& motion) const {
+  return calcLoadOnPath(motion, false);
+}
+
+Vector6 FroudeKrylovLoad::calcLoadOnPath(const HullMotion& motion, bool fast) const {
   const WaveSnapshot snapshot(*field_, motion.time);
   Vector6 tau = Vector6::Zero();
   if (snapshot.getTerms().empty()) {  // calm water: exactly zero
@@ -196,9 +260,15 @@ Vector6 FroudeKrylovLoad::calcLoad(const HullMotion& motion) const {
   }
   const SeaTerms sea(snapshot);
   const double bound = snapshot.getAmplitudeBound();  // |zeta| <= bound everywhere
+  double slope_bound = 0.0;                           // |grad zeta| <= slope_bound
+  thread_local ClosedOrder closed;
+  if (fast) {
+    closed.reset(sea);
+    for (const Term& c : snapshot.getTerms()) slope_bound += std::fabs(c.amplitude) * c.k;
+  }
   thread_local HullVertices vertices;
-  vertices.reset(sea, *mesh_, motion);
-  Evaluation ev{sea, vertices, rho_g_, motion.p_WBo, LoadSum()};
+  vertices.reset(sea, *mesh_, motion, fast ? &closed : nullptr);
+  Evaluation ev{sea, vertices, rho_g_, motion.p_WBo, slope_bound, LoadSum()};
   for (const auto& t : mesh_->triangles) {
     const Vector3 q[3] = {vertices.q_W[t[0]], vertices.q_W[t[1]], vertices.q_W[t[2]]};
     const double z_min = std::min({q[0].z(), q[1].z(), q[2].z()});

@@ -80,7 +80,13 @@ class FroudeKrylovLoad : public HullLoad {
                    double water_density, const WaveLoadOptions& options = {},
                    std::shared_ptr<const WaveExcitationModel> excitation = nullptr);
 
+  // the fast path: the closed-form components summed per vertex (froude_krylov_closed_sum.h)
+  // and waterline cells skipped where provably dry or wet throughout.
   Vector6 calcLoad(const HullMotion& motion) const override;
+  // the same load by the per-triangle, per-component integrals of every component (the code
+  // before the fast path, kept as the reference for tests and benchmarks); agrees with
+  // calcLoad to round-off (the test asks 1e-9 of rho g a A_wp).
+  Vector6 calcLoadReference(const HullMotion& motion) const;
   std::string name() const override { return "froude_krylov"; }
 
   const WaveField& getWaveField() const { return *field_; }
@@ -89,6 +95,8 @@ class FroudeKrylovLoad : public HullLoad {
   size_t getPanelCount() const { return mesh_->triangles.size(); }
 
  private:
+  Vector6 calcLoadOnPath(const HullMotion& motion, bool fast) const;
+
   std::shared_ptr<const HullMesh> mesh_;
   std::shared_ptr<const WaveField> field_;
   std::shared_ptr<const WaveExcitationModel> excitation_;

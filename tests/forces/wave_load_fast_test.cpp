@@ -1,0 +1,126 @@
+// ctest-labels: unit
+// The fast Froude-Krylov path (FroudeKrylovLoad::calcLoad: closed-form components summed per
+// vertex, waterline cells skipped where provably dry or wet) against the reference path
+// (calcLoadReference: today's per-triangle, per-component integrals) on box, Wigley and a
+// finer Wigley mesh, in regular, 100-component JONSWAP (deep and finite depth) and
+// two-direction seas, at several poses and times. Agreement to 1e-9 of the force scale
+// rho g a A_wp (a = sum of the amplitudes, A_wp = length x beam of the hull's bounding box),
+// and of rho g a A_wp L for the moments.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "forces/wave_load.h"
+
+namespace shipmotion {
+namespace {
+
+struct Hull {
+  std::string name;
+  std::shared_ptr<const HullMesh> mesh;
+  double draft;  // m
+  double length, beam;
+};
+
+std::vector<Hull> hulls() {
+  return {
+      {"box", std::make_shared<HullMesh>(makeBoxHull(100, 20, 10)), 5.0, 100, 20},
+      {"box_divided", std::make_shared<HullMesh>(makeBoxHull(100, 20, 10, 6)), 5.0, 100, 20},
+      {"wigley", std::make_shared<HullMesh>(makeWigleyHull(100, 10, 6.25, 10)), 6.25, 100, 10},
+      {"wigley_fine", std::make_shared<HullMesh>(makeWigleyHull(100, 10, 6.25, 10, 80, 20)), 6.25,
+       100, 10},
+  };
+}
+
+struct Sea {
+  std::string name;
+  std::shared_ptr<const WaveField> field;
+};
+
+std::vector<Sea> seas() {
+  RegularWave wave;
+  wave.amplitude = 1.0;
+  wave.period = 8.0;
+  wave.heading = degToRad(150.0);
+  IrregularSea sea;
+  sea.Hs = 3.0;
+  sea.Tp = 10.0;
+  sea.components = 100;
+  sea.heading = degToRad(150.0);
+  IrregularSea beam = sea;
+  beam.heading = kPi / 2;
+  beam.seed = 7;
+  std::vector<WaveComponent> crossed = {{0.8, 0.9, 0.0, degToRad(170.0), 0.3},
+                                        {0.5, 1.4, 0.0, degToRad(60.0), 1.9}};
+  return {
+      {"regular", std::make_shared<WaveField>(makeRegularWaveField(wave))},
+      {"jonswap100", std::make_shared<WaveField>(makeIrregularWaveField(sea))},
+      {"jonswap100_beam_depth30",
+       std::make_shared<WaveField>(makeIrregularWaveField(beam, 30.0, kDefaultGravity, 5.0))},
+      {"two_directions", std::make_shared<WaveField>(crossed)},
+  };
+}
+
+struct Pose {
+  std::string name;
+  double roll, pitch, heave;  // rad, rad, m (above the design draft)
+  double x, y;                // m
+  double yaw;                 // rad
+};
+
+const Pose kPoses[] = {
+    {"upright", 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {"heeled", 0.3, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {"trimmed_heaved", 0.0, 0.04, 1.0, 0.0, 0.0, 0.0},
+    {"moving", -0.1, -0.02, -0.8, 37.0, -12.0, 0.4},
+};
+
+TEST(FroudeKrylovFast, MatchesTheReferencePerTriangleIntegrals) {
+  const double rho = 1025.0;
+  for (const Hull& hull : hulls()) {
+    for (const Sea& sea : seas()) {
+      const FroudeKrylovLoad load(hull.mesh, sea.field, rho);
+      const double a = sea.field->calcAmplitudeBound();
+      const double scale = rho * sea.field->getGravity() * a * hull.length * hull.beam;
+      const bool fine = hull.name == "wigley_fine";
+      for (const Pose& pose : kPoses) {
+        if (fine && pose.name != "heeled" && pose.name != "moving") continue;
+        for (double t : {3.0, 41.7}) {
+          HullMotion motion;
+          motion.time = t;
+          motion.R_WB = toEigen(rotationFromRollPitchYaw(pose.roll, pose.pitch, pose.yaw));
+          motion.p_WBo = Vector3(pose.x, pose.y, pose.heave - hull.draft);
+          const Vector6 fast = load.calcLoad(motion);
+          const Vector6 reference = load.calcLoadReference(motion);
+          ASSERT_GT(reference.head<3>().norm(), 1e-5 * scale) << "a load to compare";
+          for (int dof = 0; dof < 6; ++dof) {
+            EXPECT_NEAR(fast[dof], reference[dof], 1e-9 * scale * (dof < 3 ? 1 : hull.length))
+                << hull.name << " " << sea.name << " " << pose.name << " t " << t << " dof " << dof;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(FroudeKrylovFast, IsBitIdenticalFromRunToRun) {
+  const Hull hull = hulls()[2];
+  const Sea sea = seas()[1];
+  const FroudeKrylovLoad load(hull.mesh, sea.field, 1025.0);
+  HullMotion motion;
+  motion.time = 12.3;
+  motion.R_WB = toEigen(rotationFromRollPitchYaw(0.1, 0.02, 0.0));
+  motion.p_WBo = Vector3(0.0, 0.0, -hull.draft);
+  const Vector6 first = load.calcLoad(motion);
+  EXPECT_EQ(load.calcLoad(motion), first);
+  motion.time = 50.0;  // another evaluation in between must not change the next one
+  load.calcLoad(motion);
+  motion.time = 12.3;
+  EXPECT_EQ(load.calcLoad(motion), first);
+}
+
+}  // namespace
+}  // namespace shipmotion
