@@ -10,7 +10,7 @@ namespace shipmotion::froude_krylov {
 namespace {
 
 // loss of the closed form, relative to the sea's sum |w|, accepted per component
-constexpr double kClosedTolerance = 1e-13;
+constexpr double kClosedTolerance = 1e-12;
 constexpr double kClosedMin = 1e-3;  // smallest k |X|_min in closed form, whatever the weight
 constexpr double kSameDirection = 1e-12;
 
@@ -89,6 +89,53 @@ void ClosedOrder::calcPrefixSums(const SeaTerms& sea, const Complex* E, const Co
     A[N] = a;
     B[N] = b;
   }
+}
+
+void ElevationTable::reset(const SeaTerms& sea, const ClosedOrder& closed, double u_min,
+                           double u_max) {
+  sea_ = &sea;
+  dx_ = closed.dx, dy_ = closed.dy;
+  double k_max = 0.0;
+  for (const Term& c : *sea.terms) k_max = std::max(k_max, c.k);
+  h_ = 1.0 / k_max;
+  u0_ = u_min;
+  const size_t segments = size_t(std::ceil((u_max - u_min) / h_)) + 1;
+  coefficients_.resize(segments * (kDegree + 1));
+  ready_.assign(segments, 0);
+}
+
+double ElevationTable::calcElevation(double x, double y) const {
+  const double u = dx_ * x + dy_ * y;
+  const double s = std::floor((u - u0_) / h_);
+  if (!(s >= 0.0 && s < double(ready_.size()))) {  // outside the table: the direct sum
+    double zeta = 0.0;
+    for (const Term& c : *sea_->terms)
+      zeta += c.amplitude * std::cos(c.kx * x + c.ky * y + c.phase);
+    return zeta;
+  }
+  const size_t segment = size_t(s);
+  const double u_c = u0_ + (s + 0.5) * h_;
+  double* c = &coefficients_[segment * (kDegree + 1)];
+  if (!ready_[segment]) {
+    std::fill(c, c + kDegree + 1, 0.0);
+    for (const Term& t : *sea_->terms) {
+      const double theta = t.k * u_c + t.phase;
+      const double cs = std::cos(theta), sn = std::sin(theta);
+      // a k^m cos(theta + m pi / 2): cos, -sin, -cos, sin, ...
+      double p = t.amplitude;
+      for (int m = 0; m <= kDegree; ++m, p *= t.k) {
+        const double r = (m % 4 == 0) ? cs : (m % 4 == 1) ? -sn : (m % 4 == 2) ? -cs : sn;
+        c[m] += p * r;
+      }
+    }
+    double inv_factorial = 1.0;
+    for (int m = 1; m <= kDegree; ++m) c[m] *= (inv_factorial /= m);
+    ready_[segment] = 1;
+  }
+  const double d = u - u_c;
+  double zeta = c[kDegree];
+  for (int m = kDegree - 1; m >= 0; --m) zeta = zeta * d + c[m];
+  return zeta;
 }
 
 DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& closed,

@@ -44,6 +44,25 @@ struct ClosedOrder {
   void calcPrefixSums(const SeaTerms& sea, const Complex* E, const Complex* E2, Complex* out) const;
 };
 
+// zeta of a long-crested sea as a function of u = d . p alone, from Taylor series about the
+// centres of segments of length h = 1 / k_max (k_max |u - u_c| <= 1/2): degree 13, truncation
+// below 1e-15 sum |a_j|. A segment's coefficients are computed on first use (one sincos per
+// component), c_m = sum_j a_j k_j^m cos(theta_j(u_c) + m pi / 2) / m!, then each point costs
+// one polynomial evaluation instead of one cosine per component.
+class ElevationTable : public ElevationSource {
+ public:
+  // u_min, u_max (m): the range of d . p where points are expected (others: direct sum)
+  void reset(const SeaTerms& sea, const ClosedOrder& closed, double u_min, double u_max);
+  double calcElevation(double x, double y) const override;
+
+ private:
+  static constexpr int kDegree = 13;
+  const SeaTerms* sea_ = nullptr;
+  double dx_ = 0.0, dy_ = 0.0, u0_ = 0.0, h_ = 0.0;
+  mutable std::vector<double> coefficients_;  // kDegree + 1 per segment
+  mutable std::vector<char> ready_;
+};
+
 // as sumTriangle (froude_krylov_integrals.h), the closed-form components from the prefix
 // sums at the three vertices (prefix[i], from calcPrefixSums), the others per component.
 DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& closed,

@@ -365,11 +365,23 @@ void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_W
 }
 
 void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, double bound,
-                 double rho_g, const Vector3& p_WBo, LoadSum& sum) {
+                 double rho_g, const Vector3& p_WBo, LoadSum& sum,
+                 const ElevationSource* elevation) {
   const CellGrid g = makeCellGrid(q, cell_size);
   thread_local std::vector<double> node_zeta;
-  calcNodeZeta(sea, g, node_zeta);
   const int row = g.n1 + 1;
+  if (elevation) {
+    node_zeta.resize(size_t(row) * size_t(g.n2 + 1));
+    const double ox = g.a_lo * g.u1x + g.b_lo * g.u2x, oy = g.a_lo * g.u1y + g.b_lo * g.u2y;
+    for (int b = 0; b <= g.n2; ++b) {
+      for (int a = 0; a <= g.n1; ++a) {
+        node_zeta[size_t(b) * row + a] = elevation->calcElevation(
+            ox + a * g.d1 * g.u1x + b * g.d2 * g.u2x, oy + a * g.d1 * g.u1y + b * g.d2 * g.u2y);
+      }
+    }
+  } else {
+    calcNodeZeta(sea, g, node_zeta);
+  }
   CellVertex tri[3];
   for (int i = 0; i < 3; ++i) tri[i] = {q[i], 0.0};
   CellVertex strip[kMaxPolygon], square[kMaxPolygon], tmp[kMaxPolygon];

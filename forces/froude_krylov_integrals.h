@@ -72,9 +72,19 @@ constexpr int kMaxPolygon = 16;
 // the band term of one cell: -[int_{z < zeta~} - int_{z < 0}] rho g (zeta~ - z) n dS.
 void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_WBo, LoadSum& sum);
 
+// the elevation zeta (m) at (x, y) in W at the sea's time, by some faster means than the
+// sum over the components (froude_krylov_closed_sum.h), to round-off.
+class ElevationSource {
+ public:
+  virtual ~ElevationSource() = default;
+  virtual double calcElevation(double x, double y) const = 0;
+};
+
 // the band term of a triangle wider than one cell: zeta~ linear on a horizontal grid of
 // triangles of size <= cell_size laid over it (axis u1 horizontal in the triangle's plane).
+// zeta at the grid nodes by recurrence over the components, or from `elevation` if given.
 void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, double bound,
-                 double rho_g, const Vector3& p_WBo, LoadSum& sum);
+                 double rho_g, const Vector3& p_WBo, LoadSum& sum,
+                 const ElevationSource* elevation = nullptr);
 
 }  // namespace shipmotion::froude_krylov

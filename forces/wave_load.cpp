@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -23,6 +24,8 @@ using froude_krylov::calcPointExp;
 using froude_krylov::CellVertex;
 using froude_krylov::ClosedOrder;
 using froude_krylov::Complex;
+using froude_krylov::ElevationSource;
+using froude_krylov::ElevationTable;
 using froude_krylov::LoadSum;
 using froude_krylov::SeaTerms;
 using froude_krylov::sumTriangle;
@@ -40,7 +43,8 @@ struct HullVertices {
   std::vector<char> state;             // 0 nothing, 1 zeta, 2 zeta and exponentials
   std::vector<Complex> cut_E, cut_E2;  // exponentials at two cut points
   const ClosedOrder* closed = nullptr;
-  size_t stride = 0;  // prefix sums per point
+  const ElevationSource* elevation = nullptr;  // for zeta alone, if given
+  size_t stride = 0;                           // prefix sums per point
   std::vector<Complex> prefix, cut_prefix;
 
   void reset(const SeaTerms& sea, const HullMesh& mesh, const HullMotion& motion,
@@ -73,8 +77,12 @@ struct HullVertices {
   void ensureZeta(const SeaTerms& sea, int v) {
     if (state[v] != 0) return;
     double z = 0.0;
-    for (const Term& c : *sea.terms) {
-      z += c.amplitude * std::cos(c.kx * q_W[v].x() + c.ky * q_W[v].y() + c.phase);
+    if (elevation) {
+      z = elevation->calcElevation(q_W[v].x(), q_W[v].y());
+    } else {
+      for (const Term& c : *sea.terms) {
+        z += c.amplitude * std::cos(c.kx * q_W[v].x() + c.ky * q_W[v].y() + c.phase);
+      }
     }
     zeta[v] = z;
     state[v] = 1;
@@ -199,7 +207,7 @@ void addWaterlineBand(Evaluation& ev, const std::array<int, 3>& t, const Vector3
     const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
     if (z_max < std::min(0.0, zeta0 - spread) || z_min >= std::max(0.0, zeta0 + spread)) return;
   }
-  addBandGrid(ev.sea, q, panel_size, bound, ev.rho_g, ev.p_WBo, ev.sum);
+  addBandGrid(ev.sea, q, panel_size, bound, ev.rho_g, ev.p_WBo, ev.sum, ev.vertices.elevation);
 }
 
 }  // namespace
@@ -268,6 +276,18 @@ Vector6 FroudeKrylovLoad::calcLoadOnPath(const HullMotion& motion, bool fast) co
   }
   thread_local HullVertices vertices;
   vertices.reset(sea, *mesh_, motion, fast ? &closed : nullptr);
+  vertices.elevation = nullptr;
+  thread_local ElevationTable elevation;
+  if (fast && closed.long_crested) {
+    // u = d . p over the hull, widened by the grid cells' reach beyond a triangle
+    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min;
+    for (const Vector3& p : vertices.q_W) {
+      const double u = closed.dx * p.x() + closed.dy * p.y();
+      u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+    }
+    elevation.reset(sea, closed, u_min - 2.0 * panel_size_, u_max + 2.0 * panel_size_);
+    vertices.elevation = &elevation;
+  }
   Evaluation ev{sea, vertices, rho_g_, motion.p_WBo, slope_bound, LoadSum()};
   for (const auto& t : mesh_->triangles) {
     const Vector3 q[3] = {vertices.q_W[t[0]], vertices.q_W[t[1]], vertices.q_W[t[2]]};
