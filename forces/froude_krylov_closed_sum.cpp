@@ -91,6 +91,59 @@ void ClosedOrder::calcPrefixSums(const SeaTerms& sea, const Complex* E, const Co
   }
 }
 
+void calcSinCos(double x, double& sn, double& cs) {
+  if (!(std::fabs(x) < 1e5)) {
+    sn = std::sin(x), cs = std::cos(x);
+    return;
+  }
+  // x = n pi/2 + r, |r| <= pi/4: pi/2 = pio2_1 + pio2_1t, pio2_1 of 33 bits (n pio2_1 exact)
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_1t = 6.07710050650619224932e-11;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double n = (x * kTwoOverPi + kRound) - kRound;
+  const double r = (x - n * kPio2_1) - n * kPio2_1t;
+  const double z = r * r;
+  // fdlibm k_sin.c, k_cos.c
+  const double s =
+      r + r * z *
+              (-1.66666666666666324348e-01 +
+               z * (8.33333333332248946124e-03 +
+                    z * (-1.98412698298579493134e-04 +
+                         z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 +
+                                                                z * 1.58969099521155010221e-10)))));
+  const double c =
+      1.0 - 0.5 * z +
+      z * z *
+          (4.16666666666666019037e-02 +
+           z * (-1.38888888888741095749e-03 +
+                z * (2.48015872894767294178e-05 +
+                     z * (-2.75573143513906633035e-07 +
+                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  switch (static_cast<long long>(n) & 3) {
+    case 0: sn = s, cs = c; break;
+    case 1: sn = c, cs = -s; break;
+    case 2: sn = -s, cs = -c; break;
+    default: sn = -c, cs = s; break;
+  }
+}
+
+double calcPointExpFast(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2) {
+  double zeta = 0.0;
+  for (size_t j = 0; j < sea.size(); ++j) {
+    const Term& c = (*sea.terms)[j];
+    double sn, cs;
+    calcSinCos(c.kx * q.x() + c.ky * q.y() + c.phase, sn, cs);
+    zeta += c.amplitude * cs;
+    const double ez = std::exp(c.k * q.z());
+    E[j] = Complex(ez * cs, ez * sn);
+    if (!sea.deep) {
+      const double e2 = sea.image[j] / ez;
+      E2[j] = Complex(e2 * cs, e2 * sn);
+    }
+  }
+  return zeta;
+}
+
 void ElevationTable::reset(const SeaTerms& sea, const ClosedOrder& closed, double u_min,
                            double u_max) {
   sea_ = &sea;

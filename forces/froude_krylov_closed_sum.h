@@ -63,6 +63,13 @@ class ElevationTable : public ElevationSource {
   mutable std::vector<char> ready_;
 };
 
+// sin and cos of x (rad) within 2 ulp for |x| < 1e5 (Cody-Waite reduction by pi/2 and
+// fdlibm's kernel polynomials, deterministic, no library call), std::sin/std::cos beyond.
+void calcSinCos(double x, double& sn, double& cs);
+
+// as calcPointExp (froude_krylov_integrals.h), with calcSinCos.
+double calcPointExpFast(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2);
+
 // as sumTriangle (froude_krylov_integrals.h), the closed-form components from the prefix
 // sums at the three vertices (prefix[i], from calcPrefixSums), the others per component.
 DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& closed,

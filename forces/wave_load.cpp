@@ -68,7 +68,9 @@ struct HullVertices {
   }
   void ensureExp(const SeaTerms& sea, int v) {
     if (state[v] == 2) return;
-    zeta[v] = calcPointExp(sea, q_W[v], &E[v * N], sea.deep ? nullptr : &E2[v * N]);
+    zeta[v] = closed ? froude_krylov::calcPointExpFast(sea, q_W[v], &E[v * N],
+                                                       sea.deep ? nullptr : &E2[v * N])
+                     : calcPointExp(sea, q_W[v], &E[v * N], sea.deep ? nullptr : &E2[v * N]);
     if (closed) {
       closed->calcPrefixSums(sea, &E[v * N], sea.deep ? nullptr : &E2[v * N], &prefix[v * stride]);
     }
@@ -141,8 +143,9 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   const Vector3 ac = q[i0] + q[i0].z() / (q[i0].z() - q[i2].z()) * (q[i2] - q[i0]);
   Complex* Eab = &hv.cut_E[0];
   Complex* Eac = &hv.cut_E[N];
-  calcPointExp(sea, ab, Eab, &hv.cut_E2[0]);
-  calcPointExp(sea, ac, Eac, &hv.cut_E2[N]);
+  const auto pointExp = hv.closed ? froude_krylov::calcPointExpFast : calcPointExp;
+  pointExp(sea, ab, Eab, &hv.cut_E2[0]);
+  pointExp(sea, ac, Eac, &hv.cut_E2[N]);
   const Complex* E2ab = &hv.cut_E2[0];
   const Complex* E2ac = &hv.cut_E2[N];
   const Complex* Pab = nullptr;

@@ -9,10 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "forces/froude_krylov_closed_sum.h"
 #include "forces/wave_load.h"
 
 namespace shipmotion {
@@ -53,6 +55,9 @@ std::vector<Sea> seas() {
   IrregularSea beam = sea;
   beam.heading = kPi / 2;
   beam.seed = 7;
+  RegularWave swell = wave;  // k |X| ~ 1e-3 on a Wigley panel: the closed form would cancel
+  swell.period = 0.0;
+  swell.length = 3000.0;
   std::vector<WaveComponent> crossed = {{0.8, 0.9, 0.0, degToRad(170.0), 0.3},
                                         {0.5, 1.4, 0.0, degToRad(60.0), 1.9}};
   return {
@@ -60,6 +65,7 @@ std::vector<Sea> seas() {
       {"jonswap100", std::make_shared<WaveField>(makeIrregularWaveField(sea))},
       {"jonswap100_beam_depth30",
        std::make_shared<WaveField>(makeIrregularWaveField(beam, 30.0, kDefaultGravity, 5.0))},
+      {"long_swell", std::make_shared<WaveField>(makeRegularWaveField(swell))},
       {"two_directions", std::make_shared<WaveField>(crossed)},
   };
 }
@@ -120,6 +126,22 @@ TEST(FroudeKrylovFast, IsBitIdenticalFromRunToRun) {
   load.calcLoad(motion);
   motion.time = 12.3;
   EXPECT_EQ(load.calcLoad(motion), first);
+}
+
+TEST(FroudeKrylovFast, SinCosIsWithinTwoUlpOfTheLibrary) {
+  // phases as the load sees them: k x + eps - omega t up to hours of simulated time
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double x = -3e4 + 0.3000001 * i;
+    double sn, cs;
+    froude_krylov::calcSinCos(x, sn, cs);
+    worst = std::max({worst, std::fabs(sn - std::sin(x)), std::fabs(cs - std::cos(x))});
+  }
+  EXPECT_LE(worst, 2.3e-16);
+  double sn, cs;
+  froude_krylov::calcSinCos(3e5, sn, cs);  // beyond the reduction: the library's
+  EXPECT_EQ(sn, std::sin(3e5));
+  EXPECT_EQ(cs, std::cos(3e5));
 }
 
 }  // namespace
