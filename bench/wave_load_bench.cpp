@@ -1,11 +1,11 @@
 // Cost of one Froude-Krylov load evaluation (forces/wave_load.h) on the box barge (12
-// triangles), a Wigley hull (2638 triangles) and a finer Wigley mesh of 10,078 triangles
+// triangles), a Wigley hull (2638 triangles) and a finer Wigley mesh of 10,398 triangles
 // written to an STL file and read back (standing for a user's STL hull), in a regular sea and
 // in a 100-component JONSWAP sea; the fast path (calcLoad) beside the reference path
 // (calcLoadReference, the per-triangle, per-component integrals) in the same program, so the
 // ratio is measured side by side. CPU time per evaluation, one core; counters: hull triangles
 // ("panels"), triangles with a vertex below z = 0 ("wetted"), and the time per wetted triangle
-// and component ("ns_per_tri_comp").
+// and component ("ns_per_tri_comp", printed with a unit "s" by the inverted rate: read ns).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -43,7 +43,7 @@ const HullMesh& wigleyHull() {
   static const HullMesh mesh = makeWigleyHull(100, 10, 6.25, 10);
   return mesh;
 }
-// a Wigley hull of 10,078 triangles, through an STL file as a user's hull would come
+// a Wigley hull of 10,398 triangles, through an STL file as a user's hull would come
 const HullMesh& stlHull() {
   static const HullMesh mesh = [] {
     const std::string path =
