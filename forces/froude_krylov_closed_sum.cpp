@@ -78,14 +78,21 @@ void ClosedOrder::calcPrefixSums(const SeaTerms& sea, const Complex* E, const Co
     const Complex* e = image == 0 ? E : E2;
     Complex* A = out + 2 * image * (N + 1);
     Complex* B = A + (N + 1);
-    Complex a = 0.0, b = 0.0;
+    // plain doubles and local pointers: no aliasing between the sums and their inputs
+    const int* ord = order.data();
+    const double* w2 = c2.data();
+    const double* w3 = c3.data();
+    double ar = 0.0, ai = 0.0, br = 0.0, bi = 0.0;
     for (size_t n = 0; n < N; ++n) {
-      A[n] = a;
-      B[n] = b;
-      const Complex v = e[order[n]];
-      a += c2[n] * v;
-      b += c3[n] * v;
+      A[n] = Complex(ar, ai);
+      B[n] = Complex(br, bi);
+      const double vr = e[ord[n]].real(), vi = e[ord[n]].imag();
+      ar += w2[n] * vr;
+      ai += w2[n] * vi;
+      br += w3[n] * vr;
+      bi += w3[n] * vi;
     }
+    const Complex a(ar, ai), b(br, bi);
     A[N] = a;
     B[N] = b;
   }
