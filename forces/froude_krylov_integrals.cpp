@@ -304,6 +304,29 @@ DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3], const C
   return out;
 }
 
+void addTriangleTerms(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
+                      const Complex* const E2[3], const int* terms, size_t count, double& s0,
+                      double s[3]) {
+  const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
+  Complex D, Dm[3];
+  for (size_t n = 0; n < count; ++n) {
+    const size_t j = size_t(terms[n]);
+    const Term& c = (*sea.terms)[j];
+    const double t1 = c.kx * e1.x() + c.ky * e1.y(), t2 = c.kx * e2.x() + c.ky * e2.y();
+    const double w = sea.weight[j];
+    const Complex Ev[3] = {E[0][j], E[1][j], E[2][j]};
+    divideTriangle(Complex(c.k * e1.z(), t1), Complex(c.k * e2.z(), t2), Ev, D, Dm);
+    s0 += w * D.real();
+    for (int i = 0; i < 3; ++i) s[i] += w * Dm[i].real();
+    if (!sea.deep) {
+      const Complex Iv[3] = {E2[0][j], E2[1][j], E2[2][j]};
+      divideTriangle(Complex(-c.k * e1.z(), t1), Complex(-c.k * e2.z(), t2), Iv, D, Dm);
+      s0 += w * D.real();
+      for (int i = 0; i < 3; ++i) s[i] += w * Dm[i].real();
+    }
+  }
+}
+
 void addDynamicHead(const DynamicHeadIntegral& I, const Vector3 q[3], double rho_g,
                     const Vector3& p_WBo, LoadSum& sum) {
   const Vector3 N = (q[1] - q[0]).cross(q[2] - q[0]);
@@ -342,11 +365,23 @@ void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_W
 }
 
 void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, double bound,
-                 double rho_g, const Vector3& p_WBo, LoadSum& sum) {
+                 double rho_g, const Vector3& p_WBo, LoadSum& sum,
+                 const ElevationSource* elevation) {
   const CellGrid g = makeCellGrid(q, cell_size);
   thread_local std::vector<double> node_zeta;
-  calcNodeZeta(sea, g, node_zeta);
   const int row = g.n1 + 1;
+  if (elevation) {
+    node_zeta.resize(size_t(row) * size_t(g.n2 + 1));
+    const double ox = g.a_lo * g.u1x + g.b_lo * g.u2x, oy = g.a_lo * g.u1y + g.b_lo * g.u2y;
+    for (int b = 0; b <= g.n2; ++b) {
+      for (int a = 0; a <= g.n1; ++a) {
+        node_zeta[size_t(b) * row + a] = elevation->calcElevation(
+            ox + a * g.d1 * g.u1x + b * g.d2 * g.u2x, oy + a * g.d1 * g.u1y + b * g.d2 * g.u2y);
+      }
+    }
+  } else {
+    calcNodeZeta(sea, g, node_zeta);
+  }
   CellVertex tri[3];
   for (int i = 0; i < 3; ++i) tri[i] = {q[i], 0.0};
   CellVertex strip[kMaxPolygon], square[kMaxPolygon], tmp[kMaxPolygon];

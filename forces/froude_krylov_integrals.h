@@ -46,6 +46,12 @@ double calcPointExp(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* 
 DynamicHeadIntegral sumTriangle(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
                                 const Complex* const E2[3]);
 
+// adds to s0 and s[3] the terms j = terms[0 .. count-1] of sumTriangle's sums (before the
+// factor 2 A): sum_j w_j Re e[f0, f1, f2] and sum_j w_j Re e[f_i, f0, f1, f2], as sumTriangle.
+void addTriangleTerms(const SeaTerms& sea, const Vector3 q[3], const Complex* const E[3],
+                      const Complex* const E2[3], const int* terms, size_t count, double& s0,
+                      double s[3]);
+
 // running force and moment about Bo, both in W
 struct LoadSum {
   Vector3 F_W = Vector3::Zero();
@@ -66,9 +72,19 @@ constexpr int kMaxPolygon = 16;
 // the band term of one cell: -[int_{z < zeta~} - int_{z < 0}] rho g (zeta~ - z) n dS.
 void addBandCell(const CellVertex* cell, int n, double rho_g, const Vector3& p_WBo, LoadSum& sum);
 
+// the elevation zeta (m) at (x, y) in W at the sea's time, by some faster means than the
+// sum over the components (froude_krylov_closed_sum.h), to round-off.
+class ElevationSource {
+ public:
+  virtual ~ElevationSource() = default;
+  virtual double calcElevation(double x, double y) const = 0;
+};
+
 // the band term of a triangle wider than one cell: zeta~ linear on a horizontal grid of
 // triangles of size <= cell_size laid over it (axis u1 horizontal in the triangle's plane).
+// zeta at the grid nodes by recurrence over the components, or from `elevation` if given.
 void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, double bound,
-                 double rho_g, const Vector3& p_WBo, LoadSum& sum);
+                 double rho_g, const Vector3& p_WBo, LoadSum& sum,
+                 const ElevationSource* elevation = nullptr);
 
 }  // namespace shipmotion::froude_krylov
