@@ -19,6 +19,7 @@
 
 #include "src/app/commands.h"
 #include "src/core/output_files.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
 
 namespace shipmotion {
@@ -33,16 +34,8 @@ std::string freshDir(const std::string& name) {
   return dir.string();
 }
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = runCli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::cli;
+using Result = testing::CliResult;
 
 // the built binary, for the process-level checks (exit status of the real program)
 int binary(const std::string& args) {

@@ -16,6 +16,7 @@
 #include "src/app/cli.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
 
 namespace shipmotion {
@@ -30,16 +31,8 @@ std::string freshDir(const std::string& name) {
   return dir.string();
 }
 
-struct CliResult {
-  int code;
-  std::string out, err;
-};
-
-CliResult cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = runCli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::cli;
+using testing::CliResult;
 
 std::vector<std::string> header(const std::string& path) {
   return CsvTable::parse(readFile(path), path).getColumns();

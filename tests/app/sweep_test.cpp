@@ -18,6 +18,7 @@
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
 
 // Every allocation of this test program is counted (operator new replaced): the cost and
@@ -120,16 +121,8 @@ void expectMentions(const std::string& message, const std::vector<std::string>& 
     EXPECT_NE(message.find(word), std::string::npos) << "'" << word << "' not in: " << message;
 }
 
-struct CliResult {
-  int code;
-  std::string out, err;
-};
-
-CliResult cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = runCli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::cli;
+using testing::CliResult;
 
 TEST(SweepCases, CaseValuesAreThoseOfTheirIndex) {
   // the first parameter varies slowest: case i = (a, b, c) with i = (a nb + b) nc + c

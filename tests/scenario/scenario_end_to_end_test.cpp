@@ -17,6 +17,7 @@
 #include "src/app/cli.h"
 #include "src/core/output_files.h"
 #include "src/geometry/hull_mesh.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
 
 namespace shipmotion {
@@ -24,16 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int code;
-  std::string out, err;
-};
-
-CliResult cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = runCli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::cli;
+using testing::CliResult;
 
 // a fresh folder under the temporary directory
 fs::path freshDir(const std::string& name) {
