@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tests/support/box_barge.h"
+#include "tests/support/environment.h"
 
 namespace shipmotion {
 namespace {
@@ -110,10 +111,7 @@ TEST_F(HydrostaticForceTest, RejectsBadWaterDensity) {
 
 // the closed forms again with another gravity and water density: g and rho enter only as
 // their product rho g, and neither may be fixed inside the force element
-struct Environment {
-  const char* name;
-  double rho, g;
-};
+using testing::Environment;
 
 class HydrostaticForceEnvironmentTest : public ::testing::TestWithParam<Environment> {};
 
@@ -139,11 +137,7 @@ TEST_P(HydrostaticForceEnvironmentTest, BuoyancyAndMetacentricMomentScaleWithRho
 }
 
 INSTANTIATE_TEST_SUITE_P(OtherGravityAndDensity, HydrostaticForceEnvironmentTest,
-                         ::testing::Values(Environment{"MoonGravityFreshWater", 1000.0, 1.62},
-                                           Environment{"StandardGravityBrine", 1200.0, 9.80665}),
-                         [](const ::testing::TestParamInfo<Environment>& instance) {
-                           return std::string(instance.param.name);
-                         });
+                         testing::otherEnvironments(), testing::environmentName);
 
 }  // namespace
 }  // namespace shipmotion

@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "forces/hydrostatic_force.h"
 #include "tests/support/box_barge.h"
+#include "tests/support/environment.h"
 
 namespace shipmotion {
 namespace {
@@ -69,6 +71,11 @@ struct SeaCase {
   double length;  // m
 };
 
+// how ctest lists the parameter
+void PrintTo(const SeaCase& c, std::ostream* out) {
+  *out << (c.head ? "head" : "beam") << " seas, wave length " << c.length << " m";
+}
+
 class FroudeKrylovBoxTest : public ::testing::TestWithParam<SeaCase> {};
 
 TEST_P(FroudeKrylovBoxTest, MatchesTheClosedFormOverAPeriod) {
@@ -109,10 +116,7 @@ INSTANTIATE_TEST_SUITE_P(HeadAndBeam, FroudeKrylovBoxTest,
 
 // the closed form at another gravity and water density: the wave's frequency (omega^2 = g k)
 // and the pressure (rho g a e^kz) both follow them
-struct Environment {
-  const char* name;
-  double rho, g;
-};
+using testing::Environment;
 
 class FroudeKrylovEnvironmentTest : public ::testing::TestWithParam<Environment> {};
 
@@ -139,11 +143,7 @@ TEST_P(FroudeKrylovEnvironmentTest, HeadSeasMatchTheClosedFormOverAPeriod) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OtherGravityAndDensity, FroudeKrylovEnvironmentTest,
-                         ::testing::Values(Environment{"MoonGravityFreshWater", 1000.0, 1.62},
-                                           Environment{"StandardGravityBrine", 1200.0, 9.80665}),
-                         [](const ::testing::TestParamInfo<Environment>& instance) {
-                           return std::string(instance.param.name);
-                         });
+                         testing::otherEnvironments(), testing::environmentName);
 
 TEST(FroudeKrylov, LongWaveHeaveForceTendsToC33TimesAmplitude) {
   const testing::BoxBarge box;

@@ -9,16 +9,14 @@
 
 #include "src/hydrostatics/equilibrium.h"
 #include "src/hydrostatics/hydrostatic_table.h"
+#include "tests/support/environment.h"
 
 namespace shipmotion {
 namespace {
 
 constexpr double kL = 100.0, kB = 20.0, kD = 10.0, kKG = 6.0;
 
-struct Environment {
-  const char* name;
-  double rho, g;
-};
+using testing::Environment;
 
 class HydrostaticsEnvironmentTest : public ::testing::TestWithParam<Environment> {};
 
@@ -58,11 +56,7 @@ TEST_P(HydrostaticsEnvironmentTest, OffCentreGravityGivesTheWallSidedHeel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OtherGravityAndDensity, HydrostaticsEnvironmentTest,
-                         ::testing::Values(Environment{"MoonGravityFreshWater", 1000.0, 1.62},
-                                           Environment{"StandardGravityBrine", 1200.0, 9.80665}),
-                         [](const ::testing::TestParamInfo<Environment>& instance) {
-                           return std::string(instance.param.name);
-                         });
+                         testing::otherEnvironments(), testing::environmentName);
 
 }  // namespace
 }  // namespace shipmotion

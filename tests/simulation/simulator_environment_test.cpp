@@ -11,6 +11,7 @@
 
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
+#include "tests/support/environment.h"
 
 namespace shipmotion {
 namespace {
@@ -25,10 +26,7 @@ class ConstantLoad : public HullLoad {
   Vector6 tau_;
 };
 
-struct Environment {
-  const char* name;
-  double rho, g;
-};
+using testing::Environment;
 
 class SimulatorEnvironmentTest : public ::testing::TestWithParam<Environment> {
  protected:
@@ -136,11 +134,7 @@ TEST_P(SimulatorEnvironmentTest, HeelingMomentGivesTheWallSidedStaticHeel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OtherGravityAndDensity, SimulatorEnvironmentTest,
-                         ::testing::Values(Environment{"MoonGravityFreshWater", 1000.0, 1.62},
-                                           Environment{"StandardGravityBrine", 1200.0, 9.80665}),
-                         [](const ::testing::TestParamInfo<Environment>& instance) {
-                           return std::string(instance.param.name);
-                         });
+                         testing::otherEnvironments(), testing::environmentName);
 
 }  // namespace
 }  // namespace shipmotion

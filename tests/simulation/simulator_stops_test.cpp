@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
@@ -91,6 +92,9 @@ struct AbsurdLoadCase {
   std::shared_ptr<const HullLoad> load;
   double capsize_heel;
 };
+
+// how ctest lists the parameter
+void PrintTo(const AbsurdLoadCase& c, std::ostream* out) { *out << c.name; }
 
 class AbsurdLoadTest : public ::testing::TestWithParam<AbsurdLoadCase> {};
 
@@ -198,6 +202,11 @@ struct ThrowCase {
   const char* integrator;
   double t_throw;
 };
+
+// how ctest lists the parameter
+void PrintTo(const ThrowCase& c, std::ostream* out) {
+  *out << c.integrator << ", throws at t = " << c.t_throw << " s";
+}
 
 class ThrowingLoadTest : public ::testing::TestWithParam<ThrowCase> {};
 

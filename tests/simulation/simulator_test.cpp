@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include "tests/support/box_barge.h"
@@ -41,6 +42,11 @@ struct PeriodCase {
   int dof;
   bool with_added_mass;
 };
+
+// how ctest lists the parameter
+void PrintTo(const PeriodCase& c, std::ostream* out) {
+  *out << "dof " << c.dof << (c.with_added_mass ? " with" : " without") << " added mass";
+}
 
 class NaturalPeriodTest : public ::testing::TestWithParam<PeriodCase> {};
 
