@@ -12,6 +12,7 @@
 #include "src/hydrostatics/equilibrium.h"
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
+#include "tests/support/deliberate_skip.h"
 
 namespace shipmotion {
 namespace {
@@ -213,7 +214,7 @@ TEST(Resistance, WithoutALengthTheWaterlineLengthOfTheCurrentPoseIsUsed) {
 TEST(Resistance, WaterlineLengthAndWettedSurfaceOfTheDtmb5415MatchItsParticulars) {
   const std::string dir = SHIPMOTION_SOURCE_DIR "/../shared/reference/hulls/navaltoolbox-dtmb5415";
   if (!std::filesystem::is_directory(dir))
-    GTEST_SKIP() << "deliberate skip: the reference hull folder " << dir << " is missing";
+    SHIPMOTION_SKIP() << "the reference hull folder " << dir << " is missing";
   const HullMesh mesh = readStl(dir + "/dtmb5415.stl");
   const HullPose upright = pose(-6.15);
   EXPECT_NEAR(calcWaterlineLength(mesh, upright), 142.18, 0.002 * 142.18);
