@@ -1,4 +1,5 @@
 // STL reading and writing for HullMesh (declared in hull_mesh.h).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -28,13 +29,19 @@ HullMesh mergeCorners(const std::vector<Vector3>& corners, const std::string& pa
   HullMesh mesh;
   mesh.source = path;
   Vector3 lo = Vector3::Constant(HUGE_VAL), hi = Vector3::Constant(-HUGE_VAL);
-  for (const Vector3& p : corners) {
+  for (size_t c = 0; c < corners.size(); ++c) {
+    const Vector3& p = corners[c];
+    if (!p.allFinite())
+      throw readError(path, "triangle " + std::to_string(c / 3 + 1) +
+                                " has a NaN or infinite coordinate; every vertex must be finite");
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
   const double diagonal = corners.empty() ? 0.0 : (hi - lo).norm();
   const double tol = std::min(kMergeAbsoluteTolerance, kMergeRelativeTolerance * diagonal);
-  const double cell = tol > 0.0 ? tol : 1.0;
+  // cells no smaller than the tolerance (so the 27 cells hold every neighbour within it) and
+  // no more than 2^40 of them along the diagonal (so that cell indices cannot overflow)
+  const double cell = tol > 0.0 ? std::max(tol, std::ldexp(diagonal, -40)) : 1.0;
   struct KeyHash {
     size_t operator()(const std::array<int64_t, 3>& k) const {
       return static_cast<size_t>(k[0] * 73856093 ^ k[1] * 19349663 ^ k[2] * 83492791);
