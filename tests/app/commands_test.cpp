@@ -25,11 +25,7 @@ namespace {
 const std::string kScenarios = SHIPMOTION_SOURCE_DIR "/scenarios";
 const std::string kGolden = SHIPMOTION_TEST_DATA_DIR "/golden";
 
-std::string freshDir(const std::string& name) {
-  const auto dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_commands_test_" + name);
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
+std::string freshDir(const std::string& name) { return testing::freshTestDir(name).string(); }
 
 using testing::cli;
 using testing::CliResult;

@@ -62,8 +62,7 @@ namespace {
 long long liveAllocations() { return g_allocations.load() - g_frees.load(); }
 
 std::string freshDir(const std::string& name) {
-  const auto dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_sweep_test_" + name);
-  std::filesystem::remove_all(dir);
+  const auto dir = testing::freshTestDir(name);
   std::filesystem::create_directories(dir);
   return dir.string();
 }

@@ -30,8 +30,7 @@ using testing::CliResult;
 
 // a fresh folder under the temporary directory
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = ::shipmotion::testing::testTempRoot() / ("shipmotion_end_to_end_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = testing::freshTestDir(name);
   fs::create_directories(dir);
   return dir;
 }

@@ -11,20 +11,13 @@
 
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
+#include "tests/support/constant_load.h"
 #include "tests/support/environment.h"
 
 namespace shipmotion {
 namespace {
 
-class ConstantLoad : public HullLoad {
- public:
-  explicit ConstantLoad(const Vector6& tau) : tau_(tau) {}
-  Vector6 calcLoad(const HullMotion&) const override { return tau_; }
-  std::string name() const override { return "constant"; }
-
- private:
-  Vector6 tau_;
-};
+using testing::ConstantLoad;
 
 using testing::Environment;
 

@@ -9,20 +9,12 @@
 #include <string>
 
 #include "tests/support/box_barge.h"
+#include "tests/support/constant_load.h"
 
 namespace shipmotion {
 namespace {
 
-// a constant load [force; moment about Bo] in B, for tests
-class ConstantLoad : public HullLoad {
- public:
-  explicit ConstantLoad(const Vector6& tau) : tau_(tau) {}
-  Vector6 calcLoad(const HullMotion&) const override { return tau_; }
-  std::string name() const override { return "constant"; }
-
- private:
-  Vector6 tau_;
-};
+using testing::ConstantLoad;
 
 // mean period from upward zero crossings of x(t) - mean, linearly interpolated (accurate
 // near the inflection at a crossing)

@@ -29,4 +29,11 @@ inline const std::filesystem::path& testTempRoot() {
   return root.path;
 }
 
+// NAME under this process's folder, removed if it exists (not created)
+inline std::filesystem::path freshTestDir(const std::string& name) {
+  const std::filesystem::path dir = testTempRoot() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
 }  // namespace shipmotion::testing
