@@ -76,6 +76,8 @@ foreach(layer IN LISTS SHIPMOTION_LAYERS)
   endif()
   set(previous_layer ${layer})
 endforeach()
+# the report's JavaScript and CSS (third_party/, src/output/*.js), compiled into the output layer
+include(cmake/report_assets.cmake)
 # the source tree (where the demo finds its scenario) for the command alone, so that no other
 # object depends on where the tree is checked out
 target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

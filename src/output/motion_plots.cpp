@@ -88,10 +88,11 @@ ReportPlot makeMotionPlot(const std::string& title, const std::string& y_label,
   std::string scale_names;
   bool any_grows = false;
   for (const MotionCurve& curve : curves) {
-    // the models dashed over the solid simulation
+    // the models dashed over the solid simulation, each in its role's colour
     const bool is_model = &curve != &curves.front();
-    plot.series.push_back(
-        {curve.name, t, std::vector<double>(curve.y.begin(), curve.y.begin() + n), is_model});
+    const int colour = !is_model ? kColourSimulation : curve.grows ? kColourModelA : kColourModelB;
+    plot.series.push_back({curve.name, t, std::vector<double>(curve.y.begin(), curve.y.begin() + n),
+                           is_model, colour});
     if (curve.grows) {
       any_grows = true;
       continue;

@@ -4,6 +4,8 @@
 
 #include "src/core/conventions.h"
 #include "src/output/motion_plots.h"
+#include "src/output/report_format.h"
+#include "src/output/run_report_summary.h"
 
 namespace shipmotion {
 
@@ -13,12 +15,16 @@ ReportSection resultSection(const RunRecord& run) {
   const SimulationResult& result = run.result;
   // no wall time: identical runs give identical reports (timing is in summary.json run_info)
   std::string text =
-      "Simulated " + formatNumber(result.rows.empty() ? 0.0 : result.rows.back().time) + " s of " +
-      formatNumber(run.scenario.simulation.duration) + " s (" + std::to_string(result.steps) +
+      "Simulated " + formatTime(result.rows.empty() ? 0.0 : result.rows.back().time) + " s of " +
+      formatTime(run.scenario.simulation.duration) + " s (" + std::to_string(result.steps) +
       " integrator steps, " + run.model.options.integrator + ").";
   if (result.stop_reason != StopReason::kCompleted)
     text += " The run stopped early: " + result.stop_message + ".";
-  std::vector<ReportBlock> blocks = {ReportText{text, false}};
+  std::vector<ReportBlock> blocks = {
+      ReportText{
+          "<span class=\"summary\">" + escapeHtml(describeRun(collectRunFacts(run))) + "</span>",
+          true},
+      ReportText{text, false}};
   for (const std::string& w : run.model.warnings) blocks.push_back(ReportText{"Note: " + w, false});
   return {"Result", blocks};
 }
@@ -30,22 +36,22 @@ ReportSection scenarioSection(const RunRecord& run) {
   vessel.rows = {{"scenario file", scenario.file},
                  {"description", scenario.description},
                  {"hull", model.vessel.mesh->source},
-                 {"lightship mass (kg)", formatNumber(scenario.vessel.mass)},
-                 {"lightship KG (m)", formatNumber(scenario.vessel.centre_of_gravity.z())},
+                 {"lightship mass (t)", formatMassTonnes(scenario.vessel.mass / 1000.0)},
+                 {"lightship KG (m)", formatLength(scenario.vessel.centre_of_gravity.z())},
                  {"roll damping from the damping ratio (N m s/rad)",
-                  formatNumber(model.roll_damping_from_ratio)},
-                 {"duration (s)", formatNumber(scenario.simulation.duration)},
-                 {"integrator",
-                  model.options.integrator + ", accuracy " + formatNumber(model.options.accuracy)}};
-  ReportTable cargo{{"name", "mass (kg)", "x (m)", "y (m)", "z (m)", "load at (s)", "hand-over (s)",
+                  formatSignificant(model.roll_damping_from_ratio)},
+                 {"duration (s)", formatTime(scenario.simulation.duration)},
+                 {"integrator", model.options.integrator + ", accuracy " +
+                                    formatSignificant(model.options.accuracy)}};
+  ReportTable cargo{{"name", "mass (t)", "x (m)", "y (m)", "z (m)", "load at (s)", "hand-over (s)",
                      "unload at (s)"},
                     {}};
   for (const CargoSpec& c : scenario.cargo)
-    cargo.rows.push_back({c.name, formatNumber(c.mass), formatNumber(c.centre_of_gravity.x()),
-                          formatNumber(c.centre_of_gravity.y()),
-                          formatNumber(c.centre_of_gravity.z()), formatNumber(c.load.time),
-                          formatNumber(c.load.duration),
-                          c.unload ? formatNumber(c.unload->time) : "-"});
+    cargo.rows.push_back(
+        {c.name, formatMassTonnes(c.mass / 1000.0), formatLength(c.centre_of_gravity.x()),
+         formatLength(c.centre_of_gravity.y()), formatLength(c.centre_of_gravity.z()),
+         formatTime(c.load.time), formatTime(c.load.duration),
+         c.unload ? formatTime(c.unload->time) : "-"});
   std::vector<ReportBlock> blocks = {vessel};
   if (!cargo.rows.empty()) blocks.push_back(cargo);
   if (!scenario.loads.empty()) {
@@ -68,6 +74,8 @@ ReportSection loadingSection(const StaticConditions& conditions) {
 template <typename Get>
 PlotSeries rowSeries(const std::vector<OutputRow>& rows, const std::string& name, Get get) {
   PlotSeries s{name, {}, {}};
+  s.x.reserve(rows.size());
+  s.y.reserve(rows.size());
   for (const OutputRow& r : rows) {
     s.x.push_back(r.time);
     s.y.push_back(get(r));
@@ -94,9 +102,9 @@ ReportSection historySection(const RunRecord& run) {
   ReportPlot mass{
       "Mass on board and crane hook load",
       "time (s)",
-      "t",
+      "mass (t)",
       {rowSeries(rows, "vessel mass", [](const OutputRow& r) { return r.mass.mass / 1000.0; }),
-       rowSeries(rows, "hook load / g",
+       rowSeries(rows, "hook load / g (t)",
                  [&](const OutputRow& r) { return r.hook_load / g / 1000.0; })}};
   std::vector<ReportBlock> blocks = makeMotionPlots(run);
   blocks.insert(blocks.end(), {drafts, gm, mass});
@@ -104,15 +112,21 @@ ReportSection historySection(const RunRecord& run) {
 }
 
 ReportSection comparisonSection(const ComparisonResult& comparison) {
-  ReportTable errors{
-      {"model", "channel", "window", "t (s)", "max |model - sim|", "RMS", "max |sim|"}, {}};
-  for (const ErrorMetric& m : comparison.metrics)
-    errors.rows.push_back(
-        {m.model, m.channel, m.window, formatNumber(m.t_start) + " - " + formatNumber(m.t_end),
-         formatNumber(m.max_abs), formatNumber(m.rms), formatNumber(m.sim_max_abs)});
+  ReportTable errors{{"model", "channel (unit)", "window", "t (s)", "max |model - sim| (deg or m)",
+                      "RMS (deg or m)", "max |sim| (deg or m)"},
+                     {}};
+  for (const ErrorMetric& m : comparison.metrics) {
+    // roll and pitch in deg, heave in m: the channel's name ends with its unit
+    const bool metres =
+        m.channel.size() > 2 && m.channel.compare(m.channel.size() - 2, 2, "_m") == 0;
+    const auto value = [&](double v) { return metres ? formatLength(v) : formatAngle(v); };
+    errors.rows.push_back({m.model, m.channel, m.window,
+                           formatTime(m.t_start) + " - " + formatTime(m.t_end), value(m.max_abs),
+                           value(m.rms), value(m.sim_max_abs)});
+  }
   std::vector<ReportBlock> blocks = {
-      ReportText{"Motions relative to the equilibrium at t = 0; errors in deg (roll, "
-                 "pitch) and m (heave).",
+      ReportText{"Motions relative to the equilibrium at t = 0; errors in deg (roll_deg, "
+                 "pitch_deg) and m (heave_m).",
                  false},
       errors, ReportText{comparison.validity, false}};
   for (const ModelRun& run : comparison.models) {
@@ -131,7 +145,7 @@ std::vector<ReportSection> makeRunReport(const RunRecord& run) {
   if (run.comparison) sections.push_back(comparisonSection(*run.comparison));
   ReportTable event_table{{"time (s)", "event"}, {}};
   for (const PlanEvent& e : listPlanEvents(*run.model.plan))
-    event_table.rows.push_back({formatNumber(e.time), e.what});
+    event_table.rows.push_back({formatTime(e.time), e.what});
   if (!event_table.rows.empty()) sections.push_back({"Events", {event_table}});
   return sections;
 }

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "src/core/conventions.h"
+#include "src/output/report_format.h"
 #include "src/output/results_writer.h"
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/yaml_input.h"
@@ -94,27 +95,28 @@ ReportPlot makeGzPlot(const StaticConditions& conditions) {
 }
 
 ReportTable makeLoadingTable(const StaticConditions& conditions) {
-  ReportTable table{{"quantity", "t = 0", "all cargo on board"}, {}};
-  const auto row = [&](const std::string& name, double before, double after) {
+  ReportTable table{{"quantity (unit)", "t = 0", "all cargo on board"}, {}};
+  using Format = std::string (*)(double);
+  const auto row = [&](const std::string& name, double before, double after, Format format) {
     table.rows.push_back(
-        {name, formatNumber(before), conditions.after_error.empty() ? formatNumber(after) : "-"});
+        {name, format(before), conditions.after_error.empty() ? format(after) : "-"});
   };
   const HydrostaticTable& b = conditions.before;
   const HydrostaticTable& a = conditions.after;
-  row("displacement (t)", b.displacement / 1000.0, a.displacement / 1000.0);
-  row("draft at midship (m)", b.draft_mid, a.draft_mid);
-  row("heel (deg)", radToDeg(b.heel), radToDeg(a.heel));
-  row("trim (deg)", radToDeg(b.trim), radToDeg(a.trim));
-  row("KG (m)", b.KG, a.KG);
-  row("KB (m)", b.KB, a.KB);
-  row("BM_T (m)", b.BM_T, a.BM_T);
-  row("GM_T solid (m)", b.GM_T, a.GM_T);
-  row("GM_T fluid (m)", b.GM_T_fluid, a.GM_T_fluid);
-  row("GM_L (m)", b.GM_L, a.GM_L);
+  row("displacement (t)", b.displacement / 1000.0, a.displacement / 1000.0, formatMassTonnes);
+  row("draft at midship (m)", b.draft_mid, a.draft_mid, formatLength);
+  row("heel (deg)", radToDeg(b.heel), radToDeg(a.heel), formatAngle);
+  row("trim (deg)", radToDeg(b.trim), radToDeg(a.trim), formatAngle);
+  row("KG (m)", b.KG, a.KG, formatLength);
+  row("KB (m)", b.KB, a.KB, formatLength);
+  row("BM_T (m)", b.BM_T, a.BM_T, formatLength);
+  row("GM_T solid (m)", b.GM_T, a.GM_T, formatLength);
+  row("GM_T fluid (m)", b.GM_T_fluid, a.GM_T_fluid, formatLength);
+  row("GM_L (m)", b.GM_L, a.GM_L, formatLength);
   const auto loll = [](const AngleOfLoll& l) {
     if (!l.found_starboard && !l.found_port) return std::string("-");
     const auto one = [](bool found, double heel) {
-      return found ? formatNumber(radToDeg(heel)) : std::string("none");
+      return found ? formatAngle(radToDeg(heel)) : std::string("none");
     };
     return one(l.found_starboard, l.starboard) + " / " + one(l.found_port, l.port);
   };
@@ -122,8 +124,8 @@ ReportTable makeLoadingTable(const StaticConditions& conditions) {
   if (b.GM_T < 0.0 || (conditions.after_error.empty() && a.GM_T < 0.0))
     table.rows.push_back({"angle of loll, starboard / port (deg)", loll(conditions.before_loll),
                           conditions.after_error.empty() ? loll(conditions.after_loll) : "-"});
-  row("TPC (t/cm)", b.TPC, a.TPC);
-  row("MCT1cm (t m/cm)", b.MCT1cm, a.MCT1cm);
+  row("TPC (t/cm)", b.TPC, a.TPC, formatSignificant);
+  row("MCT1cm (t m/cm)", b.MCT1cm, a.MCT1cm, formatSignificant);
   return table;
 }
 

@@ -81,7 +81,7 @@ TEST(Cli, RunWritesCompleteSummaryAndReport) {
   const std::string summary = readFile(dir + "/summary.json");
   EXPECT_EQ(summary.rfind("{\n  \"complete\": true,", 0), 0u) << summary;
   EXPECT_NE(summary.find("\"name\": \"quay-loading\""), std::string::npos);
-  EXPECT_NE(readFile(dir + "/report.html").find("<svg"), std::string::npos);
+  EXPECT_NE(readFile(dir + "/report.html").find("id=\"shipmotion-data\""), std::string::npos);
 }
 
 TEST(Cli, DemoPrintsItsReport) {
@@ -249,7 +249,7 @@ int binaryWithFileSizeLimit(int limit_kib, const std::string& args) {
 }
 
 TEST(Cli, AFullDiskFailsTheRunAndTheSummarySaysSo) {
-  // short_loading: timeseries.csv 14 KiB, summary.json 8 KiB, report.html about 160 KiB
+  // short_loading: timeseries.csv 14 KiB, summary.json 8 KiB, report.html about 100 KiB
   const std::string scenario = SHIPMOTION_TEST_DATA_DIR "/golden/short_loading.yaml";
   struct Case {
     int limit_kib;

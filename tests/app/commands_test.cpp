@@ -90,7 +90,7 @@ TEST(Commands, DemoWritesAllFilesWithTheDocumentedHeaders) {
         "\"steps\"", "\"wall_time_s\"", "\"stop_reason\": \"completed\""})
     EXPECT_TRUE(has(summary, key)) << key;
   const std::string report = readFile(dir + "/report.html");
-  EXPECT_TRUE(has(report, "<svg"));
+  EXPECT_TRUE(has(report, "id=\"shipmotion-data\""));
   EXPECT_TRUE(has(report, "model B (linear)"));
   EXPECT_TRUE(has(report, "holds for small motions at all times"));
 }
