@@ -51,3 +51,13 @@ add_test(NAME Layering.NoIncludePointsUp
          COMMAND ${CMAKE_COMMAND} -DSHIPMOTION_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(Layering.NoIncludePointsUp PROPERTIES LABELS unit)
+
+# The browser test: the demo's report.html and replay.html in headless Chromium
+# (tests/browser/check_pages.py; skipped deliberately when chromium is not installed).
+# 10 plots: roll, heave and pitch with their early-time plots, GZ, drafts, GM, mass.
+add_test(NAME Browser.ReportAndReplayDrawWithoutErrors
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_pages.py
+                 $<TARGET_FILE:shipmotion_cli> ${CMAKE_BINARY_DIR}/browser 10)
+set_tests_properties(Browser.ReportAndReplayDrawWithoutErrors PROPERTIES
+                     LABELS browser SKIP_REGULAR_EXPRESSION "${SHIPMOTION_SKIP_REGEX}"
+                     TIMEOUT 600)

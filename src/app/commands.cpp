@@ -12,6 +12,7 @@
 #include "src/output/comparison.h"
 #include "src/output/progress_bar.h"
 #include "src/output/report.h"
+#include "src/output/report_replay.h"
 #include "src/output/results_writer.h"
 #include "src/output/run_report.h"
 #include "src/output/run_summary.h"
@@ -28,19 +29,21 @@ namespace {
 
 struct RunFiles {
   std::string timeseries, comparison, summary, report;
+  std::string replay;  // beside report.html, written with it
 };
 
 RunFiles runFiles(const std::string& out_dir) {
   const std::filesystem::path dir(out_dir);
   return {(dir / "timeseries.csv").string(), (dir / "comparison.csv").string(),
-          (dir / "summary.json").string(), (dir / "report.html").string()};
+          (dir / "summary.json").string(), (dir / "report.html").string(),
+          (dir / "replay.html").string()};
 }
 
 // every file a run owns goes before the run starts, so that none from an earlier run (the
 // comparison.csv and report.html of a `compare`) stays beside the new results
 void removeRunFiles(const RunFiles& files) {
   for (const std::string* path :
-       {&files.timeseries, &files.comparison, &files.summary, &files.report}) {
+       {&files.timeseries, &files.comparison, &files.summary, &files.report, &files.replay}) {
     std::error_code ec;
     // a folder of that name is nobody's result: left alone, its write fails later
     if (std::filesystem::is_directory(std::filesystem::symlink_status(*path, ec))) continue;
@@ -147,6 +150,7 @@ bool writeRunReport(const RunRecord& record, const RunFiles& files, WriteSteps& 
     const ReportStatus status =
         writeReport(files.report, "shipmotion: " + record.scenario.name, makeRunReport(record));
     outcome.warnings.insert(outcome.warnings.end(), status.warnings.begin(), status.warnings.end());
+    writeReplay(files.replay, record);
   });
 }
 
@@ -242,7 +246,7 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   record.exit_code = exitCode(result, options, record.interrupted);
   const bool report = options.report && writeRunReport(record, files, steps, outcome);
   writeRunSummary(record, options, files, steps, outcome);
-  if (report) outcome.files.push_back(files.report);
+  if (report) outcome.files.insert(outcome.files.end(), {files.report, files.replay});
   outcome.summary = summaryValues(result);
   return outcome;
 }

@@ -1,7 +1,7 @@
 // report.html's plots: draws every <div class="plot" data-plot="i"> from the page's data
 // block (one copy of each column) with uPlot. Zoom: drag or wheel; pan: shift-drag; reset:
 // double-click or the reset links; the plots of one time axis follow each other's zoom.
-// Writes a self-check into <pre id="shipmotion-selfcheck"> for the browser test.
+// Writes a self-check into a hidden pre#shipmotion-selfcheck for the browser test.
 (function () {
   'use strict';
   var data = JSON.parse(document.getElementById('shipmotion-data').textContent);

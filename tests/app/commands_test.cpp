@@ -234,8 +234,8 @@ TEST(Commands, ARunReplacesEveryFileOfAnEarlierCompare) {
   // the compare must not stay beside the new, incomplete results
   const std::string dir = freshDir("replaced");
   ASSERT_EQ(cli({"compare", kGolden + "/short_loading.yaml", "--out", dir}).code, 0);
-  ASSERT_EQ(listDir(dir), (std::vector<std::string>{"comparison.csv", "report.html", "summary.json",
-                                                    "timeseries.csv"}));
+  ASSERT_EQ(listDir(dir), (std::vector<std::string>{"comparison.csv", "replay.html", "report.html",
+                                                    "summary.json", "timeseries.csv"}));
   const std::atomic<bool> interrupted{true};
   RunOptions options;
   options.out_dir = dir;
