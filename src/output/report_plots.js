@@ -67,6 +67,15 @@
     return Math.max(320, Math.floor(el.clientWidth || 900));
   }
 
+  // tick labels: an exponent beyond 1e5 and below 1e-3 (8e9, not 8,000,000,000)
+  function tick(v) {
+    if (v == null) return '';
+    var a = Math.abs(v);
+    if (a !== 0 && (a >= 1e5 || a < 1e-3)) return v.toExponential(2).replace('e+', 'e');
+    return String(+v.toPrecision(6));
+  }
+  function ticks(u, splits) { return splits.map(tick); }
+
   function makePlot(el, spec) {
     var same = spec.series.every(function (s) { return s.x === spec.series[0].x; });
     var table;
@@ -92,7 +101,7 @@
         } : undefined},
         y: spec.y_range ? {range: function () { return spec.y_range; }} : {auto: true}
       },
-      axes: [{label: spec.x_label}, {label: spec.y_label, size: 70}],
+      axes: [{label: spec.x_label, values: ticks}, {label: spec.y_label, size: 70, values: ticks}],
       cursor: {drag: {x: true, y: false, setScale: true},
                sync: spec.group ? {key: spec.group} : undefined},
       legend: {live: true},
@@ -166,7 +175,9 @@
 
   // the browser test's self-check
   requestAnimationFrame(function () {
-    var check = {page: 'report', plots_expected: data.plots.length, plots_drawn: 0,
+    // ms since the navigation started: the page's open time, stated in the README
+    var check = {page: 'report', open_ms: Math.round(performance.now()),
+                 plots_expected: data.plots.length, plots_drawn: 0,
                  blank_plots: [], errors: window.shipmotionErrors};
     plots.forEach(function (u, i) {
       if (inkPixels(u) > 200) check.plots_drawn++;

@@ -67,6 +67,11 @@ ReportPlot historyPlot(const std::string& title, const std::string& y_label, dou
     c.x.push_back(t);
     c.y.push_back(f.model_c.eta[i][dof] * scale);
   }
+  // the report's roles: simulation solid, model A, model B dashed
+  a.colour = kColourModelA;
+  b.colour = kColourModelB;
+  b.dashed = true;
+  c.colour = kColourSimulation;
   plot.series = {a, b, c};
   return plot;
 }
