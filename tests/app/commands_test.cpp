@@ -90,7 +90,7 @@ TEST(Commands, DemoWritesAllFilesWithTheDocumentedHeaders) {
         "\"steps\"", "\"wall_time_s\"", "\"stop_reason\": \"completed\""})
     EXPECT_TRUE(has(summary, key)) << key;
   const std::string report = readFile(dir + "/report.html");
-  EXPECT_TRUE(has(report, "<svg"));
+  EXPECT_TRUE(has(report, "id=\"shipmotion-data\""));
   EXPECT_TRUE(has(report, "model B (linear)"));
   EXPECT_TRUE(has(report, "holds for small motions at all times"));
 }
@@ -234,8 +234,8 @@ TEST(Commands, ARunReplacesEveryFileOfAnEarlierCompare) {
   // the compare must not stay beside the new, incomplete results
   const std::string dir = freshDir("replaced");
   ASSERT_EQ(cli({"compare", kGolden + "/short_loading.yaml", "--out", dir}).code, 0);
-  ASSERT_EQ(listDir(dir), (std::vector<std::string>{"comparison.csv", "report.html", "summary.json",
-                                                    "timeseries.csv"}));
+  ASSERT_EQ(listDir(dir), (std::vector<std::string>{"comparison.csv", "replay.html", "report.html",
+                                                    "summary.json", "timeseries.csv"}));
   const std::atomic<bool> interrupted{true};
   RunOptions options;
   options.out_dir = dir;
