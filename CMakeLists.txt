@@ -79,6 +79,12 @@ endforeach()
 # the source tree (where the demo finds its scenario) for the command alone, so that no other
 # object depends on where the tree is checked out
 target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# the Froude-Krylov point loop vectorises at -O2 with GCC's dynamic cost model (the default
+# very-cheap model refuses loops whose trip count it cannot prove a multiple of the vector)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(forces/froude_krylov_closed_sum.cpp PROPERTIES COMPILE_OPTIONS
+                              -fvect-cost-model=dynamic)
+endif()
 add_library(shipmotion INTERFACE)
 target_link_libraries(shipmotion INTERFACE shipmotion_${previous_layer})
 

@@ -37,65 +37,167 @@ void addClosedSums(Complex X1, Complex X2, const Complex A[3], const Complex B[3
 
 }  // namespace
 
-void ClosedOrder::reset(const SeaTerms& sea) {
-  const std::vector<Term>& terms = *sea.terms;
-  const size_t N = terms.size();
-  order.resize(N);
+void ClosedOrder::reset(const SeaTerms& unsorted) {
+  const std::vector<Term>& all = *unsorted.terms;
+  const size_t N = all.size();
+  std::vector<int> order(N);
   std::iota(order.begin(), order.end(), 0);
   beta.assign(N, std::numeric_limits<double>::infinity());
-  c2.resize(N);
-  c3.resize(N);
   long_crested = N > 0;
-  if (long_crested) dx = terms[0].kx / terms[0].k, dy = terms[0].ky / terms[0].k;
+  if (long_crested) dx = all[0].kx / all[0].k, dy = all[0].ky / all[0].k;
   double sum_w = 0.0;
   for (size_t j = 0; j < N; ++j) {
-    const Term& c = terms[j];
+    const Term& c = all[j];
     long_crested = long_crested && std::fabs(c.kx / c.k - dx) <= kSameDirection &&
                    std::fabs(c.ky / c.k - dy) <= kSameDirection;
-    sum_w += std::fabs(sea.weight[j]);
+    sum_w += std::fabs(unsorted.weight[j]);
   }
   if (long_crested) {
     const double eps = std::numeric_limits<double>::epsilon();
     std::vector<double> key(N);
     for (size_t j = 0; j < N; ++j) {
-      const double share = std::fabs(sea.weight[j]) / sum_w;
-      key[j] = std::max(std::cbrt(eps / kClosedTolerance * share), kClosedMin) / terms[j].k;
+      const double share = std::fabs(unsorted.weight[j]) / sum_w;
+      key[j] = std::max(std::cbrt(eps / kClosedTolerance * share), kClosedMin) / all[j].k;
     }
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
     for (size_t n = 0; n < N; ++n) beta[n] = key[order[n]];
   }
+  index.resize(N);
+  std::iota(index.begin(), index.end(), 0);
+  terms.resize(N);
+  sea.terms = &terms;
+  sea.deep = unsorted.deep;
+  sea.weight.resize(N);
+  sea.image.resize(N);
+  padded = (N + kLanes - 1) / kLanes * kLanes;
+  kx_max = ky_max = k_max = phase_max = 0.0;
+  scratch.assign(padded, 0.0);
+  for (std::vector<double>* v : {&kx, &ky, &k, &phase, &amplitude, &c2, &c3, &image}) {
+    v->assign(padded, 0.0);
+  }
   for (size_t n = 0; n < N; ++n) {
-    const double k = terms[order[n]].k, w = sea.weight[order[n]];
-    c2[n] = w / (k * k);
-    c3[n] = w / (k * k * k);
+    const size_t j = size_t(order[n]);
+    const Term& c = all[j];
+    terms[n] = c;
+    sea.weight[n] = unsorted.weight[j];
+    sea.image[n] = unsorted.image[j];
+    kx[n] = c.kx, ky[n] = c.ky, k[n] = c.k, phase[n] = c.phase, amplitude[n] = c.amplitude;
+    image[n] = unsorted.image[j];
+    const double w = unsorted.weight[j];
+    c2[n] = w / (c.k * c.k);
+    c3[n] = w / (c.k * c.k * c.k);
+    kx_max = std::max(kx_max, std::fabs(c.kx));
+    ky_max = std::max(ky_max, std::fabs(c.ky));
+    k_max = std::max(k_max, c.k);
+    phase_max = std::max(phase_max, std::fabs(c.phase));
   }
 }
 
-void ClosedOrder::calcPrefixSums(const SeaTerms& sea, const Complex* E, const Complex* E2,
-                                 Complex* out) const {
-  const size_t N = size();
-  for (int image = 0; image < (sea.deep ? 1 : 2); ++image) {
-    const Complex* e = image == 0 ? E : E2;
-    Complex* A = out + 2 * image * (N + 1);
-    Complex* B = A + (N + 1);
-    // plain doubles and local pointers: no aliasing between the sums and their inputs
-    const int* ord = order.data();
-    const double* w2 = c2.data();
-    const double* w3 = c3.data();
-    double ar = 0.0, ai = 0.0, br = 0.0, bi = 0.0;
-    for (size_t n = 0; n < N; ++n) {
-      A[n] = Complex(ar, ai);
-      B[n] = Complex(br, bi);
-      const double vr = e[ord[n]].real(), vi = e[ord[n]].imag();
-      ar += w2[n] * vr;
-      ai += w2[n] * vi;
-      br += w3[n] * vr;
-      bi += w3[n] * vi;
+namespace {
+
+// calcPointFast's first loop: per component one sincos and one exp, branch-free, so that
+// the compiler vectorises it at -O2 (with -fvect-cost-model=dynamic, CMakeLists.txt; P a
+// multiple of kLanes: no epilogue; restrict parameters: no alias checks)
+template <bool kDeep>
+void calcExpLoop(size_t P, double x, double y, double z, const double* __restrict kx,
+                 const double* __restrict ky, const double* __restrict k,
+                 const double* __restrict phase, const double* __restrict image,
+                 double* __restrict cosine, double* __restrict E, double* __restrict E2) {
+  // std::vector's and std::complex's storage: aligned for two doubles (malloc, 16 bytes)
+  kx = static_cast<const double*>(__builtin_assume_aligned(kx, 16));
+  ky = static_cast<const double*>(__builtin_assume_aligned(ky, 16));
+  k = static_cast<const double*>(__builtin_assume_aligned(k, 16));
+  phase = static_cast<const double*>(__builtin_assume_aligned(phase, 16));
+  image = static_cast<const double*>(__builtin_assume_aligned(image, 16));
+  cosine = static_cast<double*>(__builtin_assume_aligned(cosine, 16));
+  E = static_cast<double*>(__builtin_assume_aligned(E, 16));
+  if (!kDeep) E2 = static_cast<double*>(__builtin_assume_aligned(E2, 16));
+  for (size_t n = 0; n < P; ++n) {
+    const double theta = kx[n] * x + ky[n] * y + phase[n];
+    double sn, cs;
+    calcSinCosKernel(theta, sn, cs);
+    const double ez = calcExpKernel(k[n] * z);
+    cosine[n] = cs;
+    E[2 * n] = ez * cs;
+    E[2 * n + 1] = ez * sn;
+    if (!kDeep) {
+      const double e2 = image[n] / ez;
+      E2[2 * n] = e2 * cs;
+      E2[2 * n + 1] = e2 * sn;
     }
-    const Complex a(ar, ai), b(br, bi);
-    A[N] = a;
-    B[N] = b;
   }
+}
+
+// calcPointFast's work: the exponentials, then the sums in component order (the same sums
+// whatever the vectoriser does with the loops)
+template <bool kDeep>
+double calcPointLanes(const ClosedOrder& c, const Vector3& q, double* E, double* E2,
+                      PointSums& sums) {
+  const size_t P = c.padded;
+  double* cosine = c.scratch.data();
+  calcExpLoop<kDeep>(P, q.x(), q.y(), q.z(), c.kx.data(), c.ky.data(), c.k.data(), c.phase.data(),
+                     c.image.data(), cosine, E, E2);
+  const double* amplitude = c.amplitude.data();
+  const double* c2 = c.c2.data();
+  const double* c3 = c.c3.data();
+  double zeta = 0.0, ar = 0.0, ai = 0.0, br = 0.0, bi = 0.0;
+  for (size_t n = 0; n < P; ++n) {
+    zeta += amplitude[n] * cosine[n];
+    ar += c2[n] * E[2 * n];
+    ai += c2[n] * E[2 * n + 1];
+    br += c3[n] * E[2 * n];
+    bi += c3[n] * E[2 * n + 1];
+  }
+  sums.A = Complex(ar, ai);
+  sums.B = Complex(br, bi);
+  if (!kDeep) {
+    ar = ai = br = bi = 0.0;
+    for (size_t n = 0; n < P; ++n) {
+      ar += c2[n] * E2[2 * n];
+      ai += c2[n] * E2[2 * n + 1];
+      br += c3[n] * E2[2 * n];
+      bi += c3[n] * E2[2 * n + 1];
+    }
+    sums.A2 = Complex(ar, ai);
+    sums.B2 = Complex(br, bi);
+  }
+  return zeta;
+}
+
+// the sums of the first `count` components from the exponentials E (sorted sea)
+void sumPrefix(const ClosedOrder& c, const Complex* E, size_t count, Complex& A, Complex& B) {
+  double ar = 0.0, ai = 0.0, br = 0.0, bi = 0.0;
+  for (size_t n = 0; n < count; ++n) {
+    const double vr = E[n].real(), vi = E[n].imag();
+    ar += c.c2[n] * vr;
+    ai += c.c2[n] * vi;
+    br += c.c3[n] * vr;
+    bi += c.c3[n] * vi;
+  }
+  A = Complex(ar, ai);
+  B = Complex(br, bi);
+}
+
+}  // namespace
+
+double calcPointFast(const ClosedOrder& closed, const Vector3& q, Complex* E, Complex* E2,
+                     PointSums& sums) {
+  // std::complex<double> is an array of two doubles ([complex.numbers])
+  double* e = reinterpret_cast<double*>(E);
+  // the kernels hold for |theta| < 1e5 and |k z| <= 708 (bounded per point, not per term)
+  const double theta_bound =
+      closed.kx_max * std::fabs(q.x()) + closed.ky_max * std::fabs(q.y()) + closed.phase_max;
+  if (theta_bound < 1e5 && closed.k_max * std::fabs(q.z()) <= 708.0) {
+    return closed.sea.deep
+               ? calcPointLanes<true>(closed, q, e, nullptr, sums)
+               : calcPointLanes<false>(closed, q, e, reinterpret_cast<double*>(E2), sums);
+  }
+  // phases beyond the kernel's reduction (days of simulated time): the library's sincos
+  const double zeta = calcPointExpFast(closed.sea, q, E, E2);
+  const size_t N = closed.size();
+  sumPrefix(closed, E, N, sums.A, sums.B);
+  if (!closed.sea.deep) sumPrefix(closed, E2, N, sums.A2, sums.B2);
+  return zeta;
 }
 
 void calcSinCos(double x, double& sn, double& cs) {
@@ -103,35 +205,7 @@ void calcSinCos(double x, double& sn, double& cs) {
     sn = std::sin(x), cs = std::cos(x);
     return;
   }
-  // x = n pi/2 + r, |r| <= pi/4: pi/2 = pio2_1 + pio2_1t, pio2_1 of 33 bits (n pio2_1 exact)
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_1t = 6.07710050650619224932e-11;
-  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double n = (x * kTwoOverPi + kRound) - kRound;
-  const double r = (x - n * kPio2_1) - n * kPio2_1t;
-  const double z = r * r;
-  // fdlibm k_sin.c, k_cos.c
-  const double s =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 +
-                                                                z * 1.58969099521155010221e-10)))));
-  const double c =
-      1.0 - 0.5 * z +
-      z * z *
-          (4.16666666666666019037e-02 +
-           z * (-1.38888888888741095749e-03 +
-                z * (2.48015872894767294178e-05 +
-                     z * (-2.75573143513906633035e-07 +
-                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  switch (static_cast<long long>(n) & 3) {
-    case 0: sn = s, cs = c; break;
-    case 1: sn = c, cs = -s; break;
-    case 2: sn = -s, cs = -c; break;
-    default: sn = -c, cs = s; break;
-  }
+  calcSinCosKernel(x, sn, cs);
 }
 
 double calcPointExpFast(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2) {
@@ -198,13 +272,14 @@ double ElevationTable::calcElevation(double x, double y) const {
   return zeta;
 }
 
-DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& closed,
-                                    const Vector3 q[3], const Complex* const E[3],
-                                    const Complex* const E2[3], const Complex* const prefix[3]) {
+DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3],
+                                    const Complex* const E[3], const Complex* const E2[3],
+                                    const PointSums* const sums[3]) {
   DynamicHeadIntegral out;
   const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
   const double area = 0.5 * e1.cross(e2).norm();
   if (area == 0.0) return out;
+  const SeaTerms& sea = closed.sea;
   const size_t N = closed.size();
   double s0 = 0.0, s[3] = {0.0, 0.0, 0.0};
   size_t n_closed = 0;
@@ -221,8 +296,12 @@ DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& clos
     for (int image = 0; image < (sea.deep ? 1 : 2); ++image) {
       Complex A[3], B[3];
       for (int v = 0; v < 3; ++v) {
-        A[v] = prefix[v][2 * image * (N + 1) + n_closed];
-        B[v] = prefix[v][(2 * image + 1) * (N + 1) + n_closed];
+        if (n_closed == N) {
+          A[v] = image == 0 ? sums[v]->A : sums[v]->A2;
+          B[v] = image == 0 ? sums[v]->B : sums[v]->B2;
+        } else {
+          sumPrefix(closed, image == 0 ? E[v] : E2[v], n_closed, A[v], B[v]);
+        }
       }
       // the image exponentials e^(-k z + i theta): X -> -conj(X)
       if (image == 0) {
@@ -232,7 +311,7 @@ DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& clos
       }
     }
   }
-  addTriangleTerms(sea, q, E, E2, closed.order.data() + n_closed, N - n_closed, s0, s);
+  addTriangleTerms(sea, q, E, E2, closed.index.data() + n_closed, N - n_closed, s0, s);
   out.head = 2.0 * area * s0;
   out.head_moment = 2.0 * area * (s[0] * q[0] + s[1] * q[1] + s[2] * q[2]);
   return out;

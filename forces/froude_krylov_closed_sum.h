@@ -15,12 +15,19 @@
 // that loss, times its share |w_j| / sum |w|, stays below kClosedTolerance:
 //   k_j |X|_min >= max(cbrt(eps / kClosedTolerance |w_j| / sum |w|), kClosedMin).
 // Sorted by beta_j = that bound / k_j, the components summed in closed form on a triangle
-// are a prefix (beta_j <= |X|_min), so A_v and B_v are prefix sums per vertex, computed once
-// per vertex; the remaining components of the triangle go through the per-component divided
-// differences (addTriangleTerms), as in the reference.
+// are a prefix (beta_j <= |X|_min). The fast path works on the sea in that order
+// (ClosedOrder::sea): per point the exponentials and the totals A_v, B_v over all components
+// come from one branch-free loop over the components that the compiler vectorises
+// (calcPointFast: structure of arrays, in-line sincos and exp); a triangle whose prefix is all
+// components (every triangle of the Wigley hull in its design sea) uses the totals, any other
+// sums its vertices' prefix from the stored exponentials, and its remaining components go
+// through the per-component divided differences (addTriangleTerms), as in the reference.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "forces/froude_krylov_integrals.h"
@@ -29,20 +36,40 @@ namespace shipmotion::froude_krylov {
 
 // the components of the sea in closed-form order, for one evaluation
 struct ClosedOrder {
+  static constexpr size_t kLanes = 4;  // `padded` is a multiple: the point loop needs no epilogue
   bool long_crested = false;
-  double dx = 0.0, dy = 0.0;   // the common direction of travel d
-  std::vector<int> order;      // term indices by increasing beta
-  std::vector<double> beta;    // m, sorted; infinite: never in closed form
-  std::vector<double> c2, c3;  // w / k^2 (m^3), w / k^3 (m^4), in that order
+  double dx = 0.0, dy = 0.0;  // the common direction of travel d
+  std::vector<double> beta;   // m, sorted; infinite: never in closed form
+  std::vector<int> index;     // 0 .. N-1: the components of `sea`, for addTriangleTerms
+  std::vector<Term> terms;    // the sea's terms by increasing beta
+  SeaTerms sea;               // over `terms`: the sea every sum of the fast path uses
+  // the sorted terms as structure of arrays, padded with zero terms (k = a = 0) to `padded`, a
+  // multiple of kLanes: wave numbers (rad/m), phases (rad), amplitudes (m), w / k^2 (m^3),
+  // w / k^3 (m^4), e^(-2 k h) (finite depth; 0 deep)
+  size_t padded = 0;
+  std::vector<double> kx, ky, k, phase, amplitude, c2, c3, image;
+  double kx_max = 0.0, ky_max = 0.0, k_max = 0.0, phase_max = 0.0;  // of |kx|, |ky|, k, |phase|
+  mutable std::vector<double> scratch;  // padded values: calcPointFast's cosines
 
-  void reset(const SeaTerms& sea);
-  size_t size() const { return order.size(); }
-  // complex values per point: A, B (and A, B of the image exponentials), N + 1 each
-  size_t getStride(const SeaTerms& sea) const { return (sea.deep ? 2 : 4) * (size() + 1); }
-  // the prefix sums at a point from its exponentials E (and E2, finite depth) into out
-  // (getStride values): A[n] = sum_(i < n) c2[i] E[order[i]], B likewise with c3.
-  void calcPrefixSums(const SeaTerms& sea, const Complex* E, const Complex* E2, Complex* out) const;
+  ClosedOrder() = default;
+  ClosedOrder(const ClosedOrder&) = delete;  // `sea` points into `terms`
+  ClosedOrder& operator=(const ClosedOrder&) = delete;
+
+  // sorts the terms of `unsorted` (a snapshot's) into this order
+  void reset(const SeaTerms& unsorted);
+  size_t size() const { return terms.size(); }
 };
+
+// the sums over all components at a point: A, B (and A2, B2 of the image exponentials)
+struct PointSums {
+  Complex A, B, A2, B2;
+};
+
+// the exponentials E[n] = e^(k z + i theta_n) (and E2[n], finite depth) of the sorted sea at
+// q (W) into E, E2 (closed.padded values each; E2 unused when deep), their sums A, B into
+// sums; returns zeta at q. Within a few ulp of calcPointExp; bit-identical run to run.
+double calcPointFast(const ClosedOrder& closed, const Vector3& q, Complex* E, Complex* E2,
+                     PointSums& sums);
 
 // zeta of a long-crested sea as a function of u = d . p alone, from Taylor series about the
 // centres of segments of length h = 1 / k_max (k_max |u - u_c| <= 1/2): degree 13, truncation
@@ -67,13 +94,82 @@ class ElevationTable : public ElevationSource {
 // fdlibm's kernel polynomials, deterministic, no library call), std::sin/std::cos beyond.
 void calcSinCos(double x, double& sn, double& cs);
 
+// the branch-free kernels of calcPointFast, in line so that its loop vectorises:
+// sin and cos of x for |x| < 1e5 as calcSinCos (garbage beyond: the caller checks), the
+// quadrant applied by multiplying with cos and sin of m pi / 2, m = n mod 4 in {-2 .. 2},
+// which small-integer expressions give exactly: cos = 1 - |m|, sin = m (2 - |m|).
+inline void calcSinCosKernel(double x, double& sn, double& cs) {
+  // x = n pi/2 + r, |r| <= pi/4: pi/2 = pio2_1 + pio2_1t, pio2_1 of 33 bits (n pio2_1 exact)
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_1t = 6.07710050650619224932e-11;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double n = (x * kTwoOverPi + kRound) - kRound;
+  const double r = (x - n * kPio2_1) - n * kPio2_1t;
+  const double z = r * r;
+  // fdlibm k_sin.c, k_cos.c
+  const double s =
+      r + r * z *
+              (-1.66666666666666324348e-01 +
+               z * (8.33333333332248946124e-03 +
+                    z * (-1.98412698298579493134e-04 +
+                         z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 +
+                                                                z * 1.58969099521155010221e-10)))));
+  const double c =
+      1.0 - 0.5 * z +
+      z * z *
+          (4.16666666666666019037e-02 +
+           z * (-1.38888888888741095749e-03 +
+                z * (2.48015872894767294178e-05 +
+                     z * (-2.75573143513906633035e-07 +
+                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  const double m = n - 4.0 * ((0.25 * n + kRound) - kRound);  // exact: |n| < 2^52
+  const double a = std::fabs(m);
+  const double cq = 1.0 - a, sq = m * (2.0 - a);  // 0, +-1 exactly
+  sn = s * cq + c * sq;
+  cs = c * cq - s * sq;
+}
+
+// e^x within 2 ulp for |x| <= 708 (garbage beyond: the caller checks): x = n ln 2 + r, |r| <= ln 2
+// / 2, e^r by its Taylor polynomial of degree 13 (remainder below 1e-17), 2^n from the exponent
+// bits.
+inline double calcExpKernel(double x) {
+  constexpr double kLog2e = 1.44269504088896338700e+00;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  constexpr double kRound = 6755399441055744.0;
+  constexpr std::uint64_t kRoundBits = 0x4338000000000000ULL;  // the bits of kRound
+  const double t = x * kLog2e + kRound;                        // kRound + n, n in the low bits
+  const double n = t - kRound;
+  const double r = (x - n * kLn2Hi) - n * kLn2Lo;  // n kLn2Hi exact (kLn2Hi of 32 bits)
+  double p = 1.0 / 6227020800.0;                   // 1 / 13!
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  std::uint64_t bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  bits = (bits - kRoundBits + 1023) << 52;  // 2^n, n in [-1022, 1022]
+  double scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
+}
+
 // as calcPointExp (froude_krylov_integrals.h), with calcSinCos.
 double calcPointExpFast(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2);
 
-// as sumTriangle (froude_krylov_integrals.h), the closed-form components from the prefix
-// sums at the three vertices (prefix[i], from calcPrefixSums), the others per component.
-DynamicHeadIntegral sumTriangleFast(const SeaTerms& sea, const ClosedOrder& closed,
-                                    const Vector3 q[3], const Complex* const E[3],
-                                    const Complex* const E2[3], const Complex* const prefix[3]);
+// as sumTriangle (froude_krylov_integrals.h) for closed.sea, the closed-form components from
+// the vertices' sums (sums[i], from calcPointFast) or, for a shorter prefix, from their
+// exponentials; the others per component.
+DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3],
+                                    const Complex* const E[3], const Complex* const E2[3],
+                                    const PointSums* const sums[3]);
 
 }  // namespace shipmotion::froude_krylov

@@ -22,10 +22,11 @@ using Term = WaveSnapshot::Term;
 // the per-evaluation constants of the sea: its terms and, per term, the weight of each
 // exponential in Z(z) = w (e^(k z) + e^(-2 k h) e^(-k z)) (w = 1, no second one, deep)
 struct SeaTerms {
-  const std::vector<Term>* terms;
-  bool deep;
+  const std::vector<Term>* terms = nullptr;
+  bool deep = true;
   std::vector<double> weight;  // a_j w_j (m)
   std::vector<double> image;   // e^(-2 k_j h)
+  SeaTerms() = default;
   explicit SeaTerms(const WaveSnapshot& sea) : terms(&sea.getTerms()) {
     const double h = sea.getDepth();
     deep = std::isinf(h);

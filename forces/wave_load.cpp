@@ -27,6 +27,7 @@ using froude_krylov::Complex;
 using froude_krylov::ElevationSource;
 using froude_krylov::ElevationTable;
 using froude_krylov::LoadSum;
+using froude_krylov::PointSums;
 using froude_krylov::SeaTerms;
 using froude_krylov::sumTriangle;
 using froude_krylov::sumTriangleFast;
@@ -34,9 +35,9 @@ using Term = WaveSnapshot::Term;
 
 // per mesh vertex, for one evaluation: position in W, exponentials (if below z = 0) and zeta
 // (when needed), each computed once; and the exponentials at two cut points. With `closed`
-// (the fast path) also the closed-form prefix sums at each wet vertex and cut point.
+// (the fast path) also the sums over the components at each wet vertex and cut point.
 struct HullVertices {
-  size_t N = 0;  // terms of the sea
+  size_t N = 0;  // exponentials per point: the sea's terms (padded on the fast path)
   std::vector<Vector3> q_W;
   std::vector<Complex> E, E2;
   std::vector<double> zeta;
@@ -44,19 +45,15 @@ struct HullVertices {
   std::vector<Complex> cut_E, cut_E2;  // exponentials at two cut points
   const ClosedOrder* closed = nullptr;
   const ElevationSource* elevation = nullptr;  // for zeta alone, if given
-  size_t stride = 0;                           // prefix sums per point
-  std::vector<Complex> prefix, cut_prefix;
+  std::vector<PointSums> sums;                 // per vertex (fast path)
+  PointSums cut_sums[2];
 
   void reset(const SeaTerms& sea, const HullMesh& mesh, const HullMotion& motion,
              const ClosedOrder* closed_order) {
-    N = sea.size();
     closed = closed_order;
-    if (closed) {
-      stride = closed->getStride(sea);
-      prefix.resize(mesh.vertices.size() * stride);
-      cut_prefix.resize(2 * stride);
-    }
+    N = closed ? closed->padded : sea.size();
     const size_t n_vertices = mesh.vertices.size();
+    if (closed) sums.resize(n_vertices);
     q_W.resize(n_vertices);
     E.resize(n_vertices * N);
     if (!sea.deep) E2.resize(n_vertices * N);
@@ -68,12 +65,9 @@ struct HullVertices {
   }
   void ensureExp(const SeaTerms& sea, int v) {
     if (state[v] == 2) return;
-    zeta[v] = closed ? froude_krylov::calcPointExpFast(sea, q_W[v], &E[v * N],
-                                                       sea.deep ? nullptr : &E2[v * N])
-                     : calcPointExp(sea, q_W[v], &E[v * N], sea.deep ? nullptr : &E2[v * N]);
-    if (closed) {
-      closed->calcPrefixSums(sea, &E[v * N], sea.deep ? nullptr : &E2[v * N], &prefix[v * stride]);
-    }
+    Complex* E2v = sea.deep ? nullptr : &E2[v * N];
+    zeta[v] = closed ? froude_krylov::calcPointFast(*closed, q_W[v], &E[v * N], E2v, sums[v])
+                     : calcPointExp(sea, q_W[v], &E[v * N], E2v);
     state[v] = 2;
   }
   void ensureZeta(const SeaTerms& sea, int v) {
@@ -102,10 +96,10 @@ struct Evaluation {
   LoadSum sum;
 };
 
-// int h_w dS over the triangle p from its exponentials (and, fast path, prefix sums)
+// int h_w dS over the triangle p from its exponentials (and, fast path, their sums)
 DynamicHeadIntegral sumPiece(const Evaluation& ev, const Vector3 p[3], const Complex* const E[3],
-                             const Complex* const E2[3], const Complex* const prefix[3]) {
-  if (ev.vertices.closed) return sumTriangleFast(ev.sea, *ev.vertices.closed, p, E, E2, prefix);
+                             const Complex* const E2[3], const PointSums* const sums[3]) {
+  if (ev.vertices.closed) return sumTriangleFast(*ev.vertices.closed, p, E, E2, sums);
   return sumTriangle(ev.sea, p, E, E2);
 }
 
@@ -122,11 +116,11 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   }
   const Complex* Ev[3];
   const Complex* E2v[3];
-  const Complex* Pv[3];
+  const PointSums* Pv[3];
   for (int i = 0; i < 3; ++i) {
     Ev[i] = &hv.E[t[i] * N];
     E2v[i] = sea.deep ? nullptr : &hv.E2[t[i] * N];
-    Pv[i] = hv.closed ? &hv.prefix[t[i] * hv.stride] : nullptr;
+    Pv[i] = hv.closed ? &hv.sums[t[i]] : nullptr;
   }
   if (n_wet == 3) {
     addDynamicHead(sumPiece(ev, q, Ev, E2v, Pv), q, ev.rho_g, ev.p_WBo, ev.sum);
@@ -143,30 +137,30 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   const Vector3 ac = q[i0] + q[i0].z() / (q[i0].z() - q[i2].z()) * (q[i2] - q[i0]);
   Complex* Eab = &hv.cut_E[0];
   Complex* Eac = &hv.cut_E[N];
-  const auto pointExp = hv.closed ? froude_krylov::calcPointExpFast : calcPointExp;
-  pointExp(sea, ab, Eab, &hv.cut_E2[0]);
-  pointExp(sea, ac, Eac, &hv.cut_E2[N]);
   const Complex* E2ab = &hv.cut_E2[0];
   const Complex* E2ac = &hv.cut_E2[N];
-  const Complex* Pab = nullptr;
-  const Complex* Pac = nullptr;
+  const PointSums* Pab = nullptr;
+  const PointSums* Pac = nullptr;
   if (hv.closed) {
-    hv.closed->calcPrefixSums(sea, Eab, E2ab, &hv.cut_prefix[0]);
-    hv.closed->calcPrefixSums(sea, Eac, E2ac, &hv.cut_prefix[hv.stride]);
-    Pab = &hv.cut_prefix[0];
-    Pac = &hv.cut_prefix[hv.stride];
+    froude_krylov::calcPointFast(*hv.closed, ab, Eab, &hv.cut_E2[0], hv.cut_sums[0]);
+    froude_krylov::calcPointFast(*hv.closed, ac, Eac, &hv.cut_E2[N], hv.cut_sums[1]);
+    Pab = &hv.cut_sums[0];
+    Pac = &hv.cut_sums[1];
+  } else {
+    calcPointExp(sea, ab, Eab, &hv.cut_E2[0]);
+    calcPointExp(sea, ac, Eac, &hv.cut_E2[N]);
   }
   struct Point {
     const Vector3& p;
     const Complex* E;
     const Complex* E2;
-    const Complex* prefix;
+    const PointSums* sums;
   };
   auto piece = [&](const Point& a, const Point& b, const Point& c) {
     const Vector3 p[3] = {a.p, b.p, c.p};
     const Complex* Ep[3] = {a.E, b.E, c.E};
     const Complex* E2p[3] = {a.E2, b.E2, c.E2};
-    const Complex* Pp[3] = {a.prefix, b.prefix, c.prefix};
+    const PointSums* Pp[3] = {a.sums, b.sums, c.sums};
     addDynamicHead(sumPiece(ev, p, Ep, E2p, Pp), p, ev.rho_g, ev.p_WBo, ev.sum);
   };
   const Point cut_ab{ab, Eab, E2ab, Pab}, cut_ac{ac, Eac, E2ac, Pac};
@@ -269,14 +263,15 @@ Vector6 FroudeKrylovLoad::calcLoadOnPath(const HullMotion& motion, bool fast) co
     if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
     return tau;
   }
-  const SeaTerms sea(snapshot);
+  const SeaTerms snapshot_sea(snapshot);
   const double bound = snapshot.getAmplitudeBound();  // |zeta| <= bound everywhere
   double slope_bound = 0.0;                           // |grad zeta| <= slope_bound
   thread_local ClosedOrder closed;
   if (fast) {
-    closed.reset(sea);
+    closed.reset(snapshot_sea);  // the fast path sums the sea in closed-form order
     for (const Term& c : snapshot.getTerms()) slope_bound += std::fabs(c.amplitude) * c.k;
   }
+  const SeaTerms& sea = fast ? closed.sea : snapshot_sea;
   thread_local HullVertices vertices;
   vertices.reset(sea, *mesh_, motion, fast ? &closed : nullptr);
   vertices.elevation = nullptr;

@@ -94,7 +94,8 @@ TEST(FroudeKrylovFast, MatchesTheReferencePerTriangleIntegrals) {
       const bool fine = hull.name == "wigley_fine";
       for (const Pose& pose : kPoses) {
         if (fine && pose.name != "heeled" && pose.name != "moving") continue;
-        for (double t : {3.0, 41.7}) {
+        // 2e5 s: phases beyond the in-line sincos's reduction (the library's sincos instead)
+        for (double t : {3.0, 41.7, 2.0e5}) {
           HullMotion motion;
           motion.time = t;
           motion.R_WB = toEigen(rotationFromRollPitchYaw(pose.roll, pose.pitch, pose.yaw));
@@ -142,6 +143,18 @@ TEST(FroudeKrylovFast, SinCosIsWithinTwoUlpOfTheLibrary) {
   froude_krylov::calcSinCos(3e5, sn, cs);  // beyond the reduction: the library's
   EXPECT_EQ(sn, std::sin(3e5));
   EXPECT_EQ(cs, std::cos(3e5));
+}
+
+TEST(FroudeKrylovFast, ExpIsWithinTwoUlpOfTheLibrary) {
+  // k z from the deepest point of any hull to the crest; relative to e^x (2 ulp = 4.4e-16)
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double x = -708.0 + 0.00708000001 * i;
+    const double exact = std::exp(x);
+    worst = std::max(worst, std::fabs(froude_krylov::calcExpKernel(x) - exact) / exact);
+  }
+  EXPECT_LE(worst, 4.5e-16);
+  EXPECT_EQ(froude_krylov::calcExpKernel(0.0), 1.0);
 }
 
 }  // namespace
