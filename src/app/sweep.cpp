@@ -387,7 +387,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& options) {
       row.push_back(std::to_string(outcome.exit_code));
       const size_t n = summaryColumns().size();
       for (size_t i = 0; i < n; ++i)
-        row.push_back(i < outcome.summary.size() ? formatNumber(outcome.summary[i]) : "nan");
+        row.push_back(i < outcome.summary.size() ? formatCsvNumber(outcome.summary[i]) : "nan");
       if (sharded) row.push_back(spec.digest);
       rows[k] = std::move(row);
       done[k] = outcome.exit_code != kExitInterrupted;

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -171,6 +172,27 @@ std::string formatNumber(double value) {
   return buffer;
 }
 
+void appendCsvNumber(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+  } else if (std::isinf(value)) {
+    out += value > 0 ? "inf" : "-inf";
+  } else if (value == 0.0) {
+    out += '0';
+  } else {
+    char buffer[32];  // the shortest round-trip form of a double has at most 24 characters
+    const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, value);
+    assert(end.ec == std::errc());
+    out.append(buffer, end.ptr);
+  }
+}
+
+std::string formatCsvNumber(double value) {
+  std::string out;
+  appendCsvNumber(out, value);
+  return out;
+}
+
 std::string csvLine(const std::vector<std::string>& cells) {
   std::string line;
   for (size_t i = 0; i < cells.size(); ++i) {
@@ -184,7 +206,7 @@ std::string csvLine(const std::vector<double>& values) {
   std::string line;
   for (size_t i = 0; i < values.size(); ++i) {
     if (i) line += ',';
-    line += formatNumber(values[i]);
+    appendCsvNumber(line, values[i]);
   }
   return line + '\n';
 }
@@ -195,7 +217,7 @@ void CsvTable::addRow(const std::vector<double>& values) {
   assert(values.size() == columns_.size());
   std::vector<std::string> cells;
   cells.reserve(values.size());
-  for (double v : values) cells.push_back(formatNumber(v));
+  for (double v : values) cells.push_back(formatCsvNumber(v));
   rows_.push_back(std::move(cells));
 }
 

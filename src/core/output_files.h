@@ -68,7 +68,14 @@ std::string readFile(const std::string& path);
 // "-inf".
 std::string formatNumber(double value);
 
-// one CSV line: the cells comma separated and "\n"; numbers formatted by formatNumber.
+// a number as a CSV cell of a table of results (timeseries.csv and every CsvTable row): the
+// shortest text that reads back as the same double (std::to_chars), "-0" written as "0",
+// non-finite as "nan", "inf", "-inf". Identical values give identical text.
+std::string formatCsvNumber(double value);
+// appends formatCsvNumber(value) to out without a temporary string.
+void appendCsvNumber(std::string& out, double value);
+
+// one CSV line: the cells comma separated and "\n"; numbers formatted by formatCsvNumber.
 std::string csvLine(const std::vector<std::string>& cells);
 std::string csvLine(const std::vector<double>& values);
 
@@ -79,7 +86,7 @@ class CsvTable {
   const std::vector<std::string>& getColumns() const { return columns_; }
   size_t getRowCount() const { return rows_.size(); }
   const std::vector<std::string>& getRow(size_t i) const { return rows_[i]; }
-  // one value per column, formatted by formatNumber; aborts on a column count mismatch.
+  // one value per column, formatted by formatCsvNumber; aborts on a column count mismatch.
   void addRow(const std::vector<double>& values);
   // cells already formatted (text cells must not contain commas, quotes or newlines).
   void addTextRow(std::vector<std::string> cells);

@@ -165,8 +165,9 @@ TEST_P(CliSignal, StopsTheRunAndKeepsTheRowsSoFarMarkedIncomplete) {
   const std::string dir = freshDir(std::string("signal_") + c.name);
   const pid_t pid = spawnBinary({"run", file, "--out", dir});
   ASSERT_GT(pid, 0);
-  // signalled once some rows have reached the disk (the streamed temporary has grown)
-  for (uintmax_t bytes = 0; bytes < 20000;) {
+  // signalled once some rows have reached the disk (the streamed temporary has grown; a row
+  // of exact, shortest round-trip numbers is about 460 bytes here: some 85 rows)
+  for (uintmax_t bytes = 0; bytes < 40000;) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     int early = 0;
     ASSERT_EQ(waitpid(pid, &early, WNOHANG), 0) << "the run ended before it was signalled";

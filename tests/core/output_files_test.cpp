@@ -10,8 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 #include "tests/support/temp_dir.h"
@@ -159,12 +163,48 @@ TEST(OutputFiles, NumbersAreFormattedStably) {
   EXPECT_EQ(formatJsonNumber(HUGE_VAL), "null");
 }
 
+TEST(OutputFiles, CsvNumbersAreTheShortestTextThatReadsBack) {
+  // expected texts: Python's repr (shortest round-trip, David Gay's algorithm), exponent in
+  // C's form; and the text shortest of the fixed and scientific forms
+  EXPECT_EQ(formatCsvNumber(0.1), "0.1");
+  EXPECT_EQ(formatCsvNumber(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(formatCsvNumber(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(formatCsvNumber(-2.0 / 3.0), "-0.6666666666666666");
+  EXPECT_EQ(formatCsvNumber(1.025e7), "10250000");
+  EXPECT_EQ(formatCsvNumber(6.4e19), "6.4e+19");
+  EXPECT_EQ(formatCsvNumber(5e-324), "5e-324");
+  EXPECT_EQ(formatCsvNumber(-std::numeric_limits<double>::max()), "-1.7976931348623157e+308");
+  EXPECT_EQ(formatCsvNumber(-0.0), "0");
+  EXPECT_EQ(formatCsvNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(formatCsvNumber(HUGE_VAL), "inf");
+  EXPECT_EQ(formatCsvNumber(-HUGE_VAL), "-inf");
+}
+
+TEST(OutputFiles, EveryFiniteDoubleReadsBackFromItsCsvText) {
+  // random bit patterns (every exponent, subnormals included), fixed seed
+  std::mt19937_64 bits(20261215);
+  int checked = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t b = bits();
+    double value;
+    std::memcpy(&value, &b, sizeof value);
+    if (!std::isfinite(value) || value == 0.0) continue;
+    const std::string text = formatCsvNumber(value);
+    const double back = std::strtod(text.c_str(), nullptr);
+    ASSERT_EQ(std::memcmp(&back, &value, sizeof value), 0) << text;
+    ++checked;
+  }
+  EXPECT_GT(checked, 190000);
+  std::string line = csvLine(std::vector<double>{1.0 / 7.0, -1e-300});
+  EXPECT_EQ(line, formatCsvNumber(1.0 / 7.0) + "," + formatCsvNumber(-1e-300) + "\n");
+}
+
 TEST(OutputFiles, CsvBytesAndParse) {
   CsvTable table({"time_s", "roll_deg"});
   table.addRow({0.0, 1.5});
   table.addRow({0.1, -2.0 / 3.0});
   const std::string text = table.toString();
-  EXPECT_EQ(text, "time_s,roll_deg\n0,1.5\n0.1,-0.6666666667\n");
+  EXPECT_EQ(text, "time_s,roll_deg\n0,1.5\n0.1,-0.6666666666666666\n");
   const CsvTable back = CsvTable::parse(text, "t.csv");
   EXPECT_EQ(back.getColumns(), table.getColumns());
   EXPECT_EQ(back.toString(), text);
