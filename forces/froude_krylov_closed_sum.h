@@ -36,7 +36,7 @@ namespace shipmotion::froude_krylov {
 
 // the components of the sea in closed-form order, for one evaluation
 struct ClosedOrder {
-  static constexpr size_t kLanes = 4;  // `padded` is a multiple: the point loop needs no epilogue
+  static constexpr size_t kLanes = 2;  // SSE2 doubles; `padded` a multiple: no loop epilogue
   bool long_crested = false;
   double dx = 0.0, dy = 0.0;  // the common direction of travel d
   std::vector<double> beta;   // m, sorted; infinite: never in closed form
