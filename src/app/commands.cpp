@@ -217,6 +217,7 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   const bool interrupted = isInterrupted(options);
   RunOutcome outcome;
   outcome.warnings = model.warnings;
+  for (const ControlEvent& event : result.control_events) outcome.warnings.push_back(event.message);
   WriteSteps steps;
   if (steps.run([&] { finishTimeSeries(sink, result.rows); }))
     outcome.files.push_back(files.timeseries);

@@ -127,6 +127,13 @@ double CargoPlan::getTankVolume(int tank, double t) const {
     if (transfer.to == tank) volume += pumped(transfer, t);
     if (transfer.from == tank) volume -= pumped(transfer, t);
   }
+  if (pumps_) {
+    const auto& pumps = pumps_->getPumps();
+    for (int k = 0; k < static_cast<int>(pumps.size()); ++k) {
+      if (pumps[k].to == tank) volume += pumps_->getMoved(k, t);
+      if (pumps[k].from == tank) volume -= pumps_->getMoved(k, t);
+    }
+  }
   return volume;
 }
 

@@ -7,11 +7,14 @@
 // carries no momentum in or out of the hull.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/core/mass_properties.h"
+#include "src/loading/pump_schedule.h"
 
 namespace shipmotion {
 
@@ -77,8 +80,13 @@ class CargoPlan {
   // the load hand-over and 1 -> 0 over the unload hand-over.
   static double supportedFraction(const CargoItem& item, double t);
 
-  // water in tank i at time t (m^3), exact (piecewise linear in t).
+  // water in tank i at time t (m^3), exact (piecewise linear in t): the initial fill, the
+  // transfers and the controlled pumps of the pump schedule, if any.
   double getTankVolume(int tank, double t) const;
+  // the flows that controllers command during a run (may be null: none); the plan reads it
+  // in getTankVolume, its owner sets the flows.
+  void setPumpSchedule(std::shared_ptr<const PumpSchedule> pumps) { pumps_ = std::move(pumps); }
+  const PumpSchedule* getPumpSchedule() const { return pumps_.get(); }
   // the water of tank i holding `volume` m^3: its mass, centroid in B and inertia as a
   // solid block (the free-surface effect enters the stability figures, not the dynamics).
   MassProperties calcTankWater(int tank, double volume) const;
@@ -98,6 +106,7 @@ class CargoPlan {
   std::vector<CargoItem> items_;
   std::vector<BallastTank> tanks_;
   std::vector<BallastTransfer> transfers_;
+  std::shared_ptr<const PumpSchedule> pumps_;
 };
 
 }  // namespace shipmotion

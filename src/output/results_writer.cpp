@@ -55,6 +55,14 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
   }
   for (const LoadChannel& channel : model.load_channels) columns.push_back(channel.column);
   if (model.waves) columns.push_back("wave_elevation_m");
+  for (const BallastTank& tank : model.plan->getTanks())
+    columns.push_back("tank_" + columnWord(tank.name) + "_m3");
+  if (model.vessel.control) {
+    for (const ControllerDefinition& c : model.vessel.control->getControllers()) {
+      for (const char* suffix : {"_measured", "_setpoint", "_command", "_saturated"})
+        columns.push_back(columnWord(c.name) + suffix);
+    }
+  }
   return columns;
 }
 
@@ -79,6 +87,9 @@ std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow
   for (const LoadChannel& channel : model.load_channels)
     values.push_back(channel.value->value(row.time));
   if (model.waves) values.push_back(model.waves->calcElevation(row.eta[0], row.eta[1], row.time));
+  for (int i = 0; i < static_cast<int>(model.plan->getTanks().size()); ++i)
+    values.push_back(model.plan->getTankVolume(i, row.time));
+  if (model.vessel.control) values.insert(values.end(), row.control.begin(), row.control.end());
   return values;
 }
 

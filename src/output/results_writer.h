@@ -19,7 +19,9 @@ namespace shipmotion {
 // in B), draft_mid_m, draft_fwd_m, draft_aft_m, gm_t_m, gm_l_m, then gm_t_fluid_m,
 // free_surface_correction_m, displacement_m3, hook_load_N, items_on_board, one
 // on_board_<item> (0 or 1) per cargo item, one column per load (its value at that time),
-// and wave_elevation_m (the incident wave at the horizontal position of Bo) with waves.
+// and wave_elevation_m (the incident wave at the horizontal position of Bo) with waves, then
+// tank_<name>_m3 per tank and <name>_measured, _setpoint, _command, _saturated per
+// controller.
 std::vector<std::string> timeSeriesColumns(const ScenarioModel& model);
 
 // the values of one row of timeseries.csv, in timeSeriesColumns(model) order.

@@ -202,6 +202,13 @@ JsonValue makeRunSummary(const RunRecord& run) {
   JsonValue warnings = JsonValue::array();
   for (const std::string& w : run.model.warnings) warnings.push(w);
   summary.set("warnings", warnings);
+  JsonValue control_events = JsonValue::array();
+  for (const ControlEvent& event : run.result.control_events) {
+    JsonValue item = JsonValue::object();
+    item.set("time_s", event.time).set("message", event.message);
+    control_events.push(item);
+  }
+  summary.set("control_events", control_events);
   summary.set("run_info", runInfoJson(run));
   return summary;
 }

@@ -9,6 +9,7 @@
 
 #include "src/core/conventions.h"
 #include "src/core/time_function.h"
+#include "src/simulation/controller.h"
 
 namespace shipmotion {
 
@@ -113,6 +114,15 @@ struct LoadSpec {
   double lever = 0.0;         // m, centre of the lateral area above the half draft
 };
 
+// a controller in the loop (README "controllers[i]"): the definition the control system
+// takes, with the pump's tanks by name (the definition's tank indices are set when the
+// model is built)
+struct ControllerSpec {
+  ControllerDefinition definition;
+  std::string from, to;        // pump tanks
+  std::string setpoint_input;  // setpoint as written (compact JSON), for echoes
+};
+
 struct SimulationSpec {
   double duration = 60.0;        // s
   double output_interval = 0.1;  // s
@@ -136,6 +146,7 @@ struct Scenario {
   std::vector<LoadSpec> loads;
   SimulationSpec simulation;
   std::vector<std::string> compare;  // "paper", "linear"
+  std::vector<ControllerSpec> controllers;
 };
 
 }  // namespace shipmotion

@@ -84,6 +84,35 @@ void checkTanksInMesh(const Scenario& scenario, const HullMesh& mesh) {
   }
 }
 
+// the control system of the scenario's controllers (none: vessel.control stays null), its
+// moment and force actuators among the vessel's loads
+void addControllers(const Scenario& scenario, const std::shared_ptr<CargoPlan>& plan,
+                    ScenarioModel* model) {
+  if (scenario.controllers.empty()) return;
+  const auto tankIndex = [&](const std::string& name) {
+    for (size_t i = 0; i < scenario.tanks.size(); ++i)
+      if (scenario.tanks[i].name == name) return static_cast<int>(i);
+    fail(scenario, "controllers: tank '" + name + "' is not a tank of the scenario");
+  };
+  std::vector<ControllerDefinition> definitions;
+  for (const ControllerSpec& spec : scenario.controllers) {
+    ControllerDefinition definition = spec.definition;
+    if (definition.actuator.type == ActuatorDefinition::Type::kPump) {
+      definition.actuator.from = tankIndex(spec.from);
+      definition.actuator.to = tankIndex(spec.to);
+    }
+    definitions.push_back(definition);
+  }
+  VesselModel& vm = model->vessel;
+  try {
+    vm.control = std::make_shared<ControlSystem>(std::move(definitions), plan, vm.gravity,
+                                                 model->options.ballast_fold_interval);
+  } catch (const std::invalid_argument& error) {
+    fail(scenario, std::string("controllers: ") + error.what());
+  }
+  for (auto& load : vm.control->makeActuatorLoads()) vm.loads.push_back(load);
+}
+
 }  // namespace
 
 std::vector<std::string> checkInitialStability(const HullMesh& mesh, const MassProperties& loading,
@@ -419,6 +448,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
                                                     start.pitch + sim.initial_offset[1]);
   options.initial_pose.p_WBo = p_WG - options.initial_pose.R_WB * p_BG;
   options.initial_pose.p_WBo.z() += sim.initial_offset[2];
+  addControllers(scenario, plan, &model);
   return model;
 }
 

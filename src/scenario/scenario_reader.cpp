@@ -15,6 +15,7 @@ namespace {
 
 using scenario_input::checkName;
 using scenario_input::readCargoList;
+using scenario_input::readControllers;
 using scenario_input::readEnvironment;
 using scenario_input::readLoads;
 using scenario_input::readSimulation;
@@ -79,7 +80,7 @@ void checkBoxHullFloats(const InputNode& root, const Scenario& s) {
 Scenario readScenarioFromNode(const InputNode& root) {
   if (!root.isMap()) root.fail("a scenario file must be a map of keys (name, vessel, ...)");
   root.checkKeys({"name", "description", "environment", "vessel", "cargo", "tanks", "transfers",
-                  "loads", "simulation", "compare"});
+                  "loads", "simulation", "compare", "controllers"});
   Scenario s;
   s.file = root.getFile();
   s.name = readScenarioName(root, s.file);
@@ -92,6 +93,7 @@ Scenario readScenarioFromNode(const InputNode& root) {
   s.transfers = readTransfers(root.optionalChild("transfers"), s.tanks);
   s.loads = readLoads(root.optionalChild("loads"));
   s.compare = readCompare(root.optionalChild("compare"));
+  s.controllers = readControllers(root.optionalChild("controllers"), s.tanks, s.simulation);
   checkBoxHullFloats(root, s);
   return s;
 }

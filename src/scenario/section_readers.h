@@ -54,6 +54,13 @@ std::vector<TransferSpec> readTransfers(const std::optional<InputNode>& node,
 // load_reader.cpp: the external loads; unnamed loads of one type are numbered
 std::vector<LoadSpec> readLoads(const std::optional<InputNode>& node);
 
+// controller_reader.cpp: the controllers in the loop: known signals and tanks, one
+// controller per actuator, sample periods from 1 ms to the run's duration, setpoints within
+// the signal's physical range
+std::vector<ControllerSpec> readControllers(const std::optional<InputNode>& node,
+                                            const std::vector<TankSpec>& tanks,
+                                            const SimulationSpec& simulation);
+
 // simulation_reader.cpp: run length, output interval, integrator, start
 SimulationSpec readSimulation(const std::optional<InputNode>& node);
 

@@ -58,6 +58,34 @@ class ForceGuard : public SimTK::Force::Custom::Implementation {
   }
 };
 
+// a force element of no force that owns the controllers' discrete variable in the State
+class ControllerStateHolder : public SimTK::Force::Custom::Implementation {
+ public:
+  ControllerStateHolder(const SimTK::Subsystem& forces, int size) : forces_(forces), size_(size) {}
+  void calcForce(const SimTK::State& /*state*/, SimTK::Vector_<SimTK::SpatialVec>& /*bodies*/,
+                 SimTK::Vector_<SimTK::Vec3>& /*particles*/,
+                 SimTK::Vector& /*mobilities*/) const override {}
+  SimTK::Real calcPotentialEnergy(const SimTK::State& /*state*/) const override { return 0.0; }
+  void realizeTopology(SimTK::State& state) const override {
+    index_ = forces_.allocateDiscreteVariable(
+        state, SimTK::Stage::Dynamics,
+        new SimTK::Value<std::vector<double>>(std::vector<double>(size_, 0.0)));
+  }
+  const std::vector<double>& get(const SimTK::State& state) const {
+    return SimTK::Value<std::vector<double>>::downcast(forces_.getDiscreteVariable(state, index_))
+        .get();
+  }
+  void set(SimTK::State& state, const std::vector<double>& values) const {
+    SimTK::Value<std::vector<double>>::updDowncast(forces_.updDiscreteVariable(state, index_))
+        .upd() = values;
+  }
+
+ private:
+  const SimTK::Subsystem& forces_;
+  int size_;
+  mutable SimTK::DiscreteVariableIndex index_;
+};
+
 namespace {
 
 const VesselModel& validated(const VesselModel& model) {
@@ -101,6 +129,10 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(cargo_load_);
     setSlotMasses(0.0);
   }
+  if (model.control) {
+    controller_states_ = new ControllerStateHolder(forces_, model.control->getStateSize());
+    controller_states_handle_ = SimTK::Force::Custom(forces_, controller_states_);
+  }
   system_.realizeTopology();
 }
 
@@ -131,11 +163,16 @@ SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {
   if (!cargo_load_) return state;
   setSlotMasses(state.getTime());
   system_.realizeTopology();
+  return carryState(state);
+}
+
+SimTK::State ShipSystem::carryState(const SimTK::State& state) const {
   SimTK::State carried = system_.getDefaultState();
   carried.setTime(state.getTime());
   carried.updQ() = state.getQ();
   carried.updU() = state.getU();
   carried.updZ() = state.getZ();
+  if (controller_states_) controller_states_->set(carried, controller_states_->get(state));
   system_.realize(carried, SimTK::Stage::Velocity);
   return carried;
 }
@@ -150,6 +187,19 @@ SimTK::State ShipSystem::makeState(const HullPose& pose, const Vector6& nu) cons
   hull_.setUToFitLinearVelocity(state, speeds[1]);
   system_.realize(state, SimTK::Stage::Velocity);
   return state;
+}
+
+const std::vector<double>& ShipSystem::getControllerStates(const SimTK::State& state) const {
+  static const std::vector<double> kNone;
+  return controller_states_ ? controller_states_->get(state) : kNone;
+}
+
+void ShipSystem::setControllerStates(SimTK::State& state, const std::vector<double>& values) const {
+  if (!controller_states_) {
+    if (!values.empty()) throw std::logic_error("ship system without controller states");
+    return;
+  }
+  controller_states_->set(state, values);
 }
 
 HullMotion ShipSystem::getMotion(const SimTK::State& state) const {

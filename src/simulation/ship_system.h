@@ -26,6 +26,7 @@
 namespace shipmotion {
 
 class ForceGuard;
+class ControllerStateHolder;
 
 // thrown by a force evaluation while the interrupt flag is up: the integrator abandons the
 // step it is in and restores the last good state
@@ -55,6 +56,10 @@ class ShipSystem {
   // over to the new topology, realized to Velocity stage; the integrator must then be
   // initialized with it.
   SimTK::State applyCargoPlan(const SimTK::State& state);
+  // a fresh state of the current topology with state's time, q, u, z and controller states,
+  // realized to Velocity stage (an integrator is initialized with it after a control sample:
+  // a copy of the integrator's own state keeps caches Simbody then finds stale).
+  SimTK::State carryState(const SimTK::State& state) const;
 
   // the hull's pose and nu in `state` (Position / Velocity stage).
   HullMotion getMotion(const SimTK::State& state) const;
@@ -69,6 +74,11 @@ class ShipSystem {
   // bug from a step size that collapses.
   const ForceFailure& getForceFailure() const;
   void clearForceFailure();
+
+  // the controllers' state vector kept in the State as a discrete variable (empty without
+  // controllers); setting it invalidates the Dynamics stage.
+  const std::vector<double>& getControllerStates(const SimTK::State& state) const;
+  void setControllerStates(SimTK::State& state, const std::vector<double>& values) const;
 
   const SimTK::MultibodySystem& getSystem() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
@@ -89,6 +99,8 @@ class ShipSystem {
   std::vector<SimTK::MobilizedBody::Weld> item_slots_;
   std::vector<SimTK::MobilizedBody::Weld> tank_slots_;
   std::shared_ptr<CargoLoad> cargo_load_;
+  ControllerStateHolder* controller_states_ = nullptr;  // owned by the handle below
+  SimTK::Force::Custom controller_states_handle_;
 
   void setSlotMasses(double t);
 };

@@ -83,6 +83,7 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
       row.items_on_board += CargoPlan::isAttached(item, row.time) ? 1 : 0;
     }
   }
+  if (model.control) row.control = model.control->getRowValues();
   return row;
 }
 
@@ -285,6 +286,20 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   // the slots hold what the plan says at t = 0, whatever an earlier run left in them
   SimTK::State state =
       ship.applyCargoPlan(ship.makeState(options.initial_pose, options.initial_nu));
+  ControlSystem* control = model.control.get();
+  // the controllers at t = 0: a fresh start (flows zero), then their first sample
+  const auto handleControl = [&](SimTK::State& s) {
+    std::vector<double> values = ship.getControllerStates(s);
+    control->handleEvent(s.getTime(), makeRow(context, ship.getMotion(s), nullptr), &values);
+    ship.setControllerStates(s, values);
+    ship.getSystem().realize(s, SimTK::Stage::Velocity);
+    ++result.control_samples;
+  };
+  if (control) {
+    ship.setControllerStates(state, control->reset());
+    state = ship.applyCargoPlan(state);
+    handleControl(state);
+  }
   std::unique_ptr<SimTK::Integrator> integrator =
       makeIntegrator(options.integrator, ship.getSystem());
   integrator->setAccuracy(options.accuracy);
@@ -439,8 +454,11 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
 
   size_t next_event = 0;
   while (running) {
-    const double t_event =
+    const double t_cargo =
         next_event < result.event_times.size() ? result.event_times[next_event] : SimTK::Infinity;
+    const double t_control =
+        control ? control->getNextEventTime(integrator->getTime()) : SimTK::Infinity;
+    const double t_event = std::min(t_cargo, t_control);
     const double segment_end = std::min(t_event, options.duration);
     // integrate the continuous interval up to the next event (or the end)
     try {
@@ -477,9 +495,15 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
       if (t_event <= options.duration + kTimeTolerance) {
         result.steps += integrator->getNumStepsTaken();  // initialize() restarts the counts
         result.force_evaluations += integrator->getNumRealizations();
-        integrator->initialize(ship.applyCargoPlan(integrator->getState()));
+        const bool cargo = t_cargo <= t_event + kTimeTolerance;
+        SimTK::State at_event = integrator->getState();
+        at_event = cargo || (control && control->isFoldTime(t_event))
+                       ? ship.applyCargoPlan(at_event)
+                       : ship.carryState(at_event);
+        if (control) handleControl(at_event);
+        integrator->initialize(at_event);
         previous = makeKnot(ship.getSystem(), integrator->getState());
-        ++next_event;
+        if (cargo) ++next_event;
       }
     } catch (const std::exception& error) {
       // Simbody turns every exception inside a step into Integrator::StepFailed: a force
@@ -505,6 +529,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   }
   result.steps += integrator->getNumStepsTaken();
   result.force_evaluations += integrator->getNumRealizations();
+  if (control) result.control_events = control->getEvents();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

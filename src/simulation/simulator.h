@@ -60,6 +60,9 @@ struct OutputRow {
   double free_surface_correction = 0.0;  // m, sum(rho_w i_t) / Delta, to subtract from GM_T
   double hook_load = 0.0;                // N carried by the crane hooks
   int items_on_board = 0;                // cargo items attached to the hull
+  // per controller: measured value, setpoint, command, saturated (0/1) as held at `time`
+  // (ControlSystem::getRowValues); empty without controllers
+  std::vector<double> control;
 };
 
 // the largest magnitude of a quantity and when it occurred (value keeps its sign)
@@ -100,11 +103,13 @@ struct SimulationResult {
   std::vector<OutputRow> rows;
   MotionExtremes extremes;
   StopReason stop_reason = StopReason::kCompleted;
-  std::string stop_message;         // why the run stopped early, empty when completed
-  std::vector<double> event_times;  // s, cargo and ballast events handled exactly
-  long steps = 0;                   // integrator steps taken
-  long force_evaluations = 0;       // realizations of the derivatives
-  double wall_time = 0.0;           // s
+  std::string stop_message;                  // why the run stopped early, empty when completed
+  std::vector<double> event_times;           // s, cargo and ballast events handled exactly
+  std::vector<ControlEvent> control_events;  // warnings of the controllers (pump stops)
+  long control_samples = 0;                  // events handled for the controllers
+  long steps = 0;                            // integrator steps taken
+  long force_evaluations = 0;                // realizations of the derivatives
+  double wall_time = 0.0;                    // s
 };
 
 // throws std::invalid_argument for an unknown integrator or an option out of range.

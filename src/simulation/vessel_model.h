@@ -10,6 +10,7 @@
 #include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
+#include "src/simulation/control_system.h"
 
 namespace shipmotion {
 
@@ -24,6 +25,9 @@ struct VesselModel {
   std::vector<std::shared_ptr<const HullLoad>> loads;
   // cargo items and ballast tanks; may be null (no cargo)
   std::shared_ptr<const CargoPlan> cargo;
+  // controllers in the loop and their actuators (control_system.h); may be null (none).
+  // Their moment and force actuators are among `loads`; their pumps act through `cargo`.
+  std::shared_ptr<ControlSystem> control;
 };
 
 }  // namespace shipmotion
