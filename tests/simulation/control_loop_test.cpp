@@ -259,8 +259,9 @@ TEST(ControlLoop, OnOffHoldsTheHeelInTheBandWithFewSwitches) {
   std::cout << "on/off: " << switches << " switches, the last at t = " << last_switch << " s\n";
 }
 
-// a tank running dry: the pump (an external law holding +1 m^3/s) empties wing_port's 50 m^3
-// at exactly t = 50 s, stops there with a warning event, and no water is lost or made
+// a tank running dry: the pump (an external law holding +1 m^3/s) empties wing_port's 55 m^3
+// at exactly t = 55 s (neither a sample nor a fold time), stops there with a warning event, and no
+// water is lost or made
 std::string dryScenario() {
   std::string text = bargeScenario("",
                                    "  - name: pump\n"
@@ -271,7 +272,7 @@ std::string dryScenario() {
                                    "    sample_period: 0.3\n",
                                    80.0, 1.0);
   const std::string fill = "initial_volume: 120.0";  // the first is wing_port's
-  text.replace(text.find(fill), fill.size(), "initial_volume: 50.0");
+  text.replace(text.find(fill), fill.size(), "initial_volume: 55.0");
   return text;
 }
 
@@ -280,23 +281,23 @@ TEST(ControlLoop, TankRunningDryStopsThePumpWithAWarningAndExactMass) {
   const SimulationResult r = run(dryScenario(), &model);
   ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
   ASSERT_EQ(r.control_events.size(), 1u);
-  EXPECT_NEAR(r.control_events[0].time, 50.0, 1e-9);
+  EXPECT_NEAR(r.control_events[0].time, 55.0, 1e-9);
   EXPECT_NE(r.control_events[0].message.find("'wing_port' is empty"), std::string::npos)
       << r.control_events[0].message;
   const CargoPlan& plan = *model.plan;
-  for (double t : {0.0, 25.0, 49.9, 50.0, 50.1, 80.0}) {
+  for (double t : {0.0, 25.0, 54.9, 55.0, 55.1, 80.0}) {
     const double port = plan.getTankVolume(0, t), stbd = plan.getTankVolume(1, t);
     EXPECT_GE(port, -1e-9) << t;
-    EXPECT_NEAR(port, std::max(50.0 - t, 0.0), 1e-9) << t;
-    EXPECT_NEAR(port + stbd, 170.0, 1e-9) << t;
+    EXPECT_NEAR(port, std::max(55.0 - t, 0.0), 1e-9) << t;
+    EXPECT_NEAR(port + stbd, 175.0, 1e-9) << t;
   }
   const double m0 = r.rows.front().mass.mass;
   for (const OutputRow& row : r.rows) {
     EXPECT_NEAR(row.mass.mass, m0, 1e-9 * m0) << row.time;
-    if (row.time > 50.0) {
+    if (row.time > 55.0) {
       EXPECT_EQ(commandOf(row), 0.0) << row.time;
     }
-    if (row.time > 50.0) {
+    if (row.time > 55.0) {
       EXPECT_EQ(row.control.at(3), 1.0) << row.time;  // saturated
     }
   }
