@@ -79,6 +79,10 @@ endforeach()
 # the source tree (where the demo finds its scenario) for the command alone, so that no other
 # object depends on where the tree is checked out
 target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# the hydrodynamics layer reads Capytaine's netCDF files (Debian libnetcdf-dev)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+target_link_libraries(shipmotion_hydrodynamics PUBLIC PkgConfig::NETCDF)
 add_library(shipmotion INTERFACE)
 target_link_libraries(shipmotion INTERFACE shipmotion_${previous_layer})
 

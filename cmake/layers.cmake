@@ -2,7 +2,7 @@
 # one after it (cmake/check_layers.cmake checks every include; README "Layout" says what
 # each holds). Every layer is src/<layer>/ except forces/, which stays at the top level.
 set(SHIPMOTION_LAYERS
-    core geometry hydrostatics loading waves forces simulation analytic scenario output paper
+    core geometry hydrostatics loading waves hydrodynamics forces simulation analytic scenario output paper
     app)
 
 function(shipmotion_layer_dir layer out_var)

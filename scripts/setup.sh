@@ -10,7 +10,7 @@ SHIPMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$SHIPMOTION_ROOT/build}"
 
 packages=(build-essential cmake libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-          libbenchmark-dev gnuplot-nox)
+          libbenchmark-dev gnuplot-nox libnetcdf-dev)
 missing=()
 for pkg in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then
