@@ -146,15 +146,39 @@ ComplexVector6 interpolateExcitation(const BemData& data, double omega, double h
         " force");
   }
   checkInside(data, "wave frequency omega (rad/s)", omega, data.omega, 0.0);
-  checkInside(data, "wave heading (rad)", heading, data.headings, 1e-9);
   const auto [i, w] = bracket(data.omega, omega);
-  const auto [h, v] = bracket(data.headings, heading);
   const auto atHeading = [&](std::size_t hh) {
     if (data.omega.size() == 1) return table[hh][0];
     return ComplexVector6((1.0 - w) * table[hh][i] + w * table[hh][i + 1]);
   };
-  if (data.headings.size() == 1) return atHeading(0);
-  return (1.0 - v) * atHeading(h) + v * atHeading(h + 1);
+  // headings that differ by 2 pi are the same wave: heading into [h_0 - 1e-9, h_0 + 2 pi)
+  const std::vector<double>& hs = data.headings;
+  const double slack = 1e-9;
+  double d = std::fmod(heading - hs.front(), 2.0 * kPi);
+  if (d < -slack) d += 2.0 * kPi;
+  if (d >= 2.0 * kPi - slack) d -= 2.0 * kPi;
+  const double wrapped = hs.front() + d;
+  if (wrapped <= hs.back() + slack) {
+    if (hs.size() == 1) return atHeading(0);
+    const auto [h, v] = bracket(hs, wrapped);
+    return (1.0 - v) * atHeading(h) + v * atHeading(h + 1);
+  }
+  // between the last heading and the first + 2 pi: interpolated across only when the table
+  // goes round the circle (that gap no wider than its widest step); otherwise the data do
+  // not cover the heading (e.g. a half table of a symmetric body) and it is an error
+  double widest = 0.0;
+  for (std::size_t k = 1; k < hs.size(); ++k) widest = std::max(widest, hs[k] - hs[k - 1]);
+  const double gap = hs.front() + 2.0 * kPi - hs.back();
+  if (hs.size() < 2 || gap > widest + slack) {
+    std::ostringstream out;
+    out.precision(10);
+    out << data.file << ": wave heading (rad) = " << heading << " (" << wrapped
+        << " modulo 2 pi) is outside the data's range [" << hs.front() << ", " << hs.back()
+        << "], which does not go round the circle";
+    throw std::invalid_argument(out.str());
+  }
+  const double v = (wrapped - hs.back()) / gap;
+  return (1.0 - v) * atHeading(hs.size() - 1) + v * atHeading(0);
 }
 
 Matrix6 interpolateAddedMass(const BemData& data, double omega) {

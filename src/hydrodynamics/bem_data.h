@@ -71,8 +71,11 @@ void checkBemData(const BemData& data);
 
 // excitation per unit amplitude at omega (rad/s) and heading (rad), linear in omega and in
 // heading between the tabulated ones (one heading: that heading only, within 1e-9 rad).
-// part: the total excitation, or only the diffraction part. Outside the tabulated range
-// throws std::invalid_argument naming the value and the range.
+// Headings are taken modulo 2 pi; a heading between the last and the first + 2 pi is
+// interpolated between those two when the table goes round the circle (that gap no wider
+// than the table's widest heading step), else it is outside the data.
+// part: the total excitation, or only the diffraction part. A frequency or heading outside
+// the data throws std::invalid_argument naming the value and the range.
 enum class ExcitationPart { kTotal, kDiffraction };
 ComplexVector6 interpolateExcitation(const BemData& data, double omega, double heading,
                                      ExcitationPart part = ExcitationPart::kTotal);
