@@ -57,6 +57,38 @@ TEST(RadiationKernel, GaussianDampingGivesTheAnalyticKernel) {
   EXPECT_NEAR(impulseResponse(data, 2, 2, 1.3), gaussianKernel(b, w, 1.3), 1e-4 * peak);
 }
 
+// B33 a triangle: 0 at omega = 0, b at a, 0 again at 2 a, tabulated at a, 1.5 a and 2 a
+// only, so half of its area lies in [0, omega_1], the segment the quadrature adds from
+// B(0) = 0. Its transform: the triangle is b a (1 - |u| / a) shifted to centre a, so
+// (2 / pi) int B cos(omega t) d omega = (2 / pi) b a cos(a t) (sin(a t / 2) / (a t / 2))^2.
+TEST(RadiationKernel, FirstSegmentFromZeroFrequencyCounts) {
+  const double b = 2.0e4, a = 0.8;
+  BemData data;
+  data.file = "triangle";
+  const std::vector<std::pair<double, double>> table = {{a, b}, {1.5 * a, 0.5 * b}, {2.0 * a, 0.0}};
+  for (const auto& [omega, value] : table) {
+    data.omega.push_back(omega);
+    data.added_mass.push_back(Matrix6::Zero());
+    Matrix6 damping = Matrix6::Zero();
+    damping(2, 2) = value;
+    data.radiation_damping.push_back(damping);
+  }
+  const auto triangleKernel = [&](double t) {
+    const double x = a * t / 2.0;
+    const double sinc = x == 0.0 ? 1.0 : std::sin(x) / x;
+    return 2.0 / kPi * b * a * std::cos(a * t) * sinc * sinc;
+  };
+  const RadiationKernel kernel = computeRadiationKernel(data, 30.0, 0.1);
+  const double peak = triangleKernel(0.0);
+  // B is exactly the quadrature's interpolant, so only rounding (and the Filon weights'
+  // cancellation at small omega t) separates the two: 1e-9 of the peak
+  for (std::size_t k = 0; k < kernel.K.size(); ++k) {
+    const double t = kernel.dt * static_cast<double>(k);
+    EXPECT_NEAR(kernel.K[k](2, 2), triangleKernel(t), 1e-9 * peak) << "t = " << t;
+  }
+  EXPECT_NEAR(impulseResponse(data, 2, 2, 2.7), triangleKernel(2.7), 1e-9 * peak);
+}
+
 TEST(RadiationKernel, FilonRuleIsExactForLinearFunctionsAtAnyFrequency) {
   // int_0^2 (1 + 3x) cos(t x) dx and sin, in closed form, at small and large t
   const std::vector<double> x = {0.0, 0.5, 2.0};
