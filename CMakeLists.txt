@@ -87,6 +87,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(forces/froude_krylov_closed_sum.cpp PROPERTIES COMPILE_OPTIONS
                               -fvect-cost-model=dynamic)
 endif()
+# the hydrodynamics layer reads Capytaine's netCDF files (Debian libnetcdf-dev)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+target_link_libraries(shipmotion_hydrodynamics PUBLIC PkgConfig::NETCDF)
 add_library(shipmotion INTERFACE)
 target_link_libraries(shipmotion INTERFACE shipmotion_${previous_layer})
 
