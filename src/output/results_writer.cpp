@@ -55,6 +55,18 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
   }
   for (const LoadChannel& channel : model.load_channels) columns.push_back(channel.column);
   if (model.waves) columns.push_back("wave_elevation_m");
+  if (model.vessel.lifts) {  // issue 12: lifts on wires, then the ship's cranes
+    for (const SuspendedLoad& lift : model.vessel.lifts->lifts) {
+      const std::string item = columnWord(lift.name);
+      for (const char* column :
+           {"_wire_tension_N", "_swing_deg", "_offset_x_m", "_offset_y_m", "_wire_slack"})
+        columns.push_back(item + column);
+    }
+    for (const ShipCrane& crane : model.vessel.lifts->cranes) {
+      for (const char* column : {"_tip_x_m", "_tip_y_m", "_tip_z_m"})
+        columns.push_back(columnWord(crane.name) + column);
+    }
+  }
   return columns;
 }
 
@@ -79,6 +91,18 @@ std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow
   for (const LoadChannel& channel : model.load_channels)
     values.push_back(channel.value->value(row.time));
   if (model.waves) values.push_back(model.waves->calcElevation(row.eta[0], row.eta[1], row.time));
+  if (model.vessel.lifts) {
+    const auto& lifts = model.vessel.lifts->lifts;
+    for (size_t i = 0; i < lifts.size(); ++i) {
+      const WireReading wire = i < row.wires.size() ? row.wires[i] : WireReading();
+      values.insert(values.end(), {wire.tension, radToDeg(wire.swing), wire.offsetX(),
+                                   wire.offsetY(), wire.slack ? 1.0 : 0.0});
+    }
+    for (const ShipCrane& crane : model.vessel.lifts->cranes) {
+      const Vector3 tip = crane.calcTip(row.time);
+      values.insert(values.end(), {tip.x(), tip.y(), tip.z()});
+    }
+  }
   return values;
 }
 

@@ -40,7 +40,7 @@ void readHandOvers(const InputNode& node, CargoSpec* c) {
 CargoSpec readCargo(const InputNode& node) {
   node.requireMap("cargo item");
   node.checkKeys({"name", "mass", "size", "inertia", "centre_of_gravity", "load", "unload",
-                  "ship_crane", "crane", "allow_outside_footprint"});
+                  "ship_crane", "crane", "allow_outside_footprint", "lift"});
   CargoSpec c;
   const InputNode name = node.child("name", "cargo name");
   c.name = name.asString();
@@ -50,9 +50,21 @@ CargoSpec readCargo(const InputNode& node) {
   if (const auto inertia = node.optionalChild("inertia")) c.inertia = readInertia(*inertia);
   c.centre_of_gravity =
       node.child("centre_of_gravity", "[x, y, z] in m in B when on board").asVector3("[x, y, z] m");
-  readHandOvers(node, &c);
+  if (const auto lift = node.optionalChild("lift")) {
+    // on a wire the item comes on board when it is landed (lift_reader.cpp)
+    for (const char* key : {"load", "unload", "ship_crane", "crane"}) {
+      if (node.has(key))
+        node.child(key, "").fail("a lifted item takes no '" + std::string(key) +
+                                 "': its lift says when and by which crane");
+    }
+    c.lift = readLift(*lift);
+    c.load = {c.lift->release, 0.0};
+    c.crane = c.lift->crane;
+  } else {
+    readHandOvers(node, &c);
+  }
   c.ship_crane = boolOr(node, "ship_crane", false);
-  c.crane = c.ship_crane ? "ship" : "quay";
+  if (!c.lift) c.crane = c.ship_crane ? "ship" : "quay";
   if (const auto crane = node.optionalChild("crane")) {
     c.crane = crane->asString();
     checkName(*crane, c.crane, "a crane name");

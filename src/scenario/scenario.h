@@ -67,6 +67,34 @@ struct HandOverSpec {
   double duration = 0.0;  // s; 0 = instant
 };
 
+// cargo[i].lift: the item lifted on a wire (issue 12; README "cargo[i].lift")
+struct LiftSpec {
+  std::string crane = "quay";             // "quay" (hook ashore) or a name in cranes
+  Vector3 hook = Vector3::Zero();         // m in W, the quay's hook
+  TimeFunctionPtr wire_length;            // m, unstretched, over time (hoisting)
+  std::string wire_length_input;          // as written, for echoes
+  double wire_stiffness = 0.0;            // N/m
+  double wire_damping = 0.0;              // N s/m
+  double start = 0.0;                     // s, hand-over start
+  double duration = 0.0;                  // s, hand-over length
+  double release = 0.0;                   // s, landed on board
+  Vector3 pick_offset = Vector3::Zero();  // m in W, [dx, dy, 0] from below the hook
+  bool allow_overload = false;            // a load above the crane's capacity
+};
+
+// cranes[i]: a ship's crane (issue 12; README "cranes[i]")
+struct CraneSpec {
+  std::string name;
+  Vector3 pedestal = Vector3::Zero();  // m in B
+  double boom_length = 0.0;            // m
+  TimeFunctionPtr slew;                // rad (read in deg)
+  TimeFunctionPtr luff;                // rad (read in deg)
+  std::string slew_input, luff_input;  // as written, for echoes
+  double mass = 0.0;                   // kg
+  double cog_fraction = 0.5;           // its G along the boom from the heel
+  double capacity = 0.0;               // kg; 0 = not stated
+};
+
 struct CargoSpec {
   std::string name;
   double mass = 0.0;                            // kg
@@ -79,6 +107,7 @@ struct CargoSpec {
   std::string crane;        // crane doing the hand-overs ("quay" or "ship" by default);
                             // the reader checks that one crane's hand-overs do not overlap
   bool allow_outside_footprint = false;  // G may lie outside the hull's plan (an overhang)
+  std::optional<LiftSpec> lift;          // lifted on a wire; load is then {release, 0}
 };
 
 struct TankSpec {
@@ -131,6 +160,7 @@ struct Scenario {
   EnvironmentSpec environment;
   VesselSpec vessel;
   std::vector<CargoSpec> cargo;
+  std::vector<CraneSpec> cranes;
   std::vector<TankSpec> tanks;
   std::vector<TransferSpec> transfers;
   std::vector<LoadSpec> loads;

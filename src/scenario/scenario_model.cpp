@@ -13,6 +13,7 @@
 #include "forces/wind_load.h"
 #include "src/core/output_files.h"
 #include "src/hydrostatics/equilibrium.h"
+#include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
 
 namespace shipmotion {
@@ -264,6 +265,8 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   auto plan = std::make_shared<CargoPlan>(buildCargoPlan(scenario));
   if (!plan->empty()) vm.cargo = plan;
   model.plan = plan;
+  vm.lifts = buildLiftPlan(scenario);
+  for (const std::string& warning : calcLiftWarnings(scenario)) model.warnings.push_back(warning);
 
   // the loading condition at t = 0 and after all cargo is on board
   model.initial_loading = calcSupportedLoading(*plan, vm.lightship, 0.0, 0.0);
@@ -419,6 +422,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
                                                     start.pitch + sim.initial_offset[1]);
   options.initial_pose.p_WBo = p_WG - options.initial_pose.R_WB * p_BG;
   options.initial_pose.p_WBo.z() += sim.initial_offset[2];
+  if (vm.lifts) checkHooksOutsideHull(scenario, *vm.lifts, *vm.mesh, options.initial_pose);
   return model;
 }
 

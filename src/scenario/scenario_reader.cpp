@@ -13,8 +13,10 @@ namespace shipmotion {
 
 namespace {
 
+using scenario_input::checkLiftCranes;
 using scenario_input::checkName;
 using scenario_input::readCargoList;
+using scenario_input::readCranes;
 using scenario_input::readEnvironment;
 using scenario_input::readLoads;
 using scenario_input::readSimulation;
@@ -58,6 +60,7 @@ void checkBoxHullFloats(const InputNode& root, const Scenario& s) {
   if (s.vessel.hull.type != HullSpec::Type::kBox) return;
   double mass = s.vessel.mass;
   for (const auto& c : s.cargo) mass += c.mass;
+  for (const auto& c : s.cranes) mass += c.mass;
   for (const auto& t : s.tanks) {
     double most = t.initial_fill;
     for (const auto& tr : s.transfers)
@@ -79,7 +82,7 @@ void checkBoxHullFloats(const InputNode& root, const Scenario& s) {
 Scenario readScenarioFromNode(const InputNode& root) {
   if (!root.isMap()) root.fail("a scenario file must be a map of keys (name, vessel, ...)");
   root.checkKeys({"name", "description", "environment", "vessel", "cargo", "tanks", "transfers",
-                  "loads", "simulation", "compare"});
+                  "loads", "simulation", "compare", "cranes"});
   Scenario s;
   s.file = root.getFile();
   s.name = readScenarioName(root, s.file);
@@ -88,6 +91,8 @@ Scenario readScenarioFromNode(const InputNode& root) {
   s.vessel = readVessel(root.child("vessel", "vessel: {hull, mass, centre_of_gravity, ...}"));
   s.simulation = readSimulation(root.optionalChild("simulation"));
   s.cargo = readCargoList(root.optionalChild("cargo"), s.vessel.hull);
+  s.cranes = readCranes(root.optionalChild("cranes"), s.vessel.hull);
+  checkLiftCranes(root.optionalChild("cargo"), s.cargo, s.cranes);
   s.tanks = readTanks(root.optionalChild("tanks"), s.environment.water_density, s.vessel.hull);
   s.transfers = readTransfers(root.optionalChild("transfers"), s.tanks);
   s.loads = readLoads(root.optionalChild("loads"));

@@ -44,6 +44,13 @@ Matrix3 readInertia(const InputNode& node);
 // hand-overs not overlapping
 std::vector<CargoSpec> readCargoList(const std::optional<InputNode>& node, const HullSpec& hull);
 
+// lift_reader.cpp: cargo[i].lift, the ship's cranes, and the lifts' cranes (each exists; a
+// load within its stated capacity unless allow_overload)
+LiftSpec readLift(const InputNode& node);
+std::vector<CraneSpec> readCranes(const std::optional<InputNode>& node, const HullSpec& hull);
+void checkLiftCranes(const std::optional<InputNode>& cargo_node,
+                     const std::vector<CargoSpec>& cargo, const std::vector<CraneSpec>& cranes);
+
 // tank_reader.cpp: the tanks (inside a box hull, names unique) and the transfers between
 // them and the sea (no tank running dry or overflowing)
 std::vector<TankSpec> readTanks(const std::optional<InputNode>& node, double default_density,

@@ -101,6 +101,10 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(cargo_load_);
     setSlotMasses(0.0);
   }
+  if (model.lifts && !model.lifts->lifts.empty()) {
+    lifts_ = std::make_unique<LiftSystem>(*model.lifts, model.gravity, matter_, forces_, hull_,
+                                          *vessel_force_);
+  }
   system_.realizeTopology();
 }
 
@@ -128,14 +132,15 @@ void ShipSystem::setSlotMasses(double t) {
 }
 
 SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {
-  if (!cargo_load_) return state;
-  setSlotMasses(state.getTime());
+  if (!cargo_load_ && !lifts_) return state;
+  if (cargo_load_) setSlotMasses(state.getTime());
   system_.realizeTopology();
   SimTK::State carried = system_.getDefaultState();
   carried.setTime(state.getTime());
   carried.updQ() = state.getQ();
   carried.updU() = state.getU();
   carried.updZ() = state.getZ();
+  if (lifts_) lifts_->applyPhase(carried);
   system_.realize(carried, SimTK::Stage::Velocity);
   return carried;
 }
@@ -144,6 +149,7 @@ SimTK::State ShipSystem::makeState(const HullPose& pose, const Vector6& nu) cons
   SimTK::State state = system_.getDefaultState();
   const SimTK::Rotation R_WB = toSimTKRotation(pose.R_WB);
   hull_.setQToFitTransform(state, SimTK::Transform(R_WB, toSimTK(pose.p_WBo)));
+  if (lifts_) lifts_->placeLoads(system_, state);
   system_.realize(state, SimTK::Stage::Position);
   const SimTK::SpatialVec speeds = freeSpeedsFromNu(nu, R_WB);
   hull_.setUToFitAngularVelocity(state, speeds[0]);

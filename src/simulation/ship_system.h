@@ -21,6 +21,7 @@
 #include "forces/cargo_load.h"
 #include "forces/vessel_force.h"
 #include "src/hydrostatics/hydrostatics.h"
+#include "src/simulation/lift_system.h"
 #include "src/simulation/vessel_model.h"
 
 namespace shipmotion {
@@ -75,6 +76,8 @@ class ShipSystem {
   const SimTK::MobilizedBody::Free& getHull() const { return hull_; }
   const VesselForce& getVesselForce() const { return *vessel_force_; }
   const VesselModel& getModel() const { return model_; }
+  // the suspended loads and their wires; null without lifts
+  const LiftSystem* getLifts() const { return lifts_.get(); }
 
  private:
   VesselModel model_;
@@ -89,6 +92,7 @@ class ShipSystem {
   std::vector<SimTK::MobilizedBody::Weld> item_slots_;
   std::vector<SimTK::MobilizedBody::Weld> tank_slots_;
   std::shared_ptr<CargoLoad> cargo_load_;
+  std::unique_ptr<LiftSystem> lifts_;
 
   void setSlotMasses(double t);
 };

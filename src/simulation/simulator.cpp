@@ -48,9 +48,14 @@ double draftAt(const HullMotion& motion, double x) {
 
 // a row from the hull's motion; `state` (may be null) is the exact state at that time,
 // needed only for the energy
-OutputRow makeRow(const RowContext& context, const HullMotion& motion, const SimTK::State* state) {
+OutputRow makeRow(const RowContext& context, const HullMotion& motion, const SimTK::State* state,
+                  const Eigen::VectorXd* q = nullptr, const Eigen::VectorXd* u = nullptr) {
   const ShipSystem& ship = context.ship;
   OutputRow row;
+  if (const LiftSystem* lifts = ship.getLifts()) {
+    row.wires =
+        state != nullptr ? lifts->calcReadings(*state) : lifts->calcReadings(motion, *q, *u);
+  }
   row.time = motion.time;
   const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
   row.eta << motion.p_WBo, rpy;
@@ -86,28 +91,40 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
   return row;
 }
 
-// the hull's generalized coordinates and their rates at the end of an integrator step:
-// q = [quaternion of R_WB; p_WBo], u = [w_WB; v_WBo] in W (the Free mobilizer's own).
-// Only the hull has mobilities; cargo slots are welds.
+// the system's generalized coordinates and their rates at the end of an integrator step.
+// The hull comes first: q = [quaternion of R_WB; p_WBo], u = [w_WB; v_WBo] in W (the Free
+// mobilizer's own); cargo slots are welds; suspended loads (lift_system.h) follow.
 struct Knot {
   double t = 0.0;
-  Eigen::Matrix<double, 7, 1> q, qdot;
-  Vector6 u, udot;
+  Eigen::VectorXd q, qdot;
+  Eigen::VectorXd u, udot;
 };
 
 Knot makeKnot(const SimTK::MultibodySystem& system, const SimTK::State& state) {
   system.realize(state, SimTK::Stage::Acceleration);
   Knot knot;
   knot.t = state.getTime();
-  for (int i = 0; i < 7; ++i) {
-    knot.q[i] = state.getQ()[i];
-    knot.qdot[i] = state.getQDot()[i];
-  }
-  for (int i = 0; i < 6; ++i) {
-    knot.u[i] = state.getU()[i];
-    knot.udot[i] = state.getUDot()[i];
-  }
+  const auto copy = [](const SimTK::Vector& from) {
+    Eigen::VectorXd to(from.size());
+    for (int i = 0; i < from.size(); ++i) to[i] = from[i];
+    return to;
+  };
+  knot.q = copy(state.getQ());
+  knot.qdot = copy(state.getQDot());
+  knot.u = copy(state.getU());
+  knot.udot = copy(state.getUDot());
   return knot;
+}
+
+// every q and u at t in [a.t, b.t], cubic Hermite as below
+void interpolateCoordinates(const Knot& a, const Knot& b, double t, Eigen::VectorXd* q,
+                            Eigen::VectorXd* u) {
+  const double h = b.t - a.t;
+  const double s = h > 0.0 ? std::clamp((t - a.t) / h, 0.0, 1.0) : 1.0;
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+  *q = h00 * a.q + h10 * h * a.qdot + h01 * b.q + h11 * h * b.qdot;
+  *u = h00 * a.u + h10 * h * a.udot + h01 * b.u + h11 * h * b.udot;
 }
 
 // the motion at t in [a.t, b.t] by cubic Hermite interpolation of q and u with their
@@ -118,8 +135,10 @@ HullMotion interpolateMotion(const Knot& a, const Knot& b, double t) {
   const double s = h > 0.0 ? std::clamp((t - a.t) / h, 0.0, 1.0) : 1.0;
   const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
   const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-  const Eigen::Matrix<double, 7, 1> q = h00 * a.q + h10 * h * a.qdot + h01 * b.q + h11 * h * b.qdot;
-  const Vector6 u = h00 * a.u + h10 * h * a.udot + h01 * b.u + h11 * h * b.udot;
+  const Eigen::Matrix<double, 7, 1> q = h00 * a.q.head<7>() + h10 * h * a.qdot.head<7>() +
+                                        h01 * b.q.head<7>() + h11 * h * b.qdot.head<7>();
+  const Vector6 u = h00 * a.u.head<6>() + h10 * h * a.udot.head<6>() + h01 * b.u.head<6>() +
+                    h11 * h * b.udot.head<6>();
   const SimTK::Rotation R_WB(SimTK::Quaternion(SimTK::Vec4(q[0], q[1], q[2], q[3])));
   HullMotion motion;
   motion.time = t;
@@ -201,6 +220,10 @@ std::string internalErrorMessage(const ShipSystem& ship, const std::string& what
 std::vector<double> collectEventTimes(const VesselModel& model, const SimulationOptions& options) {
   if (!model.cargo) return {};
   std::vector<double> times = model.cargo->getEventTimes(options.duration);
+  if (model.lifts) {
+    const std::vector<double> lift_times = model.lifts->getEventTimes(options.duration);
+    times.insert(times.end(), lift_times.begin(), lift_times.end());
+  }
   for (const auto& transfer : model.cargo->getTransfers()) {
     for (double t = transfer.start + options.ballast_fold_interval; t < transfer.end();
          t += options.ballast_fold_interval) {
@@ -317,8 +340,10 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
     updateExtremes(row);
   };
   // a row is kept, then checked: the row that shows the failure is part of the record
-  const auto recordAndCheck = [&](const HullMotion& motion, const SimTK::State* exact) {
-    const OutputRow row = makeRow(context, motion, exact);
+  const auto recordAndCheck = [&](const HullMotion& motion, const SimTK::State* exact,
+                                  const Eigen::VectorXd* q = nullptr,
+                                  const Eigen::VectorXd* u = nullptr) {
+    const OutputRow row = makeRow(context, motion, exact, q, u);
     pushRow(row);
     std::ostringstream out;
     if (!row.eta.allFinite() || !row.nu.allFinite()) {
@@ -431,8 +456,10 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
       const double t = outputTime(next_output);
       if (t > current.t + kTimeTolerance || t >= limit - kTimeTolerance) break;
       const bool exact = std::abs(t - current.t) <= kTimeTolerance;
+      Eigen::VectorXd q, u;
+      if (!exact) interpolateCoordinates(previous, current, t, &q, &u);
       running = recordAndCheck(exact ? currentMotion() : interpolateMotion(previous, current, t),
-                               exact ? &integrator->getState() : nullptr);
+                               exact ? &integrator->getState() : nullptr, &q, &u);
       ++next_output;
     }
   };
@@ -464,8 +491,10 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
         emitRowsBefore(current, stopping ? step_stop.time : segment_end);
         if (running && stopping) {
           if (step_stop.record_row) {
+            Eigen::VectorXd q, u;
+            if (!step_stop.exact) interpolateCoordinates(previous, current, step_stop.time, &q, &u);
             pushRow(makeRow(context, step_stop.motion,
-                            step_stop.exact ? &integrator->getState() : nullptr));
+                            step_stop.exact ? &integrator->getState() : nullptr, &q, &u));
           }
           stop(step_stop.reason, step_stop.message);
           running = false;

@@ -60,6 +60,7 @@ struct OutputRow {
   double free_surface_correction = 0.0;  // m, sum(rho_w i_t) / Delta, to subtract from GM_T
   double hook_load = 0.0;                // N carried by the crane hooks
   int items_on_board = 0;                // cargo items attached to the hull
+  std::vector<WireReading> wires;        // one per lift (issue 12), in the lift plan's order
 };
 
 // the largest magnitude of a quantity and when it occurred (value keeps its sign)

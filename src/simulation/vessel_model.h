@@ -10,6 +10,7 @@
 #include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
+#include "src/loading/lift_plan.h"
 
 namespace shipmotion {
 
@@ -24,6 +25,9 @@ struct VesselModel {
   std::vector<std::shared_ptr<const HullLoad>> loads;
   // cargo items and ballast tanks; may be null (no cargo)
   std::shared_ptr<const CargoPlan> cargo;
+  // cranes and lifts on wires (issue 12); may be null. A lifted item is also in `cargo`,
+  // on board from its release
+  std::shared_ptr<const LiftPlan> lifts;
 };
 
 }  // namespace shipmotion

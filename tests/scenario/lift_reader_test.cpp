@@ -1,0 +1,182 @@
+// ctest-labels: unit
+// cargo[i].lift and the cranes section (src/scenario/lift_reader.cpp, lift_model.cpp): the
+// issue's example keys as spelled, and each bad input an error naming file, key and value.
+#include <gtest/gtest.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "src/scenario/lift_model.h"
+#include "src/scenario/scenario_model.h"
+#include "src/scenario/scenario_reader.h"
+
+namespace shipmotion {
+namespace {
+
+// the example of issue 12, keys verbatim, on the box barge
+const char* kIssueExample = R"(name: lift
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+cranes:
+  - name: deck_crane
+    pedestal: [0.0, 7.0, 12.0]
+    boom_length: 25.0
+    slew_deg: 90.0
+    luff_deg: 45.0
+    mass: 40000.0
+cargo:
+  - name: module
+    mass: 150000.0
+    size: [8.0, 5.0, 4.0]
+    centre_of_gravity: [0.0, 0.0, 12.0]
+    lift: {crane: deck_crane, wire_length: 12.0, wire_stiffness: 5.0e7, start: 10.0, duration: 20.0, release: 300.0}
+simulation:
+  duration: 400.0
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// the message of the ScenarioError that reading (and building) the text throws
+std::string errorOf(const std::string& yaml) {
+  try {
+    buildScenarioModel(readScenarioFromString(yaml, "case.yaml"));
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+void expectMentions(const std::string& message, const std::vector<std::string>& words) {
+  for (const std::string& word : words) {
+    EXPECT_NE(message.find(word), std::string::npos) << "'" << word << "' not in: " << message;
+  }
+}
+
+TEST(LiftReader, IssueExampleReadsWithItsKeys) {
+  const Scenario s = readScenarioFromString(kIssueExample, "case.yaml");
+  ASSERT_EQ(s.cranes.size(), 1u);
+  const CraneSpec& crane = s.cranes[0];
+  EXPECT_EQ(crane.name, "deck_crane");
+  EXPECT_EQ(crane.pedestal, Vector3(0.0, 7.0, 12.0));
+  EXPECT_EQ(crane.boom_length, 25.0);
+  EXPECT_NEAR(crane.slew->value(0.0), kPi / 2, 1e-15);
+  EXPECT_NEAR(crane.luff->value(0.0), kPi / 4, 1e-15);
+  EXPECT_EQ(crane.mass, 40000.0);
+  ASSERT_TRUE(s.cargo[0].lift);
+  const LiftSpec& lift = *s.cargo[0].lift;
+  EXPECT_EQ(lift.crane, "deck_crane");
+  EXPECT_EQ(lift.wire_length->value(50.0), 12.0);
+  EXPECT_EQ(lift.wire_stiffness, 5.0e7);
+  EXPECT_EQ(lift.start, 10.0);
+  EXPECT_EQ(lift.duration, 20.0);
+  EXPECT_EQ(lift.release, 300.0);
+  // on board from its landing, at once
+  EXPECT_EQ(s.cargo[0].load.time, 300.0);
+  EXPECT_EQ(s.cargo[0].load.duration, 0.0);
+  const auto plan = buildLiftPlan(s);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->lifts.at(0).crane, 0);
+}
+
+TEST(LiftReader, QuayHookAndHoistingTimeFunction) {
+  const Scenario s = readScenarioFromString(
+      replaced(kIssueExample, "{crane: deck_crane, wire_length: 12.0",
+               "{crane: quay, hook: [0.0, 40.0, 30.0], wire_damping: 1.0e5, "
+               "pick_offset: [0.5, -0.5], wire_length: {type: ramp, start: 40, duration: 10, "
+               "from: 12, to: 8}"),
+      "case.yaml");
+  const LiftSpec& lift = *s.cargo[0].lift;
+  EXPECT_EQ(lift.crane, "quay");
+  EXPECT_EQ(lift.hook, Vector3(0.0, 40.0, 30.0));
+  EXPECT_EQ(lift.wire_damping, 1.0e5);
+  EXPECT_EQ(lift.pick_offset, Vector3(0.5, -0.5, 0.0));
+  EXPECT_EQ(lift.wire_length->value(50.0), 8.0);
+  EXPECT_EQ(buildLiftPlan(s)->lifts.at(0).crane, -1);
+}
+
+struct BadLift {
+  const char* name;
+  const char* from;
+  const char* to;
+  std::vector<std::string> expected;
+};
+
+// how ctest lists the parameter
+void PrintTo(const BadLift& bad, std::ostream* out) { *out << bad.name; }
+
+class LiftBadInput : public ::testing::TestWithParam<BadLift> {};
+
+TEST_P(LiftBadInput, IsAnErrorNamingFileKeyAndValue) {
+  const BadLift& bad = GetParam();
+  expectMentions(errorOf(replaced(kIssueExample, bad.from, bad.to)), bad.expected);
+}
+
+const BadLift kBadLifts[] = {
+    {"ZeroWireLength",
+     "wire_length: 12.0",
+     "wire_length: 0.0",
+     {"case.yaml:", "cargo[0].lift.wire_length = 0", "longer than 0 m"}},
+    {"WireHauledInToNothing",
+     "wire_length: 12.0",
+     "wire_length: {type: ramp, start: 50, duration: 10, from: 12, to: -1}",
+     {"case.yaml:", "cargo[0].lift.wire_length", "falls to -1 m"}},
+    {"ZeroStiffness",
+     "wire_stiffness: 5.0e7",
+     "wire_stiffness: 0",
+     {"case.yaml:", "cargo[0].lift.wire_stiffness = 0", "> 0"}},
+    {"NegativeStiffness",
+     "wire_stiffness: 5.0e7",
+     "wire_stiffness: -5.0e7",
+     {"cargo[0].lift.wire_stiffness = -5.0e7", "> 0"}},
+    {"UnknownCrane",
+     "crane: deck_crane",
+     "crane: jib",
+     {"case.yaml:", "cargo[0].lift.crane = jib", "no crane of that name", "deck_crane"}},
+    {"PedestalOutsideHull",
+     "pedestal: [0.0, 7.0, 12.0]",
+     "pedestal: [0.0, 12.0, 12.0]",
+     {"case.yaml:", "cranes[0].pedestal = [0.0, 12.0, 12.0]", "outside the hull", "|y| <= 10"}},
+    {"Overload",
+     "    mass: 40000.0\n",
+     "    mass: 40000.0\n    capacity: 100000.0\n",
+     {"case.yaml:", "cargo[0].mass = 150000.0", "heavier than the capacity", "allow_overload"}},
+    {"ReleaseBeforeHandOverEnds",
+     "release: 300.0",
+     "release: 25.0",
+     {"cargo[0].lift.release = 25.0", "> start + duration = 30 s"}},
+    {"LoadKeyWithLift",
+     "    lift: {",
+     "    load: {time: 1.0}\n    lift: {",
+     {"cargo[0].load", "a lifted item takes no 'load'"}},
+    {"HookInsideTheHull",
+     "{crane: deck_crane,",
+     "{crane: quay, hook: [10.0, 2.0, 1.0],",
+     {"case.yaml", "cargo[0].lift.hook = [10, 2, 1]", "inside the hull"}},
+    {"HookMissingOnTheQuay",
+     "{crane: deck_crane,",
+     "{crane: quay,",
+     {"case.yaml:", "cargo[0].lift", "missing required key 'hook'", "the quay's hook"}},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cases, LiftBadInput, ::testing::ValuesIn(kBadLifts),
+                         [](const ::testing::TestParamInfo<BadLift>& instance) {
+                           return std::string(instance.param.name);
+                         });
+
+TEST(LiftReader, OverloadIsAllowedWhenSaid) {
+  const std::string yaml = replaced(
+      replaced(kIssueExample, "    mass: 40000.0\n", "    mass: 40000.0\n    capacity: 1.0e5\n"),
+      "release: 300.0", "release: 300.0, allow_overload: true");
+  EXPECT_EQ(errorOf(yaml), "(no error)");
+}
+
+}  // namespace
+}  // namespace shipmotion
