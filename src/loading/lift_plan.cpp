@@ -31,8 +31,8 @@ Vector3 ShipCrane::calcCentreOfGravity(double t) const {
 }
 
 double SuspendedLoad::calcHoistShare(double t) const {
+  if (t >= end()) return 1.0;  // first: an instant hand-over at start has taken it all
   if (t <= start) return 0.0;
-  if (t >= end()) return 1.0;
   return (t - start) / duration;
 }
 

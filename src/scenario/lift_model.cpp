@@ -47,16 +47,6 @@ std::shared_ptr<const LiftPlan> buildLiftPlan(const Scenario& scenario) {
   return plan;
 }
 
-std::vector<std::string> calcLiftWarnings(const Scenario& scenario) {
-  std::vector<std::string> warnings;
-  for (const CraneSpec& crane : scenario.cranes) {
-    if (crane.mass > 0.0)
-      warnings.push_back("crane '" + crane.name + "': its own mass (" + formatNumber(crane.mass) +
-                         " kg) is not yet part of the loading condition");
-  }
-  return warnings;
-}
-
 void checkHooksOutsideHull(const Scenario& scenario, const LiftPlan& plan, const HullMesh& mesh,
                            const HullPose& start) {
   Vector3 low = Vector3::Constant(HUGE_VAL), high = Vector3::Constant(-HUGE_VAL);

@@ -17,9 +17,6 @@ namespace shipmotion {
 // the scenario has neither.
 std::shared_ptr<const LiftPlan> buildLiftPlan(const Scenario& scenario);
 
-// what the lift model leaves out, said plainly (for ScenarioModel::warnings).
-std::vector<std::string> calcLiftWarnings(const Scenario& scenario);
-
 // throws ScenarioError naming the file, cargo[i].lift.hook and the point when a quay's hook
 // lies inside the hull (its bounding box in B: exact for a box hull) at the start pose.
 void checkHooksOutsideHull(const Scenario& scenario, const LiftPlan& plan, const HullMesh& mesh,

@@ -15,6 +15,7 @@
 #include "src/hydrostatics/equilibrium.h"
 #include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
+#include "src/simulation/crane_body.h"
 
 namespace shipmotion {
 
@@ -266,11 +267,14 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   if (!plan->empty()) vm.cargo = plan;
   model.plan = plan;
   vm.lifts = buildLiftPlan(scenario);
-  for (const std::string& warning : calcLiftWarnings(scenario)) model.warnings.push_back(warning);
 
   // the loading condition at t = 0 and after all cargo is on board
   model.initial_loading = calcSupportedLoading(*plan, vm.lightship, 0.0, 0.0);
   model.final_loading = calcAllOnBoardLoading(*plan, vm.lightship, &model.all_on_board_time);
+  if (vm.lifts) {  // the cranes at their G at t = 0 and when the last item is on board
+    model.initial_loading = addCraneMasses(*vm.lifts, model.initial_loading, 0.0);
+    model.final_loading = addCraneMasses(*vm.lifts, model.final_loading, model.all_on_board_time);
+  }
 
   try {
     model.initial_table = computeHydrostaticTable(*vm.mesh, model.initial_loading, rho, g,

@@ -4,6 +4,7 @@
 
 #include "forces/hull_load_force.h"
 #include "forces/hydrostatic_force.h"
+#include "src/simulation/crane_body.h"
 
 namespace shipmotion {
 
@@ -101,6 +102,7 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(cargo_load_);
     setSlotMasses(0.0);
   }
+  if (model.lifts) addCraneBodies(*model.lifts, matter_, hull_);
   if (model.lifts && !model.lifts->lifts.empty()) {
     lifts_ = std::make_unique<LiftSystem>(*model.lifts, model.gravity, matter_, forces_, hull_,
                                           *vessel_force_);

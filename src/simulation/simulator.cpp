@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "forces/hydrostatic_force.h"
+#include "src/simulation/crane_body.h"
 
 namespace shipmotion {
 
@@ -67,6 +68,7 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
   const VesselModel& model = ship.getModel();
   row.mass =
       model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time) : model.lightship;
+  if (model.lifts) row.mass = addCraneMasses(*model.lifts, row.mass, row.time);
   row.draft_mid = draftAt(motion, 0.0);
   row.draft_fwd = draftAt(motion, context.x_fwd);
   row.draft_aft = draftAt(motion, context.x_aft);
