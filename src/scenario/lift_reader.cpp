@@ -2,6 +2,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "src/core/output_files.h"
 #include "src/scenario/input_checks.h"
@@ -143,6 +144,19 @@ void checkLiftCranes(const std::optional<InputNode>& cargo_node,
           .fail("no crane of that name in cranes (" +
                 (known.empty() ? std::string("none") : known) +
                 "); 'quay' hangs the load from a hook ashore");
+    // known defect: a prescribed boom that moves under a hanging load stops the integrator
+    // (the prescribed speed jumps at a kink of the time function); refused until fixed
+    for (const auto& [key, angle, input] :
+         {std::make_tuple("slew_deg", found->slew, found->slew_input),
+          std::make_tuple("luff_deg", found->luff, found->luff_input)}) {
+      const std::optional<TimeFunctionTerms> terms = decompose(*angle);
+      if (!terms || !terms->pieces.empty() || !terms->harmonics.empty())
+        lift_node.child("crane", "")
+            .fail(std::string("crane '") + found->name + "' has " + key + " = " + input +
+                  ", which changes in time; a load can hang only from a crane of constant "
+                  "slew_deg and luff_deg in this release (a moving boom under a load is not "
+                  "supported yet)");
+    }
     if (found->capacity > 0.0 && cargo[i].mass > found->capacity && !lift.allow_overload)
       cargo_node->element(i)
           .child("mass", "")

@@ -373,6 +373,14 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
     return hydrostatics.calcSubmerged(motion).volume > 0.0 ? "" : " (the hull is out of the water)";
   };
 
+  // the hull after a failed step: the integrator's state may be realized below Position
+  // (after an event's restart), so a realized copy is read, not the state itself
+  const auto failedMotion = [&]() {
+    SimTK::State failed = integrator->getState();
+    ship.getSystem().realize(failed, SimTK::Stage::Position);
+    return ship.getMotion(failed);
+  };
+
   // the step-collapse guard's window: total steps and time at its start
   long window_steps = 0;
   double window_time = 0.0;
@@ -527,7 +535,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
         throw InternalError(internalErrorMessage(ship, error.what()));
       }
       out << "the integrator failed at t = " << integrator->getTime()
-          << " s: " << oneLine(error.what()) << collapseHint(currentMotion());
+          << " s: " << oneLine(error.what()) << collapseHint(failedMotion());
       stop(StopReason::kIntegratorFailure, out.str());
       break;
     }
