@@ -13,7 +13,9 @@
 #include "forces/wind_load.h"
 #include "src/core/output_files.h"
 #include "src/hydrostatics/equilibrium.h"
+#include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
+#include "src/simulation/crane_body.h"
 
 namespace shipmotion {
 
@@ -293,10 +295,15 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   auto plan = std::make_shared<CargoPlan>(buildCargoPlan(scenario));
   if (!plan->empty()) vm.cargo = plan;
   model.plan = plan;
+  vm.lifts = buildLiftPlan(scenario);
 
   // the loading condition at t = 0 and after all cargo is on board
   model.initial_loading = calcSupportedLoading(*plan, vm.lightship, 0.0, 0.0);
   model.final_loading = calcAllOnBoardLoading(*plan, vm.lightship, &model.all_on_board_time);
+  if (vm.lifts) {  // the cranes at their G at t = 0 and when the last item is on board
+    model.initial_loading = addCraneMasses(*vm.lifts, model.initial_loading, 0.0);
+    model.final_loading = addCraneMasses(*vm.lifts, model.final_loading, model.all_on_board_time);
+  }
 
   try {
     model.initial_table = computeHydrostaticTable(*vm.mesh, model.initial_loading, rho, g,
@@ -449,6 +456,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   options.initial_pose.p_WBo = p_WG - options.initial_pose.R_WB * p_BG;
   options.initial_pose.p_WBo.z() += sim.initial_offset[2];
   addControllers(scenario, plan, &model);
+  if (vm.lifts) checkHooksOutsideHull(scenario, *vm.lifts, *vm.mesh, options.initial_pose);
   return model;
 }
 

@@ -4,6 +4,7 @@
 
 #include "forces/hull_load_force.h"
 #include "forces/hydrostatic_force.h"
+#include "src/simulation/crane_body.h"
 
 namespace shipmotion {
 
@@ -133,6 +134,11 @@ ShipSystem::ShipSystem(const VesselModel& model)
     controller_states_ = new ControllerStateHolder(forces_, model.control->getStateSize());
     controller_states_handle_ = SimTK::Force::Custom(forces_, controller_states_);
   }
+  if (model.lifts) addCraneBodies(*model.lifts, matter_, hull_);
+  if (model.lifts && !model.lifts->lifts.empty()) {
+    lifts_ = std::make_unique<LiftSystem>(*model.lifts, model.gravity, matter_, forces_, hull_,
+                                          *vessel_force_);
+  }
   system_.realizeTopology();
 }
 
@@ -160,8 +166,8 @@ void ShipSystem::setSlotMasses(double t) {
 }
 
 SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {
-  if (!cargo_load_) return state;
-  setSlotMasses(state.getTime());
+  if (!cargo_load_ && !lifts_) return state;
+  if (cargo_load_) setSlotMasses(state.getTime());
   system_.realizeTopology();
   return carryState(state);
 }
@@ -173,6 +179,7 @@ SimTK::State ShipSystem::carryState(const SimTK::State& state) const {
   carried.updU() = state.getU();
   carried.updZ() = state.getZ();
   if (controller_states_) controller_states_->set(carried, controller_states_->get(state));
+  if (lifts_) lifts_->applyPhase(carried);
   system_.realize(carried, SimTK::Stage::Velocity);
   return carried;
 }
@@ -181,6 +188,7 @@ SimTK::State ShipSystem::makeState(const HullPose& pose, const Vector6& nu) cons
   SimTK::State state = system_.getDefaultState();
   const SimTK::Rotation R_WB = toSimTKRotation(pose.R_WB);
   hull_.setQToFitTransform(state, SimTK::Transform(R_WB, toSimTK(pose.p_WBo)));
+  if (lifts_) lifts_->placeLoads(system_, state);
   system_.realize(state, SimTK::Stage::Position);
   const SimTK::SpatialVec speeds = freeSpeedsFromNu(nu, R_WB);
   hull_.setUToFitAngularVelocity(state, speeds[0]);

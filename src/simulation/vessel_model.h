@@ -11,6 +11,7 @@
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
 #include "src/simulation/control_system.h"
+#include "src/loading/lift_plan.h"
 
 namespace shipmotion {
 
@@ -28,6 +29,9 @@ struct VesselModel {
   // controllers in the loop and their actuators (control_system.h); may be null (none).
   // Their moment and force actuators are among `loads`; their pumps act through `cargo`.
   std::shared_ptr<ControlSystem> control;
+  // cranes and lifts on wires (issue 12); may be null. A lifted item is also in `cargo`,
+  // on board from its release
+  std::shared_ptr<const LiftPlan> lifts;
 };
 
 }  // namespace shipmotion
