@@ -63,7 +63,7 @@ struct OutputRow {
   // per controller: measured value, setpoint, command, saturated (0/1) as held at `time`
   // (ControlSystem::getRowValues); empty without controllers
   std::vector<double> control;
-  std::vector<WireReading> wires;        // one per lift (issue 12), in the lift plan's order
+  std::vector<WireReading> wires;  // one per lift (issue 12), in the lift plan's order
 };
 
 // the largest magnitude of a quantity and when it occurred (value keeps its sign)

@@ -10,8 +10,8 @@
 #include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
-#include "src/simulation/control_system.h"
 #include "src/loading/lift_plan.h"
+#include "src/simulation/control_system.h"
 
 namespace shipmotion {
 
