@@ -315,7 +315,11 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   // the controllers at t = 0: a fresh start (flows zero), then their first sample
   const auto handleControl = [&](SimTK::State& s) {
     std::vector<double> values = ship.getControllerStates(s);
-    control->handleEvent(s.getTime(), makeRow(context, ship.getMotion(s), nullptr), &values);
+    // the sampled row needs every body's coordinates (a hanging load's wire is a signal too)
+    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
+    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
+    control->handleEvent(s.getTime(), makeRow(context, ship.getMotion(s), nullptr, &q, &u),
+                         &values);
     ship.setControllerStates(s, values);
     ship.getSystem().realize(s, SimTK::Stage::Velocity);
     ++result.control_samples;

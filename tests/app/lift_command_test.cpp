@@ -3,6 +3,7 @@
 // exits 2 and writes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -51,6 +52,39 @@ TEST(LiftCommand, RunWritesTheWireAndCraneColumns) {
     EXPECT_NE(std::find(columns.begin(), columns.end(), column), columns.end()) << column;
   }
   EXPECT_EQ(table.getRowCount(), 21u);
+}
+
+// a controller beside a hanging load: each sample's row carries every body's coordinates (the
+// merge of lifts and controllers once sampled a row without the load's and crashed)
+TEST(LiftCommand, AControllerRunsBesideAHangingLoad) {
+  std::string text = kQuayLift;
+  text.insert(text.find("simulation:"), R"(controllers:
+  - name: watch
+    signal: roll_deg
+    setpoint: 0.0
+    law: {type: pid, kp: 0.0}
+    actuator: {type: moment, axis: roll, max_moment: 1.0}
+    sample_period: 0.5
+)");
+  const std::string dir = testing::freshTestDir("lift_control").string();
+  const auto r = cli({"run", writeScenario("lift_control", text), "--out", dir, "--no-report"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CsvTable table = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
+  const auto column = [&](const std::string& name) {
+    const auto& columns = table.getColumns();
+    return static_cast<size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const size_t measured = column("watch_measured"), roll = column("roll_deg");
+  const size_t tension = column("module_wire_tension_N");
+  ASSERT_LT(std::max({measured, roll, tension}), table.getColumns().size());
+  // rows fall on the samples, which are taken before the row: the law saw the row's heel
+  for (size_t i = 0; i < table.getRowCount(); ++i) {
+    EXPECT_DOUBLE_EQ(std::stod(table.getRow(i)[measured]), std::stod(table.getRow(i)[roll]))
+        << "row " << i;
+  }
+  // hanging at rest between the end of the hand-over (3 s) and the release (8 s): m g
+  const double weight = 150000.0 * 9.81;
+  EXPECT_NEAR(std::stod(table.getRow(14)[tension]), weight, 1e-3 * weight);
 }
 
 TEST(LiftCommand, BadLiftExitsTwoAndWritesNothing) {
