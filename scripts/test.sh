@@ -13,8 +13,10 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   BUILD_DIR="$SHIPMOTION_ROOT/build-asan" \
     CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_SANITIZE=ON -DSHIPMOTION_WERROR=OFF -DSHIPMOTION_BENCH=OFF" \
     source "$here/setup.sh"
-  # leaks inside Simbody's own libraries are suppressed (tests/lsan.supp); ours are errors
-  LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs"
+  # leaks inside Simbody's own libraries are suppressed (tests/lsan.supp); ours are errors.
+  # The browser test (label browser) checks the pages in Chromium, not memory: the report's
+  # C++ side runs under the sanitizers in the output tests, so the pass skips its slow demo.
+  LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs" -LE browser
   # parallel sweeps under ThreadSanitizer: only the command and the sweep test are built
   # (a data race is an error: halt_on_error, exit code 66)
   BUILD_DIR="$SHIPMOTION_ROOT/build-tsan" BUILD_TARGET=shipmotion_cli \
