@@ -54,10 +54,12 @@ set_tests_properties(Layering.NoIncludePointsUp PROPERTIES LABELS unit)
 
 # The browser test: the demo's report.html and replay.html in headless Chromium
 # (tests/browser/check_pages.py; skipped deliberately when chromium is not installed).
-# 10 plots: roll, heave and pitch with their early-time plots, GZ, drafts, GM, mass.
+# 10 plots: roll, heave and pitch with their early-time plots, GZ, drafts, GM, mass. Then
+# the replay of scenarios/crane_lift.yaml: the crane, the wire, the hanging load, the sea.
 add_test(NAME Browser.ReportAndReplayDrawWithoutErrors
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_pages.py
-                 $<TARGET_FILE:shipmotion_cli> ${CMAKE_BINARY_DIR}/browser 10)
+                 $<TARGET_FILE:shipmotion_cli> ${CMAKE_BINARY_DIR}/browser 10
+                 ${PROJECT_SOURCE_DIR}/scenarios/crane_lift.yaml)
 set_tests_properties(Browser.ReportAndReplayDrawWithoutErrors PROPERTIES
                      LABELS browser SKIP_REGULAR_EXPRESSION "${SHIPMOTION_SKIP_REGEX}"
                      TIMEOUT 600)

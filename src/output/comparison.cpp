@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "src/output/report_format.h"
+
 namespace shipmotion {
 
 namespace {
@@ -264,8 +266,8 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
     segment.stiffness << 0.0, 0.0, table.C33, table.C44, table.C55, 0.0;
     if (!(table.C44 > 0.0) || !(table.C55 > 0.0)) {
       throw std::invalid_argument(
-          "model B needs GM_T > 0 and GM_L > 0; at t = " + std::to_string(start) +
-          " s GM_T = " + std::to_string(table.GM_T) + " m");
+          "model B needs GM_T > 0 and GM_L > 0; at t = " + formatTime(start) +
+          " s GM_T = " + formatLength(table.GM_T) + " m");
     }
     // the start's offset x0 enters as the forcing -C x0 on y = x - x0 (zero initial state)
     const int offset_dof[3] = {kRoll, kPitch, kHeave};

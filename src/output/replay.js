@@ -34,7 +34,7 @@
   body.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 20),
                                   new THREE.LineBasicMaterial({color: 0x5a1a12})));
 
-  var cargo = D.cargo.map(function (c) {
+  var cargo = D.cargo.filter(function (c) { return c.lift < 0; }).map(function (c) {
     var m = new THREE.Mesh(new THREE.BoxGeometry(c.size[0], c.size[1], c.size[2]),
                            new THREE.MeshLambertMaterial({color: 0xe69f00}));
     body.add(m);
@@ -56,24 +56,78 @@
     return {spec: k, water: water};
   });
 
-  // water: a plane of 3 hull lengths, moving with the regular wave when there is one
+  // the ship's cranes (B): a pedestal from the deck to the boom's heel, the boom to its tip;
+  // the lifts: the load hangs on its wire from the boom tip or the quay's hook (W), held
+  // where it was picked up until the hand-over ends, then swinging as the run's rows say,
+  // and on board in its place from its release. Drawn on layer 1 (crane), 2 (wire), 3 (load)
+  // too, for the self-check's pixel counts.
+  var CRANE = 0xf0e442, deck = box.max.z;
+  function onLayer(object, layer) { object.layers.enable(layer); return object; }
+  var cranes = D.cranes.map(function (c) {
+    var r = Math.max(0.25, 0.012 * Math.hypot(c.tip[0] - c.pedestal[0], c.tip[1] - c.pedestal[1],
+                                              c.tip[2] - c.pedestal[2]));
+    var material = new THREE.MeshLambertMaterial({color: CRANE});
+    var height = Math.max(0.5, c.pedestal[2] - deck);
+    var pedestal = onLayer(new THREE.Mesh(new THREE.CylinderGeometry(2 * r, 2.4 * r, height, 16),
+                                          material), 1);
+    pedestal.rotation.x = Math.PI / 2;  // the cylinder's axis (y) to z_B
+    pedestal.position.set(c.pedestal[0], c.pedestal[1], c.pedestal[2] - height / 2);
+    body.add(pedestal);
+    var boom = onLayer(new THREE.Mesh(new THREE.CylinderGeometry(0.7 * r, r, 1, 12), material), 1);
+    body.add(boom);
+    return {spec: c, boom: boom};
+  });
+  var lifts = D.lifts.map(function (l) {
+    var c = D.cargo[l.item];
+    var hanging = onLayer(new THREE.Mesh(new THREE.BoxGeometry(c.size[0], c.size[1], c.size[2]),
+                                         new THREE.MeshLambertMaterial({color: 0xe69f00})), 3);
+    scene.add(hanging);
+    var landed = new THREE.Mesh(hanging.geometry, hanging.material);
+    landed.position.set(c.p[0], c.p[1], c.p[2]);
+    body.add(landed);
+    var wire = onLayer(new THREE.Line(new THREE.BufferGeometry().setFromPoints(
+        [new THREE.Vector3(), new THREE.Vector3()]), new THREE.LineBasicMaterial({color: 0x222222})), 2);
+    scene.add(wire);
+    var hook = onLayer(new THREE.Mesh(new THREE.SphereGeometry(0.5, 12, 8),
+                                      new THREE.MeshLambertMaterial({color: 0x333333})), 2);
+    scene.add(hook);
+    return {spec: l, size: c.size, hanging: hanging, landed: landed, wire: wire, hook: hook};
+  });
+
+  // water: a plane of 3 hull lengths, 121 x 121 vertices, moved by the incident wave's
+  // components (at most 32, the largest; src/output/replay_data.h): as src/waves/wave_field.h,
+  // zeta = r(t) sum a cos(kx x + ky y - omega t + phase), r the ramp-in factor
   var extent = 3 * Math.max(size.x, size.y), cells = 120;
   var waterGeometry = new THREE.PlaneGeometry(extent, extent, cells, cells);
   var water = new THREE.Mesh(waterGeometry, new THREE.MeshLambertMaterial(
       {color: 0x3d7ea6, transparent: true, opacity: 0.55, side: THREE.DoubleSide}));
   scene.add(water);
-  var waves = D.waves, k_wave = 0, omega = 0;
-  if (waves.type === 'regular') {
-    omega = 2 * Math.PI / waves.period;
-    // dispersion omega^2 = g k tanh(k h), solved by fixed-point iteration (deep: h = 0)
-    k_wave = omega * omega / waves.gravity;
-    if (waves.depth > 0)
-      for (var it = 0; it < 50; ++it) k_wave = omega * omega / (waves.gravity * Math.tanh(k_wave * waves.depth));
+  var waves = D.waves, waveTerms = waves.components;
+  function rampFactor(t) {
+    var tr = waves.ramp_time || 0;
+    if (tr <= 0) return 1;
+    return t <= 0 ? 0 : t >= tr ? 1 : 0.5 * (1 - Math.cos(Math.PI * t / tr));
   }
-  document.getElementById('water-note').textContent =
-      waves.type === 'regular' ? 'Water: the incident regular wave (amplitude ' + waves.amplitude +
-      ' m, period ' + waves.period + ' s).' : waves.type === 'calm' ? 'Water: calm.' :
-      'Water: drawn calm; the irregular sea of the run is not drawn.';
+  // the elevation (m) at (x, y) of W at time t, from the drawn components
+  function elevation(x, y, t) {
+    var zeta = 0;
+    for (var j = 0; j < waveTerms.length; ++j) {
+      var c = waveTerms[j];
+      zeta += c[0] * Math.cos(c[2] * x + c[3] * y - c[1] * t + c[4]);
+    }
+    return rampFactor(t) * zeta;
+  }
+  function waterNote() {
+    if (waves.type === 'calm') return 'Water: calm.';
+    var what = waves.type === 'regular' ? 'the incident regular wave (amplitude ' +
+        fix(waves.amplitude, 3) + ' m, period ' + fix(waves.period, 2) + ' s)' :
+        'the incident ' + waves.type + ' sea (Hs = ' + fix(waves.Hs, 3) + ' m, Tp = ' +
+        fix(waves.Tp, 2) + ' s)';
+    var drawn = waveTerms.length < waves.components_total ? '; its ' + waveTerms.length +
+        ' largest of ' + waves.components_total + ' components are drawn (the others\' ' +
+        'amplitudes sum to ' + fix(waves.dropped_amplitude, 3) + ' m)' : '';
+    return 'Water: ' + what + drawn + '.';
+  }
 
   var camera = new THREE.PerspectiveCamera(35, view.clientWidth / view.clientHeight, 0.5, 20 * extent);
   camera.up.set(0, 0, 1);
@@ -103,15 +157,29 @@
     draw();
   }, {passive: false});
 
-  // the frame at time t, interpolated linearly between rows
-  function sample(arr, t) {
+  // where t falls among the frames: frame lo, the next frame hi and the share s of the way
+  function locate(t) {
+    if (t <= F.t[0]) return {lo: 0, hi: 0, s: 0};
+    if (t >= t_end) return {lo: n - 1, hi: n - 1, s: 0};
     var lo = 0, hi = n - 1;
-    if (t <= F.t[0]) return arr[0];
-    if (t >= t_end) return arr[n - 1];
     while (hi - lo > 1) { var mid = (lo + hi) >> 1; if (F.t[mid] <= t) lo = mid; else hi = mid; }
-    var s = (t - F.t[lo]) / (F.t[hi] - F.t[lo]);
-    return arr[lo] + s * (arr[hi] - arr[lo]);
+    return {lo: lo, hi: hi, s: (t - F.t[lo]) / (F.t[hi] - F.t[lo])};
   }
+  // a per-frame value at time t, interpolated linearly between frames
+  function sample(arr, t) {
+    var at = locate(t);
+    return arr[at.lo] + at.s * (arr[at.hi] - arr[at.lo]);
+  }
+  // a per-frame 3-vector (x y z interleaved) at t; with `until`, frames at or after it are
+  // not used (a landed lift's wire readings are zero: the hanging place is held up to it)
+  function sample3(arr, t, until) {
+    var at = locate(t);
+    if (until !== undefined && F.t[at.hi] >= until) at.hi = at.lo, at.s = 0;
+    return new THREE.Vector3(arr[3 * at.lo] + at.s * (arr[3 * at.hi] - arr[3 * at.lo]),
+                             arr[3 * at.lo + 1] + at.s * (arr[3 * at.hi + 1] - arr[3 * at.lo + 1]),
+                             arr[3 * at.lo + 2] + at.s * (arr[3 * at.hi + 2] - arr[3 * at.lo + 2]));
+  }
+
   // the share of an item's weight the hull carries: 0 -> 1 over the load hand-over
   function supported(c, t) {
     var f = t < c.load[0] ? -1 : c.load[1] > 0 ? Math.min(1, (t - c.load[0]) / c.load[1]) : 1;
@@ -150,6 +218,36 @@
         c.wire.geometry.setFromPoints([top, hook]);
       }
     });
+    var tips = cranes.map(function (c) {
+      var tip = sample3(c.spec.tip, t), heel = new THREE.Vector3().fromArray(c.spec.pedestal);
+      var along = tip.clone().sub(heel), length = along.length();
+      c.boom.position.copy(heel).addScaledVector(along, 0.5);
+      c.boom.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), along.normalize());
+      c.boom.scale.set(1, length, 1);
+      return body.localToWorld(tip.clone());
+    });
+    var shift = new THREE.Vector3(px, py, 0);
+    lifts.forEach(function (l) {
+      var s = l.spec, landed = t >= s.release;
+      l.landed.visible = landed;
+      l.hanging.visible = l.wire.visible = l.hook.visible = !landed;
+      if (landed) return;
+      var hookW = sample3(s.hook, t, s.release), loadW = sample3(s.load, t, s.release);
+      // the hook as drawn: a boom tip moves with the (exaggerated) hull; the load hangs from
+      // it as the run's wire says; a held load rests where it was picked up
+      var hook = s.crane >= 0 ? tips[s.crane] : hookW.clone().sub(shift);
+      var load = s.crane >= 0 && t >= s.end ? hook.clone().add(loadW.clone().sub(hookW))
+                                            : loadW.clone().sub(shift);
+      if (t >= s.end) ++onHook;
+      l.hanging.position.copy(load);
+      l.hanging.rotation.set(0, 0, yaw);
+      l.hook.position.copy(hook);
+      var top = load.clone();
+      top.z += l.size[2] / 2;
+      l.wire.geometry.setFromPoints([hook, top]);
+      l.wire.material.color.set(sample(s.slack, t) > 0.5 ? 0x999999 : 0x222222);
+      l.drawn = {hook: hook, load: load};
+    });
     tanks.forEach(function (k) {
       var v = sample(k.spec.volume, t), a = k.spec.size[0] * k.spec.size[1];
       var h = Math.max(1e-3, v / a);
@@ -157,13 +255,9 @@
       k.water.scale.set(1, 1, h);
       k.water.position.set(k.spec.centre[0], k.spec.centre[1], k.spec.centre[2] - k.spec.size[2] / 2 + h / 2);
     });
-    if (waves.type === 'regular') {
-      var pos = waterGeometry.attributes.position, kx = k_wave * Math.cos(waves.heading),
-          ky = k_wave * Math.sin(waves.heading);
-      for (var i = 0; i < pos.count; ++i) {
-        var wx = pos.getX(i) + px, wy = pos.getY(i) + py;
-        pos.setZ(i, waves.amplitude * Math.cos(omega * t - kx * wx - ky * wy + waves.phase));
-      }
+    if (waveTerms.length) {
+      var pos = waterGeometry.attributes.position;
+      for (var i = 0; i < pos.count; ++i) pos.setZ(i, elevation(pos.getX(i) + px, pos.getY(i) + py, t));
       pos.needsUpdate = true;
       waterGeometry.computeVertexNormals();
     }
@@ -219,15 +313,55 @@
       if (px[i] > 110 && px[i] > 1.6 * px[i + 1] && px[i] > 1.6 * px[i + 2]) ++count;
     return count;
   }
+  // pixels that differ from the background when the camera sees only `layer`
+  function layerPixels(layer) {
+    camera.layers.set(layer);
+    renderer.render(scene, camera);
+    camera.layers.set(0);
+    var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    var px = new Uint8Array(4 * w * h), count = 0, bg = scene.background;
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    for (var i = 0; i < px.length; i += 4)
+      if (Math.abs(px[i] - 255 * bg.r) + Math.abs(px[i + 1] - 255 * bg.g) +
+          Math.abs(px[i + 2] - 255 * bg.b) > 40) ++count;
+    draw();
+    return count;
+  }
+  var check = {page: 'replay', frames: n, errors: window.shipmotionErrors,
+               cranes: cranes.length, lifts: lifts.length};
   seek(t_end);
-  var end = hullPixels();
+  check.hull_pixels_end = hullPixels();
   seek(F.t[0]);
-  var start = hullPixels();
+  check.hull_pixels_start = hullPixels();
+  // the first lift mid-way between the end of its hand-over and its release, at a frame:
+  // what is drawn there, in pixels, and where (drawn at angles x1, as the run says)
+  if (lifts.length) {
+    var l = lifts[0], k = locate(0.5 * (l.spec.end + l.spec.release)).lo, was = exaggerate.value;
+    exaggerate.value = '1';
+    seek(F.t[k]);
+    var hookB = body.worldToLocal(l.drawn.hook.clone());
+    check.hang = {t: F.t[k], item: D.cargo[l.spec.item].name,
+                  crane: l.spec.crane >= 0 ? D.cranes[l.spec.crane].name : null,
+                  crane_pixels: cranes.length ? layerPixels(1) : 0, wire_pixels: layerPixels(2),
+                  load_pixels: layerPixels(3),
+                  offset: [l.drawn.load.x - l.drawn.hook.x, l.drawn.load.y - l.drawn.hook.y],
+                  hook_in_B: [hookB.x, hookB.y, hookB.z]};
+    exaggerate.value = was;
+    seek(F.t[0]);
+  }
+  // the drawn sea at the hull's place (Bo's x, y) at a few frames, for timeseries.csv's
+  // wave_elevation_m; dropped_amplitude bounds what the components not drawn can add
+  check.waves = {type: waves.type, drawn: waveTerms.length, total: waves.components_total,
+                 dropped_amplitude: waves.dropped_amplitude || 0, at_hull: []};
+  for (var q = 0; q < 5 && waveTerms.length; ++q) {
+    var f = Math.round(q * (n - 1) / 4);
+    check.waves.at_hull.push([F.t[f], elevation(F.x[f], F.y[f], F.t[f])]);
+  }
+  document.getElementById('water-note').textContent = waterNote();
   var pre = document.createElement('pre');
   pre.id = 'shipmotion-selfcheck';
   pre.hidden = true;
-  pre.textContent = JSON.stringify({page: 'replay', frames: n, hull_pixels_start: start,
-                                    hull_pixels_end: end, errors: window.shipmotionErrors});
+  pre.textContent = JSON.stringify(check);
   document.body.appendChild(pre);
   // replay.html#t=130 opens at t = 130 s, #t=end at the end
   var hash = /#t=([0-9.]+|end)$/.exec(location.hash);

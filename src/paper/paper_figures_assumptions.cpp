@@ -22,7 +22,7 @@ ReportText assumptionsText(const PaperStudyAssumptions& a, const PaperSimulation
       "the box below the calm water plane, the cargo as a body placed on deck at t = 0, the "
       "constant heeling moment about x_B, added mass and linear damping about G. Figs. 1-3 "
       "read theta at t* = " +
-          fmt(a.t_star) + " s; model C is run on every " + std::to_string(s.grid_stride) +
+          secs(a.t_star) + " s; model C is run on every " + std::to_string(s.grid_stride) +
           "th grid point (and the last) of each curve.",
       false};
 }
@@ -34,32 +34,33 @@ void addVesselRows(const PaperStudyAssumptions& a, const PaperSimulationAssumpti
   const double L_xx0 = lightshipRollInertia(a, makeStudyCase(a));
   // GM_T = KB + BM - KG of the box: T / 2 + B^2 / (12 T) - KG
   const double GM_T = a.T / 2 + a.B * a.B / (12 * a.T) - a.KG;
-  k.rows.emplace_back("paper: V, rho, M_kr, P",
-                      "1.0e5 m^3, 1025 kg/m^3, 5.0e5 N m, 20 / 50 / 80 t");
-  k.rows.emplace_back("t* (Figs. 1-3)", fmt(a.t_star) + " s, inside the roll period " +
-                                            fmt(roll.period) +
+  k.rows.emplace_back("paper: V, rho, M_kr, P", sig(1.0e5) + " m^3, " + sig(1025.0) + " kg/m^3, " +
+                                                    sig(5.0e5) + " N m, " + tonnes(20e3) + " / " +
+                                                    tonnes(50e3) + " / " + tonnes(80e3) + " t");
+  k.rows.emplace_back("t* (Figs. 1-3)", secs(a.t_star) + " s, inside the roll period " +
+                                            secs(roll.period) +
                                             " s (model A is the early-time asymptote)");
-  k.rows.emplace_back("hull", "box L x B x D = " + fmt(L, 4) + " x " + fmt(a.B) + " x " +
-                                  fmt(s.D, 5) + " m at T = " + fmt(a.T) +
+  k.rows.emplace_back("hull", "box L x B x D = " + len(L) + " x " + len(a.B) + " x " + len(s.D) +
+                                  " m at T = " + len(a.T) +
                                   " m (L = V / (B T); Fig. 2 varies L with V)");
   k.rows.emplace_back("lightship",
-                      "m = rho V (floats at T before the cargo arrives), KG = " + fmt(a.KG) +
-                          " m, G at midship on the centreline, GM_T = " + fmt(GM_T, 3) + " m");
-  k.rows.emplace_back("radii of gyration", "k_xx = " + fmt(a.k_xx_over_B) +
-                                               " B, k_yy = k_zz = " + fmt(a.k_yy_over_L) +
-                                               " L; L_xx0 = " + fmt(L_xx0) + " kg m^2");
+                      "m = rho V (floats at T before the cargo arrives), KG = " + len(a.KG) +
+                          " m, G at midship on the centreline, GM_T = " + len(GM_T) + " m");
+  k.rows.emplace_back("radii of gyration", "k_xx = " + sig(a.k_xx_over_B) +
+                                               " B, k_yy = k_zz = " + sig(a.k_yy_over_L) +
+                                               " L; L_xx0 = " + sig(L_xx0) + " kg m^2");
   k.rows.emplace_back("added inertia",
-                      "L_x = " + fmt(a.added_inertia_fraction) +
-                          " L_xx; m_y = m_z = " + fmt(a.added_mass_fraction) +
-                          " m, m_x = 0.05 m, L_y = L_z = " + fmt(a.added_mass_fraction) +
+                      "L_x = " + sig(a.added_inertia_fraction) +
+                          " L_xx; m_y = m_z = " + sig(a.added_mass_fraction) +
+                          " m, m_x = 0.05 m, L_y = L_z = " + sig(a.added_mass_fraction) +
                           " L_yy (B: fractions of the loaded inertia; C: diagonal about G)");
   k.rows.emplace_back(
       "cargo",
-      "P landed at once at t = 0 at (x, y, z) = (" + fmt(a.p_BC.x()) + ", " + fmt(a.p_BC.y()) +
-          ", " + fmt(a.p_BC.z()) +
+      "P landed at once at t = 0 at (x, y, z) = (" + len(a.p_BC.x()) + ", " + len(a.p_BC.y()) +
+          ", " + len(a.p_BC.z()) +
           ") m in B: 10 m to starboard (its heel adds to M_kr), 20 m aft, 15 m above keel; "
           "a point mass in A and B, a " +
-          fmt(s.cargo_size.x()) + " x " + fmt(s.cargo_size.y()) + " x " + fmt(s.cargo_size.z()) +
+          len(s.cargo_size.x()) + " x " + len(s.cargo_size.y()) + " x " + len(s.cargo_size.z()) +
           " m block standing on the deck in C");
 }
 
@@ -67,22 +68,23 @@ void addVesselRows(const PaperStudyAssumptions& a, const PaperSimulationAssumpti
 void addModelRows(const PaperStudyAssumptions& a, const PaperSimulationAssumptions& s,
                   const PaperFiguresResult& r, ReportKeyValues& k) {
   k.rows.emplace_back("restoring lever x1 in eq. (3)",
-                      fmt(a.x1) + " m (upright start), held constant");
+                      len(a.x1) + " m (upright start), held constant");
   k.rows.emplace_back("Fig. 2 reading", a.inertia_from_displacement
                                             ? "m = rho V and L_xx = m k_xx^2 grow with V and rho "
                                               "(also shown: A as written with m, L_xx fixed)"
                                             : "m and L_xx fixed");
-  k.rows.emplace_back("damping", "roll zeta = " + fmt(a.roll_damping_ratio) +
-                                     ", heave and pitch zeta = " + fmt(a.heave_damping_ratio) +
+  k.rows.emplace_back("damping", "roll zeta = " + sig(a.roll_damping_ratio) +
+                                     ", heave and pitch zeta = " + sig(a.heave_damping_ratio) +
                                      " (B; C uses the same coefficients b = 2 zeta sqrt(C (M + "
                                      "A)) about G); none in surge, sway, yaw; none in A");
-  k.rows.emplace_back("model C integration",
-                      s.integrator + ", relative accuracy " + fmt(s.accuracy) + "; Fig. 4 over " +
-                          fmt(s.fig4_duration) + " s every " + fmt(s.fig4_output_interval) + " s");
+  k.rows.emplace_back("model C integration", s.integrator + ", relative accuracy " +
+                                                 sig(s.accuracy) + "; Fig. 4 over " +
+                                                 secs(s.fig4_duration) + " s every " +
+                                                 secs(s.fig4_output_interval) + " s");
   k.rows.emplace_back("signs (PHYSICS.md 1)",
                       "z up, positive roll starboard down, positive pitch bow down");
   k.rows.emplace_back("model C runs",
-                      std::to_string(r.simulations) + " in " + fmt(r.wall_time, 3) + " s");
+                      std::to_string(r.simulations) + " in " + secs(r.wall_time) + " s");
 }
 
 }  // namespace

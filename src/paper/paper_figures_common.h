@@ -1,12 +1,12 @@
 // Private to src/paper/paper_figures*.cpp: the lightship values of a case and the number
-// formatting that the report and the error messages share.
+// formatting of the report.
 #pragma once
 
-#include <cstdio>
 #include <limits>
 #include <string>
 
 #include "src/core/conventions.h"
+#include "src/output/report_format.h"
 #include "src/paper/paper_figures.h"
 
 namespace shipmotion {
@@ -23,15 +23,14 @@ inline double lightshipRollInertia(const PaperStudyAssumptions& a, const PaperCa
   return c.L_xx.value_or(lightshipMass(c) * k_xx * k_xx);
 }
 
-// value with `digits` significant digits (%g)
-inline std::string fmt(double value, int digits = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  return buffer;
-}
-
-// an angle given in rad, printed in degrees
-inline std::string deg(double rad, int digits = 4) { return fmt(radToDeg(rad), digits) + " deg"; }
+// the report's numbers, as the run report prints them (src/output/report_format.h), by kind:
+// lengths (m), times (s), masses (kg, printed in t), angles (rad, printed in deg) and the
+// quantities whose size varies over decades (moments, inertias, coefficients, ratios)
+inline std::string len(double metres) { return formatLength(metres); }
+inline std::string secs(double seconds) { return formatTime(seconds); }
+inline std::string tonnes(double kg) { return formatMassTonnes(1e-3 * kg); }
+inline std::string sig(double value) { return formatSignificant(value); }
+inline std::string deg(double rad) { return formatAngle(radToDeg(rad)) + " deg"; }
 
 }  // namespace paper_figures_detail
 }  // namespace shipmotion

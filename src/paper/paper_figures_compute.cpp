@@ -3,6 +3,7 @@
 #include "src/paper/paper_figures.h"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,8 +14,14 @@ namespace shipmotion {
 
 namespace {
 
-using paper_figures_detail::fmt;
 using paper_figures_detail::kNaN;
+
+// a bad value as given, in an error message (%g: not rounded to the report's decimals)
+std::string asGiven(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
 
 void checkSimulationAssumptions(const PaperSimulationAssumptions& s) {
   if (s.grid_stride < 1) {
@@ -22,8 +29,8 @@ void checkSimulationAssumptions(const PaperSimulationAssumptions& s) {
                                 " is invalid; valid range: >= 1");
   }
   if (!(s.fig4_duration > 0.0) || !(s.fig4_output_interval > 0.0)) {
-    throw std::invalid_argument("paper figures: fig4_duration = " + fmt(s.fig4_duration) +
-                                " s and fig4_output_interval = " + fmt(s.fig4_output_interval) +
+    throw std::invalid_argument("paper figures: fig4_duration = " + asGiven(s.fig4_duration) +
+                                " s and fig4_output_interval = " + asGiven(s.fig4_output_interval) +
                                 " s must both be > 0");
   }
 }

@@ -30,15 +30,14 @@ double percentAbove(double value, double reference) { return 100.0 * (value / re
 // the figure's curves as plot series: A and B on the full grid, C on its reduced grid
 ReportPlot figurePlot(const std::string& title, const std::string& x_label,
                       const PaperFigure& figure, const std::string& curve_label,
-                      double parameter_scale, const std::string& parameter_unit) {
+                      std::string (*parameter)(double)) {
   ReportPlot plot;
   plot.title = title;
   plot.x_label = x_label;
   plot.y_label = "theta at t* (deg)";
   for (size_t i = 0; i < figure.study.curves.size(); ++i) {
     const StudyCurve& curve = figure.study.curves[i];
-    const std::string tag =
-        curve_label + " = " + fmt(curve.parameter * parameter_scale, 4) + parameter_unit;
+    const std::string tag = curve_label + " = " + parameter(curve.parameter);
     PlotSeries a{"A, " + tag, {}, {}}, b{"B, " + tag, {}, {}}, c{"C, " + tag, {}, {}};
     PlotSeries written{"A as written, " + tag, {}, {}};
     for (size_t k = 0; k < curve.x.size(); ++k) {
@@ -70,18 +69,19 @@ std::vector<std::string> pointRow(const std::string& label, const PaperFigure& f
   const StudyCurve& curve = figure.study.curves[i];
   const double c = figure.theta_c[i][k];
   return {label,
-          deg(curve.theta_a[k]),
-          deg(curve.theta_b[k]),
-          deg(c),
-          fmt(percentAbove(c, curve.theta_a[k]), 3) + " %",
-          fmt(percentAbove(c, curve.theta_b[k]), 3) + " %"};
+          formatAngle(radToDeg(curve.theta_a[k])),
+          formatAngle(radToDeg(curve.theta_b[k])),
+          formatAngle(radToDeg(c)),
+          sig(percentAbove(c, curve.theta_a[k])),
+          sig(percentAbove(c, curve.theta_b[k]))};
 }
 
 // the three models at point k of every curve; label(i) names curve i's row
 template <class Label>
 ReportTable pointTable(const PaperFigure& figure, size_t k, Label label) {
   ReportTable table;
-  table.columns = {"case", "model A", "model B", "model C", "C/A - 1", "C/B - 1"};
+  table.columns = {"case",          "model A (deg)", "model B (deg)",
+                   "model C (deg)", "C/A - 1 (%)",   "C/B - 1 (%)"};
   for (size_t i = 0; i < figure.study.curves.size(); ++i)
     table.rows.push_back(pointRow(label(i), figure, i, k));
   return table;
@@ -98,21 +98,21 @@ ReportText fig1Text(const PaperStudyAssumptions& a, const LoadedRoll& roll) {
       "What agrees: all three models give theta(t*) linear in M_kr and rising with the "
       "cargo mass, as the paper's Fig. 1 shows. Why it rises: the paper gives no lever arm "
       "for the cargo, and the trend needs one. The reproduction assumes the cargo stands " +
-          fmt(std::abs(a.p_BC.y())) +
+          len(std::abs(a.p_BC.y())) +
           " m to starboard, on the side M_kr heels to; then P = 50 t puts P y = " +
-          fmt(cargo_moment) + " N m on the roll axis, " + fmt(cargo_moment / a.M_kr, 3) +
-          " times M_kr = " + fmt(a.M_kr) +
+          sig(cargo_moment) + " N m on the roll axis, " + sig(cargo_moment / a.M_kr) +
+          " times M_kr = " + sig(a.M_kr) +
           " N m. The cargo, not the external moment, dominates the roll, and the curves for "
           "different P are further apart than M_kr moves them over its whole range. On the "
           "centreline (y = 0) the cargo would add no moment: in A theta would then fall "
           "slightly with P (more inertia), in B and C change by a fraction of a percent "
           "(inertia, sinkage and the loss of GM nearly cancel). What differs: B and C lie "
           "about " +
-          fmt(100.0 * deficit, 2) +
+          sig(100.0 * deficit) +
           " % below A, the share that the restoring moment C44 theta and the roll damping, "
           "which eq. (3) lacks, have built up by t* (omega_n^2 t*^2 / 12 + 2 zeta omega_n t* "
           "/ 3 for omega_n = " +
-          fmt(roll.omega_n, 3) + " rad/s, zeta = " + fmt(roll.zeta, 2) +
+          sig(roll.omega_n) + " rad/s, zeta = " + sig(roll.zeta) +
           "). B and C agree to about 2e-4: the same stiffness, inertia and damping; C's exact "
           "hydrostatics differ from B's linear ones only at second order in the angle, and "
           "the remaining difference is the moment arm: A and B take the cargo's lever about "
@@ -136,13 +136,13 @@ ReportText fig2Text(const PaperStudyAssumptions& a, const PaperFigure& f, size_t
           "paper's text says. In B and C the restoring enters as C44 = rho g V GM_T (GM_T is "
           "the same for every V here: B, T and KG are fixed and L = V / (B T)), so the static "
           "heel falls as 1/(rho V) too; at t* = " +
-          fmt(a.t_star) +
+          secs(a.t_star) +
           " s, well inside the roll period, B and C still follow A's inertia trend, a few "
           "percent below it. Density: rho from " +
-          fmt(low.parameter, 6) + " to " + fmt(high.parameter, 6) +
-          " kg/m^3 changes theta(t*) at V = " + fmt(f.study.curves[i].x[k], 6) + " m^3 by " +
-          fmt(percentAbove(high.theta_a[k], low.theta_a[k]), 2) + " % in A and " +
-          fmt(percentAbove(high.theta_b[k], low.theta_b[k]), 2) +
+          sig(low.parameter) + " to " + sig(high.parameter) +
+          " kg/m^3 changes theta(t*) at V = " + sig(f.study.curves[i].x[k]) + " m^3 by " +
+          sig(percentAbove(high.theta_a[k], low.theta_a[k])) + " % in A and " +
+          sig(percentAbove(high.theta_b[k], low.theta_b[k])) +
           " % in B: rho scales the mass and the stiffness alike, so the curves lie close "
           "together.",
       false};
@@ -167,10 +167,11 @@ ReportSection makeFig1Section(const PaperStudyAssumptions& a, const PaperFigure&
                               const LoadedRoll& roll) {
   const size_t k = nearestIndex(f.study.curves[middleCurve(f)].x, a.M_kr);
   ReportSection section{"Fig. 1: roll vs heeling moment, P = 20, 50, 80 t", {}};
-  section.blocks.push_back(figurePlot("theta(t*) vs M_kr", "M_kr (N m)", f, "P", 1e-3, " t"));
+  section.blocks.push_back(figurePlot("theta(t*) vs M_kr", "M_kr (N m)", f, "P",
+                                      [](double kg) { return tonnes(kg) + " t"; }));
   section.blocks.push_back(pointTable(f, k, [&](size_t c) {
-    return "P = " + fmt(f.study.curves[c].parameter * 1e-3) +
-           " t, M_kr = " + fmt(f.study.curves[c].x[k]) + " N m";
+    return "P = " + tonnes(f.study.curves[c].parameter) +
+           " t, M_kr = " + sig(f.study.curves[c].x[k]) + " N m";
   }));
   section.blocks.push_back(fig1Text(a, roll));
   return section;
@@ -181,11 +182,12 @@ ReportSection makeFig2Section(const PaperStudyAssumptions& a, const PaperFigure&
   const size_t k = nearestIndex(f.study.curves[i].x, a.V);
   const size_t last = f.study.curves[i].x.size() - 1;
   const auto label = [&](size_t c, size_t point) {
-    return "rho = " + fmt(f.study.curves[c].parameter, 6) +
-           " kg/m^3, V = " + fmt(f.study.curves[c].x[point], 6) + " m^3";
+    return "rho = " + sig(f.study.curves[c].parameter) +
+           " kg/m^3, V = " + sig(f.study.curves[c].x[point]) + " m^3";
   };
   ReportSection section{"Fig. 2: roll vs displacement, rho = 1000, 1025, 1050 kg/m^3", {}};
-  section.blocks.push_back(figurePlot("theta(t*) vs V", "V (m^3)", f, "rho", 1.0, " kg/m^3"));
+  section.blocks.push_back(figurePlot("theta(t*) vs V", "V (m^3)", f, "rho",
+                                      [](double rho) { return sig(rho) + " kg/m^3"; }));
   ReportTable table = pointTable(f, k, [&](size_t c) { return label(c, k); });
   // the middle curve at the largest V as well
   table.rows.push_back(pointRow(label(i, last), f, i, last));
@@ -198,11 +200,11 @@ ReportSection makeFig3Section(const PaperStudyAssumptions& a, const PaperFigure&
   const double L_xx0 = lightshipRollInertia(a, makeStudyCase(a));
   const size_t k = nearestIndex(f.study.curves[0].x, L_xx0);
   ReportSection section{"Fig. 3: roll vs central moment of inertia, three L_x", {}};
-  section.blocks.push_back(
-      figurePlot("theta(t*) vs L_xx", "L_xx (kg m^2)", f, "L_x", 1.0, " kg m^2"));
+  section.blocks.push_back(figurePlot("theta(t*) vs L_xx", "L_xx (kg m^2)", f, "L_x",
+                                      [](double L_x) { return sig(L_x) + " kg m^2"; }));
   section.blocks.push_back(pointTable(f, k, [&](size_t c) {
-    return "L_x = " + fmt(f.study.curves[c].parameter) +
-           " kg m^2, L_xx = " + fmt(f.study.curves[c].x[k]) + " kg m^2";
+    return "L_x = " + sig(f.study.curves[c].parameter) +
+           " kg m^2, L_xx = " + sig(f.study.curves[c].x[k]) + " kg m^2";
   }));
   section.blocks.push_back(fig3Text());
   return section;

@@ -53,7 +53,7 @@ ReportPlot historyPlot(const std::string& title, const std::string& y_label, dou
   plot.x_label = "time (s)";
   plot.y_label = y_label;
   const std::string a_name = std::isfinite(a_limit)
-                                 ? "model A (drawn while |value| < " + fmt(a_limit * scale) + ")"
+                                 ? "model A (drawn while |value| < " + sig(a_limit * scale) + ")"
                                  : "model A";
   PlotSeries a{a_name, {}, {}}, b{"model B", {}, {}}, c{"model C (Simbody)", {}, {}};
   for (size_t i = 0; i < f.model_c.time.size(); ++i) {
@@ -79,8 +79,8 @@ ReportPlot historyPlot(const std::string& title, const std::string& y_label, dou
 void addFig4Plots(const PaperFigure4& f, ReportSection& section) {
   const double t_end = f.model_c.time.back();
   const double early = std::min(t_end, 10.0);
-  section.blocks.push_back(historyPlot("Roll, first " + fmt(early) + " s", "roll (deg)", kDegPerRad,
-                                       f, kRoll, early, kNaN));
+  section.blocks.push_back(historyPlot("Roll, first " + secs(early) + " s", "roll (deg)",
+                                       kDegPerRad, f, kRoll, early, kNaN));
   section.blocks.push_back(
       historyPlot("Roll", "roll (deg)", kDegPerRad, f, kRoll, t_end, modelALimit(f, kRoll)));
   section.blocks.push_back(
@@ -96,24 +96,22 @@ void addFig4Plots(const PaperFigure4& f, ReportSection& section) {
 ReportKeyValues fig4Values(const PaperFigure4& f, const LoadedRoll& roll) {
   const double t_end = f.model_c.time.back();
   const double t_window = std::max(0.0, t_end - roll.period);
-  const std::string at_end = " at " + fmt(t_end, 4) + " s";
+  const std::string at_end = " at " + secs(t_end) + " s";
   const auto final_deg = [](int dof) {
     return [dof](const MotionHistory& h) { return deg(h.eta.back()[dof]); };
   };
-  const auto final_heave = [](const MotionHistory& h) {
-    return fmt(h.eta.back()[kHeave], 4) + " m";
-  };
+  const auto final_heave = [](const MotionHistory& h) { return len(h.eta.back()[kHeave]) + " m"; };
   const auto largest_yaw = [](const MotionHistory& h) { return deg(maxAbs(h, kYaw)); };
   ReportKeyValues k;
   k.rows.emplace_back("static heel (M_kr + P y) / (rho g V' GM_T')",
-                      deg(roll.static_heel) + " (GM_T' = " + fmt(roll.GM_T, 4) + " m)");
+                      deg(roll.static_heel) + " (GM_T' = " + len(roll.GM_T) + " m)");
   k.rows.emplace_back(
-      "mean roll over the last roll period (" + fmt(t_window, 4) + " - " + fmt(t_end, 4) + " s)",
+      "mean roll over the last roll period (" + secs(t_window) + " - " + secs(t_end) + " s)",
       "B " + deg(windowMean(f.model_b, kRoll, t_window, t_end)) + ", C " +
           deg(windowMean(f.model_c, kRoll, t_window, t_end)));
   k.rows.emplace_back("roll" + at_end, byModel(f, final_deg(kRoll)));
-  k.rows.emplace_back("roll period (B)", fmt(roll.period, 4) + " s");
-  k.rows.emplace_back("static sinkage P / (rho g A_wp)", fmt(roll.sinkage, 4) + " m");
+  k.rows.emplace_back("roll period (B)", secs(roll.period) + " s");
+  k.rows.emplace_back("static sinkage P / (rho g A_wp)", len(roll.sinkage) + " m");
   k.rows.emplace_back("heave" + at_end, byModel(f, final_heave));
   k.rows.emplace_back("static pitch P x / C55", deg(roll.static_pitch));
   k.rows.emplace_back("pitch" + at_end, byModel(f, final_deg(kPitch)));
@@ -125,21 +123,21 @@ ReportText fig4Text(const PaperStudyAssumptions& a, const PaperFigure4& f, const
   const double t_end = f.model_c.time.back();
   return ReportText{
       "Roll: model A grows without bound, theta = M t^2 / (2 I) with M = M_kr + P y (" +
-          deg(f.model_a.eta.back()[kRoll], 3) + " at " + fmt(t_end) +
+          deg(f.model_a.eta.back()[kRoll]) + " at " + secs(t_end) +
           " s, a capsize that no floating barge with GM > 0 shows); that is the paper's "
           "'monotonic increase', and it is the absence of restoring in eq. (3), not a property "
           "of the ship. B and C oscillate about the static heel " +
-          deg(roll.static_heel, 3) + " with the roll period " + fmt(roll.period, 3) +
-          " s, decaying with zeta = " + fmt(roll.zeta, 2) +
+          deg(roll.static_heel) + " with the roll period " + secs(roll.period) +
+          " s, decaying with zeta = " + sig(roll.zeta) +
           "; their means over the last period agree with the static heel. A agrees with B and "
           "C only for t much shorter than the period (first plot). The third angle: the paper "
           "labels it trim but plots phi, by its own definitions the rotation about z. A "
           "vertical cargo weight has no moment about z (z2n = 0) and M_z = 0, so phi = yaw "
           "stays 0 in A and B; in C it stays below " +
-          deg(maxAbs(f.model_c, kYaw), 2) +
+          deg(maxAbs(f.model_c, kYaw)) +
           " (products of inertia of the off-centre cargo couple it to roll and pitch). The "
           "paper's falling 'trim' matches the pitch with the cargo " +
-          fmt(std::abs(a.p_BC.x())) +
+          len(std::abs(a.p_BC.x())) +
           " m aft: the pitch goes negative (bow up, by the stern), without bound in A and "
           "about the static trim in B and C. Heave: z is up here (PHYSICS.md), so the cargo "
           "weight makes z fall (A: -P t^2 / (2 (m + m_z + m_c)), without bound; B and C: "

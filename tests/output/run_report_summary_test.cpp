@@ -11,6 +11,7 @@
 #include "src/core/output_files.h"
 #include "src/output/report_format.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/report_numbers.h"
 #include "tests/support/temp_dir.h"
 
 namespace shipmotion {
@@ -98,6 +99,9 @@ TEST(RunSentence, TheReportOfARunStatesItsFacts) {
   const double heel = std::stod(sentence.substr(at));
   EXPECT_GE(heel, max_heel - 0.0005) << sentence;
   EXPECT_LE(heel, max_heel + 0.05) << sentence;
+  // every table of the report: numbers as report_format.h prints them, units in the headings
+  for (const std::string& bad : ::shipmotion::testing::checkReportNumbers(report))
+    ADD_FAILURE() << "report.html: " << bad;
 }
 
 }  // namespace

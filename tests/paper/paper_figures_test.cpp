@@ -17,6 +17,7 @@
 
 #include "src/core/output_files.h"
 #include "src/paper/paper_figures.h"
+#include "tests/support/report_numbers.h"
 #include "tests/support/temp_dir.h"
 
 namespace shipmotion {
@@ -189,6 +190,9 @@ TEST(PaperFiguresProgram, WritesTheReportAndOneCsvPerFigure) {
   EXPECT_NE(report.find("Fig. 1"), std::string::npos);
   EXPECT_NE(report.find("Fig. 4"), std::string::npos);
   EXPECT_NE(report.find("<html"), std::string::npos);
+  // the run report's number formats and units in the headings (src/output/report_format.h)
+  for (const std::string& bad : ::shipmotion::testing::checkReportNumbers(report))
+    ADD_FAILURE() << "paper report.html: " << bad;
   const std::vector<std::string> headers = {
       "P_t,M_kr_N_m,theta_a_deg,theta_b_deg,theta_c_deg",
       "rho_kg_m3,V_m3,theta_a_deg,theta_a_as_written_deg,theta_b_deg,theta_c_"
