@@ -1,7 +1,8 @@
 // replay.html: the run in 3D with three.js. Frames are the rows' poses (W: z up, x to the
 // bow at yaw 0, y to port); R_WB = Rz(yaw) Ry(pitch) Rx(roll), three.js Euler order 'ZYX'.
 // Writes a self-check into a hidden pre#shipmotion-selfcheck for the browser test: the hull's
-// pixels at t = 0 and after seeking to the end.
+// pixels at t = 0 and after seeking to the end; with a lift, the crane's, wire's and load's
+// pixels and where they are drawn mid-way through the hang; the drawn sea at the hull.
 (function () {
   'use strict';
   var D = JSON.parse(document.getElementById('shipmotion-replay').textContent);
@@ -97,19 +98,20 @@
   // water: a plane of 3 hull lengths, 121 x 121 vertices, moved by the incident wave's
   // components (at most 32, the largest; src/output/replay_data.h): as src/waves/wave_field.h,
   // zeta = r(t) sum a cos(kx x + ky y - omega t + phase), r the ramp-in factor
+  var waves = D.waves, waveTerms = waves.components;
   var extent = 3 * Math.max(size.x, size.y), cells = 120;
   var waterGeometry = new THREE.PlaneGeometry(extent, extent, cells, cells);
   var water = new THREE.Mesh(waterGeometry, new THREE.MeshLambertMaterial(
-      {color: 0x3d7ea6, transparent: true, opacity: 0.55, side: THREE.DoubleSide}));
+      {color: 0x3d7ea6, transparent: true, opacity: 0.55, side: THREE.DoubleSide,
+       flatShading: waves.components.length > 0}));
   scene.add(water);
-  var waves = D.waves, waveTerms = waves.components;
   function rampFactor(t) {
     var tr = waves.ramp_time || 0;
     if (tr <= 0) return 1;
     return t <= 0 ? 0 : t >= tr ? 1 : 0.5 * (1 - Math.cos(Math.PI * t / tr));
   }
   // the elevation (m) at (x, y) of W at time t, from the drawn components
-  function elevation(x, y, t) {
+  function seaElevation(x, y, t) {
     var zeta = 0;
     for (var j = 0; j < waveTerms.length; ++j) {
       var c = waveTerms[j];
@@ -131,7 +133,10 @@
 
   var camera = new THREE.PerspectiveCamera(35, view.clientWidth / view.clientHeight, 0.5, 20 * extent);
   camera.up.set(0, 0, 1);
-  var distance = 1.6 * Math.max(size.x, size.y), azimuth = -2.2, elevation = 0.35;
+  // from aft on the starboard quarter, or on the port quarter when a lift hangs to port
+  var liftSide = D.lifts.length ? D.lifts[0].hook[1] - F.y[0] : 0;
+  var distance = 1.6 * Math.max(size.x, size.y), azimuth = liftSide > 0 ? 2.2 : -2.2;
+  var elevation = 0.35;
   function placeCamera() {
     camera.position.set(distance * Math.cos(elevation) * Math.cos(azimuth),
                         distance * Math.cos(elevation) * Math.sin(azimuth),
@@ -257,7 +262,9 @@
     });
     if (waveTerms.length) {
       var pos = waterGeometry.attributes.position;
-      for (var i = 0; i < pos.count; ++i) pos.setZ(i, elevation(pos.getX(i) + px, pos.getY(i) + py, t));
+      // the wave heights exaggerated as the angles are, for the eye
+      for (var i = 0; i < pos.count; ++i)
+        pos.setZ(i, x * seaElevation(pos.getX(i) + px, pos.getY(i) + py, t));
       pos.needsUpdate = true;
       waterGeometry.computeVertexNormals();
     }
@@ -355,7 +362,7 @@
                  dropped_amplitude: waves.dropped_amplitude || 0, at_hull: []};
   for (var q = 0; q < 5 && waveTerms.length; ++q) {
     var f = Math.round(q * (n - 1) / 4);
-    check.waves.at_hull.push([F.t[f], elevation(F.x[f], F.y[f], F.t[f])]);
+    check.waves.at_hull.push([F.t[f], seaElevation(F.x[f], F.y[f], F.t[f])]);
   }
   document.getElementById('water-note').textContent = waterNote();
   var pre = document.createElement('pre');

@@ -28,14 +28,16 @@ std::string renderReplay(const RunRecord& run, size_t max_frames) {
       "hook at the start of their hand-over and land as their weight is transferred; a load "
       "lifted on a wire hangs from the ship's crane's boom tip (or the quay's hook), swings as "
       "the run says and is landed at its release; tanks show their water; the sea is the "
-      "incident wave. Drag to turn the view, wheel to zoom. Angles can be exaggerated for "
-      "the eye (the numbers are the run's). The report: <a href=\"report.html\">report.html</a>."
+      "incident wave. Drag to turn the view, wheel to zoom. Angles and wave heights can be "
+      "exaggerated for the eye (the numbers are the run's). The report: <a "
+      "href=\"report.html\">report.html</a>."
       "</p>\n";
   html +=
       "<div id=\"controls\"><button id=\"play\">play</button> speed <select id=\"speed\">"
       "<option>1</option><option>2</option><option>5</option><option selected>10</option>"
       "<option>20</option><option>50</option><option>100</option></select>x real time"
-      " <input id=\"slider\" type=\"range\" min=\"0\" max=\"1000\" value=\"0\"> angles x "
+      " <input id=\"slider\" type=\"range\" min=\"0\" max=\"1000\" value=\"0\"> angles and "
+      "wave heights x "
       "<select id=\"exaggerate\"><option>1</option><option>5</option><option selected>10"
       "</option></select></div>\n";
   html +=

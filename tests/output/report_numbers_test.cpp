@@ -12,7 +12,9 @@ namespace shipmotion {
 namespace {
 
 size_t violations(const std::string& cell) {
-  return testing::checkReportNumbers("<td>" + cell + "</td>").size();
+  return testing::checkReportNumbers("<table>\n<tr><th>key</th><td>" + cell +
+                                     "</td></tr>\n</table>\n")
+      .size();
 }
 
 TEST(ReportNumbers, FlagsUnformattedNumbers) {
