@@ -197,10 +197,17 @@
   var time = 0, playing = false, last = null;
   var slider = document.getElementById('slider'), speed = document.getElementById('speed');
   var exaggerate = document.getElementById('exaggerate');
+  var waveExaggerate = document.getElementById('wave-exaggerate');
+  // angles x10 unless that would draw more than 12 deg (then x5, or x1)
+  var largestAngle = 0;
+  for (var r = 0; r < n; ++r)
+    largestAngle = Math.max(largestAngle, Math.abs(F.roll[r]), Math.abs(F.pitch[r]));
+  largestAngle *= 180 / Math.PI;
+  exaggerate.value = largestAngle * 10 <= 12 ? '10' : largestAngle * 5 <= 12 ? '5' : '1';
   var HANG = Math.max(3, 0.6 * size.z);  // how far above its place an item hangs at first
 
   function draw() {
-    var t = time, x = exaggerate ? +exaggerate.value : 1;
+    var t = time, x = +exaggerate.value;
     var roll = sample(F.roll, t), pitch = sample(F.pitch, t), yaw = sample(F.yaw, t);
     // the view follows the hull's horizontal position, so that it stays in the middle
     var px = sample(F.x, t), py = sample(F.y, t);
@@ -262,9 +269,10 @@
     });
     if (waveTerms.length) {
       var pos = waterGeometry.attributes.position;
-      // the wave heights exaggerated as the angles are, for the eye
+      // the wave heights exaggerated for the eye
+      var heights = +waveExaggerate.value;
       for (var i = 0; i < pos.count; ++i)
-        pos.setZ(i, x * seaElevation(pos.getX(i) + px, pos.getY(i) + py, t));
+        pos.setZ(i, heights * seaElevation(pos.getX(i) + px, pos.getY(i) + py, t));
       pos.needsUpdate = true;
       waterGeometry.computeVertexNormals();
     }
@@ -289,6 +297,7 @@
     draw();
   });
   exaggerate.addEventListener('change', draw);
+  waveExaggerate.addEventListener('change', draw);
   var play = document.getElementById('play');
   play.addEventListener('click', function () {
     playing = !playing;

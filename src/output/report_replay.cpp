@@ -36,10 +36,10 @@ std::string renderReplay(const RunRecord& run, size_t max_frames) {
       "<div id=\"controls\"><button id=\"play\">play</button> speed <select id=\"speed\">"
       "<option>1</option><option>2</option><option>5</option><option selected>10</option>"
       "<option>20</option><option>50</option><option>100</option></select>x real time"
-      " <input id=\"slider\" type=\"range\" min=\"0\" max=\"1000\" value=\"0\"> angles and "
-      "wave heights x "
+      " <input id=\"slider\" type=\"range\" min=\"0\" max=\"1000\" value=\"0\"> angles x "
       "<select id=\"exaggerate\"><option>1</option><option>5</option><option selected>10"
-      "</option></select></div>\n";
+      "</option></select> wave heights x <select id=\"wave-exaggerate\"><option>1</option>"
+      "<option selected>5</option><option>10</option></select></div>\n";
   html +=
       "<table id=\"readout\"><tr><th>time (s)</th><th>heel (deg)</th><th>trim (deg)</th>"
       "<th>draft at midship (m)</th><th>items on the hook</th></tr><tr><td id=\"r-time\"></td>"

@@ -4,7 +4,8 @@
 // decimals (or at most 4 significant figures when it needs more decimals, 0.001235), or in the
 // report's exponent form d.ddde-N (no "e+", no "e-05"), never a signed zero, never more than 7
 // significant figures; and every column whose cells are numbers has a unit in its heading,
-// "(unit)". Returns one line per violation, empty when the page follows the rules.
+// "(unit)", or each of its rows has one in its first cell. Returns one line per violation, empty
+// when the page follows the rules.
 #pragma once
 
 #include <algorithm>
@@ -73,8 +74,10 @@ inline std::vector<std::string> checkReportNumbers(const std::string& html) {
         // the user's input echoed as written is not a number the report prints
         if (heading.find("as written") != std::string::npos) continue;
         checkCellNumbers(texts[i], bad);
-        // a column of numbers has "(unit)" in its heading
-        if (!num[i].empty() && i < headings.size() && heading.find('(') == std::string::npos)
+        // a column of numbers has "(unit)" in its heading, or the row in its first cell (a
+        // table of quantities by row: "draft at midship (m)")
+        if (!num[i].empty() && i < headings.size() && heading.find('(') == std::string::npos &&
+            (i == 0 || texts[0].find('(') == std::string::npos))
           bad.push_back("column '" + heading + "' holds numbers but names no unit");
       }
     }
