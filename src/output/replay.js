@@ -61,7 +61,7 @@
   // the lifts: the load hangs on its wire from the boom tip or the quay's hook (W), held
   // where it was picked up until the hand-over ends, then swinging as the run's rows say,
   // and on board in its place from its release. Drawn on layer 1 (crane), 2 (wire), 3 (load)
-  // too, for the self-check's pixel counts.
+  // and 4 (hook) too, for the self-check's pixel counts.
   var CRANE = 0xf0e442, deck = box.max.z;
   function onLayer(object, layer) { object.layers.enable(layer); return object; }
   var cranes = D.cranes.map(function (c) {
@@ -90,7 +90,7 @@
         [new THREE.Vector3(), new THREE.Vector3()]), new THREE.LineBasicMaterial({color: 0x222222})), 2);
     scene.add(wire);
     var hook = onLayer(new THREE.Mesh(new THREE.SphereGeometry(0.5, 12, 8),
-                                      new THREE.MeshLambertMaterial({color: 0x333333})), 2);
+                                      new THREE.MeshLambertMaterial({color: 0x333333})), 4);
     scene.add(hook);
     return {spec: l, size: c.size, hanging: hanging, landed: landed, wire: wire, hook: hook};
   });
@@ -133,9 +133,10 @@
 
   var camera = new THREE.PerspectiveCamera(35, view.clientWidth / view.clientHeight, 0.5, 20 * extent);
   camera.up.set(0, 0, 1);
-  // from aft on the starboard quarter, or on the port quarter when a lift hangs to port
+  // from aft on the starboard quarter, or from nearly astern on the port side when a lift
+  // hangs to port (so that the load is seen outboard of the hull)
   var liftSide = D.lifts.length ? D.lifts[0].hook[1] - F.y[0] : 0;
-  var distance = 1.6 * Math.max(size.x, size.y), azimuth = liftSide > 0 ? 2.2 : -2.2;
+  var distance = 1.6 * Math.max(size.x, size.y), azimuth = liftSide > 0 ? 2.75 : -2.2;
   var elevation = 0.35;
   function placeCamera() {
     camera.position.set(distance * Math.cos(elevation) * Math.cos(azimuth),
