@@ -63,7 +63,7 @@ HookPoint calcHook(const SuspendedLoad& lift, const std::optional<ShipCrane>& cr
 WireReading WireLink::calcReading(const HullMotion& hull, const Vector3& p_W_load,
                                   const Vector3& v_W_load) const {
   const HookPoint hook = calcHook(lift_, crane_, hull);
-  if (lift_.isLanded(hull.time)) {
+  if (lift_.isDone(hull.time)) {  // landed or dropped: the wire carries nothing
     WireReading landed;
     landed.p_W_hook = hook.p_W;
     landed.p_W_load = hook.p_W;
@@ -106,7 +106,7 @@ void WireLoadForce::calcForce(const SimTK::State& state,
 
 SimTK::Real WireLoadForce::calcPotentialEnergy(const SimTK::State& state) const {
   const WireReading wire = link_->calcReading(state);
-  if (!(wire.stretch > 0.0) || link_->getLift().isLanded(state.getTime())) return 0.0;
+  if (!(wire.stretch > 0.0) || link_->getLift().isDone(state.getTime())) return 0.0;
   return 0.5 * link_->getLift().wire_stiffness * wire.stretch * wire.stretch;
 }
 

@@ -50,6 +50,7 @@ class WireLink {
            SimTK::MobilizedBody hull, SimTK::MobilizedBody load);
 
   // the wire at t with the hull moving as `hull` and the load at p, v (W); zero after landing
+  // or a load drop
   WireReading calcReading(const HullMotion& hull, const Vector3& p_W_load,
                           const Vector3& v_W_load) const;
   // the same from a Simbody state (Velocity stage)

@@ -10,6 +10,7 @@
 
 #include "src/core/output_files.h"
 #include "src/output/comparison.h"
+#include "src/output/lifting_report.h"
 #include "src/output/progress_bar.h"
 #include "src/output/report.h"
 #include "src/output/report_replay.h"
@@ -260,6 +261,8 @@ RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& optio
   lightship.p_BG = scenario.vessel.centre_of_gravity;
   lightship.I_G_B = scenario.vessel.inertia;
   const StaticConditions conditions = computeStaticConditions(scenario, mesh, plan, lightship);
+  const std::vector<LiftingCriteria> lifting =
+      evaluateScenarioLifts(scenario, mesh, plan, lightship);
 
   RunOutcome outcome;
   const std::unique_ptr<OutputFolderLock> lock = lockOutputFolder(options.out_dir);
@@ -270,6 +273,7 @@ RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& optio
   JsonValue json = *conditions.json.find("before_loading");
   json.setFirst("name", scenario.name);
   json.set("after_loading", *conditions.json.find("after_loading"));
+  if (!lifting.empty()) json.set("lifting_criteria", makeLiftingJson(lifting));
   writeJsonFile(json_path, json);
 
   CsvTable curve({"heel_deg", "gz_m", "gz_after_loading_m"});

@@ -13,8 +13,13 @@ constexpr double kRateStep = 1e-5;
 
 }  // namespace
 
+void ShipCrane::prepareMotion() {
+  slew_motion = BlendedAngle(*slew, blend_time);
+  luff_motion = BlendedAngle(*luff, blend_time);
+}
+
 Vector3 ShipCrane::calcBoomDirection(double t) const {
-  const double s = slew->value(t), l = luff->value(t);
+  const double s = slew_motion.value(t), l = luff_motion.value(t);
   return {std::cos(l) * std::cos(s), std::cos(l) * std::sin(s), std::sin(l)};
 }
 
@@ -22,8 +27,25 @@ Vector3 ShipCrane::calcTip(double t) const {
   return p_B_pedestal + boom_length * calcBoomDirection(t);
 }
 
-Vector3 ShipCrane::calcTipVelocity(double t) const {
-  return (calcTip(t + kRateStep) - calcTip(t - kRateStep)) / (2 * kRateStep);
+Vector3 ShipCrane::calcTipVelocity(double t) const { return calcBoomPoint(1.0, t).v; }
+
+// d = (cos l cos s, cos l sin s, sin l): d' = d_s s' + d_l l', d'' = d_s s'' + d_l l'' +
+// d_ss s'^2 + 2 d_sl s' l' + d_ll l'^2
+ShipCrane::BoomPoint ShipCrane::calcBoomPoint(double f, double t) const {
+  const BlendedAngle::Sample a = slew_motion.calc(t), b = luff_motion.calc(t);
+  const double cs = std::cos(a.value), ss = std::sin(a.value);
+  const double cl = std::cos(b.value), sn = std::sin(b.value);
+  const Vector3 d(cl * cs, cl * ss, sn);
+  const Vector3 d_s(-cl * ss, cl * cs, 0.0), d_l(-sn * cs, -sn * ss, cl);
+  const Vector3 d_ss(-cl * cs, -cl * ss, 0.0), d_ll(-cl * cs, -cl * ss, -sn);
+  const Vector3 d_sl(sn * ss, -sn * cs, 0.0);
+  const double r = f * boom_length;
+  BoomPoint point;
+  point.p = r * d;
+  point.v = r * (d_s * a.rate + d_l * b.rate);
+  point.a = r * (d_s * a.acceleration + d_l * b.acceleration + d_ss * a.rate * a.rate +
+                 2.0 * d_sl * a.rate * b.rate + d_ll * b.rate * b.rate);
+  return point;
 }
 
 Vector3 ShipCrane::calcCentreOfGravity(double t) const {
@@ -51,7 +73,7 @@ double SuspendedLoad::calcUnstretchedLengthRate(double t, double gravity) const 
 std::vector<double> LiftPlan::getEventTimes(double duration) const {
   std::vector<double> times;
   for (const SuspendedLoad& lift : lifts) {
-    for (const double t : {lift.start, lift.end(), lift.release}) {
+    for (const double t : {lift.start, lift.end(), lift.release, lift.load_drop}) {
       if (t > 0.0 && t <= duration) times.push_back(t);
     }
   }

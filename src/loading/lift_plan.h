@@ -10,11 +10,13 @@
 // on the slew axis at the pedestal, 0.5 = a uniform boom), so its G moves with slew and luff.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "src/core/conventions.h"
 #include "src/core/time_function.h"
+#include "src/loading/lift_plan_blend.h"
 
 namespace shipmotion {
 
@@ -22,18 +24,29 @@ struct ShipCrane {
   std::string name;
   Vector3 p_B_pedestal = Vector3::Zero();  // m in B, the boom's heel on the slew axis
   double boom_length = 0.0;                // m, > 0
-  TimeFunctionPtr slew;                    // rad, from +x_B towards +y_B
-  TimeFunctionPtr luff;                    // rad, above the deck plane
+  TimeFunctionPtr slew;                    // rad, from +x_B towards +y_B, as given
+  TimeFunctionPtr luff;                    // rad, above the deck plane, as given
+  double blend_time = 0.0;                 // s, >= 0: kinks of slew and luff blended over it
   double mass = 0.0;                       // kg, the crane's own mass, >= 0
   double cog_fraction = 0.5;               // its G along the boom, 0 .. 1
   double capacity = 0.0;                   // kg safe working load; 0 = not stated
+  BlendedAngle slew_motion, luff_motion;   // the angles the boom follows (lift_plan_blend.h)
 
+  // builds slew_motion and luff_motion from slew, luff and blend_time; call once after
+  // setting them (the calc methods abort before)
+  void prepareMotion();
   // boom direction (unit vector in B) at t
   Vector3 calcBoomDirection(double t) const;
   // p_B_tip above, m in B
   Vector3 calcTip(double t) const;
-  // d/dt p_B_tip (m/s in B), by central difference of slew and luff
+  // d/dt p_B_tip (m/s in B), exact
   Vector3 calcTipVelocity(double t) const;
+  // p_B_G(t) - pedestal of a point a fraction f along the boom, and its first and second
+  // time derivatives (m, m/s, m/s^2 in B), exact by the chain rule
+  struct BoomPoint {
+    Vector3 p, v, a;
+  };
+  BoomPoint calcBoomPoint(double f, double t) const;
   // the crane's G in B at t
   Vector3 calcCentreOfGravity(double t) const;
 };
@@ -46,6 +59,9 @@ struct ShipCrane {
 //   start + duration <= t < release : the load hangs free on the wire and swings
 //   t >= release : landed: the item is on board at its centre_of_gravity (a weld slot of
 //                  the cargo plan), the wire carries nothing
+//   t >= load_drop (before release): the wire has broken; the load has left the system
+//                  (it falls away: in no mass of the vessel, never landed), the wire
+//                  carries nothing
 struct SuspendedLoad {
   int item = -1;                          // index of the cargo item in the cargo plan
   std::string name;                       // the item's name
@@ -58,6 +74,7 @@ struct SuspendedLoad {
   double start = 0.0;                     // s, the hand-over starts
   double duration = 0.0;                  // s, >= 0
   double release = 0.0;                   // s, > start + duration: landed on board
+  double load_drop = HUGE_VAL;            // s, the wire breaks; HUGE_VAL = never
   Vector3 pick_offset = Vector3::Zero();  // m in W, horizontal offset of the load from below
                                           // the hook when picked up (side lead); z unused
   double end() const { return start + duration; }
@@ -69,14 +86,18 @@ struct SuspendedLoad {
   // its rate (m/s), by central difference
   double calcUnstretchedLengthRate(double t, double gravity) const;
   bool isHeld(double t) const { return t < end(); }
-  bool isLanded(double t) const { return t >= release; }
+  bool isDropped(double t) const { return t >= load_drop && load_drop < release; }
+  bool isLanded(double t) const { return t >= release && !(load_drop < release); }
+  // the wire carries nothing any more: landed or dropped
+  bool isDone(double t) const { return isLanded(t) || isDropped(t); }
 };
 
 struct LiftPlan {
   std::vector<ShipCrane> cranes;
   std::vector<SuspendedLoad> lifts;
   bool empty() const { return cranes.empty() && lifts.empty(); }
-  // event times of the lifts (hand-over start and end, release) in (0, duration], sorted
+  // event times of the lifts (hand-over start and end, load drop, release) in (0, duration],
+  // sorted
   std::vector<double> getEventTimes(double duration) const;
 };
 

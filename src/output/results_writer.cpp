@@ -74,6 +74,7 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
       for (const char* column : {"_tip_x_m", "_tip_y_m", "_tip_z_m"})
         columns.push_back(columnWord(crane.name) + column);
     }
+    if (!model.vessel.lifts->lifts.empty()) columns.push_back("hanging_load_kg");
   }
   return columns;
 }
@@ -113,6 +114,7 @@ std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow
       const Vector3 tip = crane.calcTip(row.time);
       values.insert(values.end(), {tip.x(), tip.y(), tip.z()});
     }
+    if (!lifts.empty()) values.push_back(row.hanging_mass);
   }
   return values;
 }

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "src/core/conventions.h"
+#include "src/output/lifting_report.h"
 #include "src/output/motion_plots.h"
 #include "src/output/report_format.h"
 #include "src/output/run_report_summary.h"
@@ -142,6 +143,7 @@ ReportSection comparisonSection(const ComparisonResult& comparison) {
 std::vector<ReportSection> makeRunReport(const RunRecord& run) {
   std::vector<ReportSection> sections = {resultSection(run), scenarioSection(run),
                                          loadingSection(run.conditions), historySection(run)};
+  if (auto lifting = makeLiftingSection(run)) sections.push_back(*lifting);
   if (run.comparison) sections.push_back(comparisonSection(*run.comparison));
   ReportTable event_table{{"time (s)", "event"}, {}};
   for (const PlanEvent& e : listPlanEvents(*run.model.plan))

@@ -1,10 +1,12 @@
 #include "src/scenario/lift_model.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "src/core/output_files.h"
 #include "src/scenario/yaml_input.h"
+#include "src/simulation/crane_body.h"
 
 namespace shipmotion {
 
@@ -20,6 +22,8 @@ std::shared_ptr<const LiftPlan> buildLiftPlan(const Scenario& scenario) {
     crane.mass = spec.mass;
     crane.cog_fraction = spec.cog_fraction;
     crane.capacity = spec.capacity;
+    crane.blend_time = spec.blend_time;
+    crane.prepareMotion();
     plan->cranes.push_back(crane);
   }
   for (size_t i = 0; i < scenario.cargo.size(); ++i) {
@@ -41,6 +45,7 @@ std::shared_ptr<const LiftPlan> buildLiftPlan(const Scenario& scenario) {
     lift.duration = spec.duration;
     lift.release = spec.release;
     lift.pick_offset = spec.pick_offset;
+    if (spec.load_drop) lift.load_drop = *spec.load_drop;
     plan->lifts.push_back(lift);
   }
   if (plan->empty()) return nullptr;
@@ -67,6 +72,36 @@ void checkHooksOutsideHull(const Scenario& scenario, const LiftPlan& plan, const
                           formatNumber(p_B.z()) + "] m in B); it must be outside the hull");
     }
   }
+}
+
+std::vector<LiftingCase> buildLiftingCases(const LiftPlan& plan, const CargoPlan& cargo,
+                                           const MassProperties& lightship) {
+  std::vector<LiftingCase> cases;
+  for (const SuspendedLoad& lift : plan.lifts) {
+    if (lift.crane < 0) continue;
+    const ShipCrane& crane = plan.cranes.at(static_cast<size_t>(lift.crane));
+    const double from = lift.end(), to = std::min(lift.release, lift.load_drop);
+    LiftingCase worst;
+    double worst_offset = -1.0;
+    constexpr int kSamples = 200;
+    for (int i = 0; i < kSamples; ++i) {
+      const double t = from + (to - from) * i / kSamples;
+      LiftingCase c;
+      c.name = lift.name;
+      c.time = t;
+      c.vessel = addCraneMasses(plan, cargo.calcMassProperties(lightship, t), t);
+      c.load_mass = lift.mass;
+      c.p_B_tip = crane.calcTip(t);
+      const double offset =
+          std::fabs(c.vessel.mass * c.vessel.p_BG.y() + lift.mass * c.p_B_tip.y());
+      if (offset > worst_offset) {
+        worst_offset = offset;
+        worst = c;
+      }
+    }
+    cases.push_back(worst);
+  }
+  return cases;
 }
 
 }  // namespace shipmotion

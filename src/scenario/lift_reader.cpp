@@ -2,7 +2,6 @@
 #include <cmath>
 #include <set>
 #include <string>
-#include <tuple>
 
 #include "src/core/output_files.h"
 #include "src/scenario/input_checks.h"
@@ -34,7 +33,7 @@ TimeFunctionPtr readAngle(const InputNode& node, std::string* input) {
 CraneSpec readCrane(const InputNode& node, const HullSpec& hull) {
   node.requireMap("crane");
   node.checkKeys({"name", "pedestal", "boom_length", "slew_deg", "luff_deg", "mass", "cog_fraction",
-                  "capacity"});
+                  "capacity", "blend_time"});
   CraneSpec c;
   const InputNode name = node.child("name", "crane name");
   c.name = name.asString();
@@ -62,11 +61,16 @@ CraneSpec readCrane(const InputNode& node, const HullSpec& hull) {
                      &c.slew_input);
   c.luff = readAngle(node.child("luff_deg", "a time function in deg above the deck plane"),
                      &c.luff_input);
+  for (const auto* key : {"slew_deg", "luff_deg"}) {
+    if (!decompose(*(std::string(key) == "slew_deg" ? c.slew : c.luff)))
+      node.child(key, "").fail("a crane angle must be a constant, ramp, table, sine or their sum");
+  }
   c.mass = rangedNumber(node, "mass", nonNegative("kg"));
   Range fraction = nonNegative("");
   fraction.hi = 1.0;
   c.cog_fraction = rangedNumberOr(node, "cog_fraction", fraction, 0.5);
   c.capacity = rangedNumberOr(node, "capacity", nonNegative("kg; 0 = not stated"), 0.0);
+  c.blend_time = rangedNumberOr(node, "blend_time", positive("s"), 5.0);
   return c;
 }
 
@@ -75,7 +79,7 @@ CraneSpec readCrane(const InputNode& node, const HullSpec& hull) {
 LiftSpec readLift(const InputNode& node) {
   node.requireMap("{crane, wire_length, wire_stiffness, start, duration, release, ...}");
   node.checkKeys({"crane", "hook", "wire_length", "wire_stiffness", "wire_damping", "start",
-                  "duration", "release", "pick_offset", "allow_overload"});
+                  "duration", "release", "pick_offset", "allow_overload", "load_drop"});
   LiftSpec l;
   const InputNode crane = node.child("crane", "'quay' or the name of a crane in cranes");
   l.crane = crane.asString();
@@ -110,6 +114,13 @@ LiftSpec readLift(const InputNode& node) {
     l.pick_offset = Vector3(d[0], d[1], 0.0);
   }
   l.allow_overload = boolOr(node, "allow_overload", false);
+  if (const auto drop = node.optionalChild("load_drop")) {
+    l.load_drop = drop->asDouble();
+    if (!(*l.load_drop >= l.start + l.duration && *l.load_drop < l.release))
+      drop->fail("the wire breaks while the load hangs free: allowed start + duration = " +
+                 formatNumber(l.start + l.duration) +
+                 " s <= load_drop < release = " + formatNumber(l.release) + " s");
+  }
   return l;
 }
 
@@ -144,19 +155,6 @@ void checkLiftCranes(const std::optional<InputNode>& cargo_node,
           .fail("no crane of that name in cranes (" +
                 (known.empty() ? std::string("none") : known) +
                 "); 'quay' hangs the load from a hook ashore");
-    // known defect: a prescribed boom that moves under a hanging load stops the integrator
-    // (the prescribed speed jumps at a kink of the time function); refused until fixed
-    for (const auto& [key, angle, input] :
-         {std::make_tuple("slew_deg", found->slew, found->slew_input),
-          std::make_tuple("luff_deg", found->luff, found->luff_input)}) {
-      const std::optional<TimeFunctionTerms> terms = decompose(*angle);
-      if (!terms || !terms->pieces.empty() || !terms->harmonics.empty())
-        lift_node.child("crane", "")
-            .fail(std::string("crane '") + found->name + "' has " + key + " = " + input +
-                  ", which changes in time; a load can hang only from a crane of constant "
-                  "slew_deg and luff_deg in this release (a moving boom under a load is not "
-                  "supported yet)");
-    }
     if (found->capacity > 0.0 && cargo[i].mass > found->capacity && !lift.allow_overload)
       cargo_node->element(i)
           .child("mass", "")

@@ -81,6 +81,7 @@ struct LiftSpec {
   double release = 0.0;                   // s, landed on board
   Vector3 pick_offset = Vector3::Zero();  // m in W, [dx, dy, 0] from below the hook
   bool allow_overload = false;            // a load above the crane's capacity
+  std::optional<double> load_drop;        // s, the wire breaks (the load falls away)
 };
 
 // cranes[i]: a ship's crane (issue 12; README "cranes[i]")
@@ -94,6 +95,7 @@ struct CraneSpec {
   double mass = 0.0;                   // kg
   double cog_fraction = 0.5;           // its G along the boom from the heel
   double capacity = 0.0;               // kg; 0 = not stated
+  double blend_time = 5.0;             // s, kinks of slew and luff blended over it
 };
 
 struct CargoSpec {

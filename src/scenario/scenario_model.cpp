@@ -225,6 +225,9 @@ CargoPlan buildCargoPlan(const Scenario& scenario) {
     item.properties.I_G_B = spec.inertia ? *spec.inertia : blockInertia(spec.mass, spec.size);
     item.load = {spec.load.time, spec.load.duration};
     if (spec.unload) item.unload = HandOver{spec.unload->time, spec.unload->duration};
+    // a load whose wire breaks (lift.load_drop) never comes on board: landed and gone at
+    // the same instant, so it is attached at no time (CargoPlan::isAttached)
+    if (spec.lift && spec.lift->load_drop) item.unload = HandOver{item.load.end(), 0.0};
     if (spec.ship_crane) {
       item.crane = CargoItem::Crane::kShip;
       item.p_B_hook = spec.centre_of_gravity;

@@ -41,7 +41,7 @@ void LiftSystem::applyPhase(SimTK::State& state) {
                        bodies_[i].getFirstQIndex(state));
     first_u_.push_back(state.getUStart(matter.getMySubsystemIndex()) +
                        bodies_[i].getFirstUIndex(state));
-    if (lift.isHeld(t) || lift.isLanded(t)) {
+    if (lift.isHeld(t) || lift.isDone(t)) {
       if (!bodies_[i].isLocked(state)) bodies_[i].lock(state, SimTK::Motion::Position);
     } else if (bodies_[i].isLocked(state)) {
       bodies_[i].unlock(state);
@@ -71,7 +71,7 @@ double LiftSystem::calcHangingMass(double t) const {
   double mass = 0.0;
   for (const auto& link : links_) {
     const SuspendedLoad& lift = link->getLift();
-    if (t >= lift.start && !lift.isLanded(t)) mass += lift.mass;
+    if (t >= lift.start && !lift.isDone(t)) mass += lift.mass;
   }
   return mass;
 }

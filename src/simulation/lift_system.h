@@ -14,6 +14,9 @@
 // lock, never to the hull), its wire goes slack, and the cargo plan puts the item on board
 // in its weld slot. As with every cargo event the item arrives moving with the hull: the
 // load's own momentum relative to the hull is dropped (m dv/dt = F, PHYSICS.md section 2).
+// A load drop (lift.load_drop: the wire breaks) locks the body likewise: the load has left
+// the system (it falls away into the water; its weight is no longer on the hull or the
+// wire), and it never lands.
 #pragma once
 
 #include <memory>
@@ -49,6 +52,7 @@ class LiftSystem {
 
   const std::vector<std::shared_ptr<const WireLink>>& getLinks() const { return links_; }
   // total mass of the loads hanging at t (kg): lifted off (hand-over begun), not yet landed
+  // or dropped
   double calcHangingMass(double t) const;
 
  private:

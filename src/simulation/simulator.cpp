@@ -56,6 +56,7 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
   if (const LiftSystem* lifts = ship.getLifts()) {
     row.wires =
         state != nullptr ? lifts->calcReadings(*state) : lifts->calcReadings(motion, *q, *u);
+    row.hanging_mass = lifts->calcHangingMass(motion.time);
   }
   row.time = motion.time;
   const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));

@@ -64,6 +64,9 @@ struct OutputRow {
   // (ControlSystem::getRowValues); empty without controllers
   std::vector<double> control;
   std::vector<WireReading> wires;  // one per lift (issue 12), in the lift plan's order
+  // kg on the wires: lifted off and not yet landed or dropped (not in `mass`, which is the
+  // hull, the items on board, the tank water and the cranes)
+  double hanging_mass = 0.0;
 };
 
 // the largest magnitude of a quantity and when it occurred (value keeps its sign)

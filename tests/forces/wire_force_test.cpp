@@ -101,6 +101,7 @@ TEST(ShipCrane, BoomTipFollowsSlewAndLuff) {
   crane.boom_length = 25.0;
   crane.slew = makeRamp(0.0, 10.0, 0.0, kPi / 2);  // 0 -> 90 deg over 10 s
   crane.luff = makeConstant(kPi / 4);
+  crane.prepareMotion();  // blend_time 0: the ramp as given
   const double c = 25.0 * std::cos(kPi / 4);
   EXPECT_NEAR((crane.calcTip(0.0) - Vector3(c, 7.0, 12.0 + c)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((crane.calcTip(10.0) - Vector3(0.0, 7.0 + c, 12.0 + c)).norm(), 0.0, 1e-12);

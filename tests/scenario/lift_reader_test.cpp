@@ -160,15 +160,18 @@ const BadLift kBadLifts[] = {
      "{crane: deck_crane,",
      "{crane: quay, hook: [10.0, 2.0, 1.0],",
      {"case.yaml", "cargo[0].lift.hook = [10, 2, 1]", "inside the hull"}},
-    {"SlewingUnderLoad",
-     "slew_deg: 90.0",
-     "slew_deg: {type: ramp, start: 100, duration: 60, from: 0, to: 90}",
-     {"case.yaml:", "cargo[0].lift.crane = deck_crane", "slew_deg", "ramp", "changes in time",
-      "constant"}},
-    {"LuffingUnderLoad",
-     "luff_deg: 45.0",
-     "luff_deg: {type: ramp, start: 100, duration: 60, from: 45, to: 60}",
-     {"case.yaml:", "cargo[0].lift.crane = deck_crane", "luff_deg", "changes in time"}},
+    {"LoadDropBeforeTheLoadHangsFree",
+     "release: 300.0",
+     "release: 300.0, load_drop: 20.0",
+     {"case.yaml:", "cargo[0].lift.load_drop = 20.0", "start + duration = 30 s", "< release"}},
+    {"LoadDropAfterRelease",
+     "release: 300.0",
+     "release: 300.0, load_drop: 300.0",
+     {"case.yaml:", "cargo[0].lift.load_drop = 300.0", "< release = 300 s"}},
+    {"ZeroBlendTime",
+     "    mass: 40000.0\n",
+     "    mass: 40000.0\n    blend_time: 0\n",
+     {"case.yaml:", "cranes[0].blend_time = 0", "> 0"}},
     {"HookMissingOnTheQuay",
      "{crane: deck_crane,",
      "{crane: quay,",
@@ -179,6 +182,15 @@ INSTANTIATE_TEST_SUITE_P(Cases, LiftBadInput, ::testing::ValuesIn(kBadLifts),
                          [](const ::testing::TestParamInfo<BadLift>& instance) {
                            return std::string(instance.param.name);
                          });
+
+TEST(LiftReader, ASlewingAndLuffingCraneCarriesALoad) {
+  // refused before the boom's kinks were blended (lift_plan_blend.h); now read as given
+  std::string yaml = replaced(kIssueExample, "slew_deg: 90.0",
+                              "slew_deg: {type: ramp, start: 100, duration: 60, from: 0, to: 90}");
+  yaml = replaced(yaml, "luff_deg: 45.0",
+                  "luff_deg: {type: ramp, start: 100, duration: 60, from: 45, to: 60}");
+  EXPECT_EQ(errorOf(yaml), "(no error)");
+}
 
 TEST(LiftReader, OverloadIsAllowedWhenSaid) {
   const std::string yaml = replaced(

@@ -12,58 +12,17 @@
 
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
+#include "tests/support/box_equilibrium.h"
 
 namespace shipmotion {
 namespace {
 
+using testing::Attitude;
 using testing::BoxBarge;
+using testing::boxEquilibrium;
 
 constexpr double kLoadMass = 1.5e5;   // kg
 constexpr double kStiffness = 5.0e7;  // N/m
-
-struct Weight {
-  double mass;  // kg
-  Vector3 p_B;  // m
-};
-
-// the exact floating equilibrium of the box with extra weights fixed in B, while the
-// waterline cuts the four sides (PHYSICS.md section 4, generalised to heel and trim): with
-// the water plane z = T + p x + r y in B, the box's immersed volume L B T has its centroid at
-//   x_C = p L^2 / (12 T), y_C = r B^2 / (12 T), z_C = (T^2 + p^2 L^2 / 12 + r^2 B^2 / 12) / (2 T)
-// and the equilibrium puts G on the plane's normal (-p, -r, 1) through C; roll = -atan(r),
-// pitch = atan(p cos(roll)) (z_W in B = (-sin pitch, cos pitch sin roll, cos pitch cos roll)).
-// Solved by Newton's method on (p, r) with a finite-difference Jacobian.
-struct Attitude {
-  double roll, pitch;  // rad
-};
-Attitude boxEquilibrium(const BoxBarge& box, const std::vector<Weight>& weights) {
-  double mass = box.mass();
-  Vector3 moment = mass * Vector3(0.0, 0.0, box.KG);
-  for (const Weight& w : weights) {
-    mass += w.mass;
-    moment += w.mass * w.p_B;
-  }
-  const Vector3 G = moment / mass;
-  const double T = mass / (box.rho * box.L * box.B);
-  const auto residual = [&](double p, double r) {
-    const Vector3 C(p * box.L * box.L / (12 * T), r * box.B * box.B / (12 * T),
-                    (T * T + p * p * box.L * box.L / 12 + r * r * box.B * box.B / 12) / (2 * T));
-    const Vector3 n(-p, -r, 1.0);
-    const Vector3 c = (G - C).cross(n);
-    return Eigen::Vector2d(c.x(), c.y());
-  };
-  Eigen::Vector2d x(0.0, 0.0);
-  for (int k = 0; k < 50; ++k) {
-    const Eigen::Vector2d f = residual(x[0], x[1]);
-    Eigen::Matrix2d J;
-    const double h = 1e-7;
-    J.col(0) = (residual(x[0] + h, x[1]) - f) / h;
-    J.col(1) = (residual(x[0], x[1] + h) - f) / h;
-    x -= J.lu().solve(f);
-  }
-  const double roll = -std::atan(x[1]);
-  return {roll, std::atan(x[0] * std::cos(roll))};
-}
 
 ShipCrane deckCrane(double slew_deg_from, double slew_deg_to, double slew_start,
                     double slew_duration) {
@@ -75,6 +34,8 @@ ShipCrane deckCrane(double slew_deg_from, double slew_deg_to, double slew_start,
   crane.luff = makeConstant(degToRad(45.0));
   crane.mass = 40000.0;
   crane.cog_fraction = 0.5;
+  crane.blend_time = 5.0;
+  crane.prepareMotion();
   return crane;
 }
 
@@ -154,6 +115,40 @@ TEST(CraneLift, QuasiStaticHeelIsThatOfTheWeightAtTheBoomTip) {
   EXPECT_NEAR(radToDeg(measured.roll), radToDeg(expected.roll), 0.05);
   EXPECT_NEAR(radToDeg(measured.pitch), radToDeg(expected.pitch), 0.05);
   EXPECT_LT(expected.roll, degToRad(-5.0));  // the case is not trivial: port down
+}
+
+TEST(CraneLift, SlewingTheLoadedBoomThrough90DegMovesTheHeelAndTrimWithTheTip) {
+  // 150 t hanging from t = 0; the boom slews 0 -> 90 deg over [60, 120] s (its kinks blended
+  // over 5 s, lift_plan_blend.h). Before: tip (17.68, 7, 29.68), the barge trims bow down
+  // and heels to port; after: tip (0, 24.68, 29.68), no trim from the load and a larger heel.
+  // Each settled mean against the exact equilibrium with the load's weight at the tip and the
+  // crane's 40 t at its G; the windows span several swing periods (7 s), so the small swing
+  // left by the start and the slew averages out: 0.05 deg as the quasi-static test
+  const BoxBarge box;
+  const ShipCrane crane = deckCrane(0.0, 90.0, 60.0, 60.0);
+  ShipSystem ship(craneBarge(box, crane, craneLoad(0.0, 0.0), true));
+  const auto expected = [&](double t) {
+    return boxEquilibrium(
+        box, {{crane.mass, crane.calcCentreOfGravity(t)}, {kLoadMass, crane.calcTip(t)}});
+  };
+  const Attitude before = expected(0.0), after = expected(300.0);
+  SimulationOptions options;
+  options.initial_pose.R_WB = toEigen(rotationFromRollPitchYaw(before.roll, before.pitch, 0));
+  options.initial_pose.p_WBo =
+      Vector3(0.0, 0.0, -(box.mass() + crane.mass + kLoadMass) / (box.rho * box.L * box.B));
+  options.duration = 300.0;
+  options.output_interval = 0.5;
+  const SimulationResult result = simulate(ship, options);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  const Attitude measured_before = meanAttitude(result.rows, 30.0, 58.0);
+  const Attitude measured_after = meanAttitude(result.rows, 200.0, 300.0);
+  EXPECT_NEAR(radToDeg(measured_before.roll), radToDeg(before.roll), 0.05);
+  EXPECT_NEAR(radToDeg(measured_before.pitch), radToDeg(before.pitch), 0.05);
+  EXPECT_NEAR(radToDeg(measured_after.roll), radToDeg(after.roll), 0.05);
+  EXPECT_NEAR(radToDeg(measured_after.pitch), radToDeg(after.pitch), 0.05);
+  // the case is not trivial: the slew changes heel by degrees and trim by a clear margin
+  EXPECT_LT(after.roll - before.roll, degToRad(-3.0));
+  EXPECT_GT(before.pitch - after.pitch, degToRad(0.08));
 }
 
 // the linearised roll-pendulum system: the hull of mass M rolls about its G (inertia I,

@@ -1,0 +1,128 @@
+#include "src/output/lifting_report.h"
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "src/output/report_format.h"
+#include "src/scenario/lift_model.h"
+#include "src/scenario/yaml_input.h"
+
+namespace shipmotion {
+
+std::vector<LiftingCriteria> evaluateScenarioLifts(const Scenario& scenario, const HullMesh& mesh,
+                                                   const CargoPlan& plan,
+                                                   const MassProperties& lightship) {
+  std::vector<LiftingCriteria> out;
+  const std::shared_ptr<const LiftPlan> lifts = buildLiftPlan(scenario);
+  if (!lifts) return out;
+  const double rho = scenario.environment.water_density, g = scenario.environment.gravity;
+  for (const LiftingCase& c : buildLiftingCases(*lifts, plan, lightship)) {
+    try {
+      out.push_back(evaluateLiftingCriteria(mesh, c, rho, g));
+    } catch (const std::exception& e) {
+      const std::string file = scenario.file.empty() ? "<scenario>" : scenario.file;
+      throw ScenarioError(file + ": the lift of '" + c.name + "' at t = " + formatTime(c.time) +
+                          " s has no floating equilibrium for the lifting criteria: " + e.what());
+    }
+  }
+  return out;
+}
+
+JsonValue makeLiftingJson(const std::vector<LiftingCriteria>& lifts) {
+  JsonValue out = JsonValue::array();
+  for (const LiftingCriteria& c : lifts) {
+    JsonValue criteria = JsonValue::array();
+    for (const StabilityCriterion& s : c.criteria) {
+      JsonValue one = JsonValue::object();
+      one.set("name", s.name).set("value", s.value).set("required", s.required).set("pass", s.pass);
+      criteria.push(one);
+    }
+    JsonValue item = JsonValue::object();
+    item.set("item", c.name)
+        .set("time_s", c.time)
+        .set("heel_deg", radToDeg(c.heel))
+        .set("trim_deg", radToDeg(c.trim))
+        .set("residual_freeboard_m", c.residual_freeboard)
+        .set("residual_area_m_rad", c.residual_area)
+        .set("heel_after_drop_deg", radToDeg(c.heel_after_drop))
+        .set("roll_back_deg", radToDeg(c.roll_back))
+        .set("area_A1_m_rad", c.area_A1)
+        .set("area_A2_m_rad", c.area_A2)
+        .set("pass", c.pass())
+        .set("criteria", criteria);
+    out.push(item);
+  }
+  return out;
+}
+
+namespace {
+
+PlotSeries series(const std::vector<OutputRow>& rows, const std::string& name,
+                  const std::function<double(const OutputRow&)>& get) {
+  PlotSeries s{name, {}, {}};
+  for (const OutputRow& r : rows) {
+    s.x.push_back(r.time);
+    s.y.push_back(get(r));
+  }
+  return s;
+}
+
+ReportTable criteriaTable(const std::vector<LiftingCriteria>& lifts) {
+  ReportTable table{{"item", "at (s)", "criterion", "value", "required", "holds"}, {}};
+  for (const LiftingCriteria& c : lifts) {
+    for (size_t i = 0; i < c.criteria.size(); ++i) {
+      const StabilityCriterion& s = c.criteria[i];
+      const bool at_most = i == 0 || i == 3;  // the heels are upper limits
+      table.rows.push_back({c.name, formatTime(c.time), s.name, formatSignificant(s.value),
+                            std::string(at_most ? "<= " : ">= ") + formatSignificant(s.required),
+                            s.pass ? "yes" : "NO"});
+    }
+  }
+  return table;
+}
+
+}  // namespace
+
+std::optional<ReportSection> makeLiftingSection(const RunRecord& run) {
+  const auto& lifts = run.model.vessel.lifts;
+  if (!lifts || lifts->lifts.empty()) return std::nullopt;
+  const std::vector<OutputRow>& rows = run.result.rows;
+  ReportPlot heel{"Heel and trim during the lift",
+                  "time (s)",
+                  "angle (deg)",
+                  {series(rows, "heel", [](const OutputRow& r) { return radToDeg(r.eta[3]); }),
+                   series(rows, "trim", [](const OutputRow& r) { return radToDeg(r.eta[4]); })}};
+  ReportPlot swing{"Swing of the loads (wire from the vertical)", "time (s)", "swing (deg)", {}};
+  ReportPlot tension{"Wire tension", "time (s)", "tension (kN)", {}};
+  for (size_t i = 0; i < lifts->lifts.size(); ++i) {
+    const std::string& name = lifts->lifts[i].name;
+    const auto wire = [i](const OutputRow& r) {
+      return i < r.wires.size() ? r.wires[i] : WireReading();
+    };
+    swing.series.push_back(
+        series(rows, name, [&](const OutputRow& r) { return radToDeg(wire(r).swing); }));
+    tension.series.push_back(
+        series(rows, name, [&](const OutputRow& r) { return wire(r).tension / 1000.0; }));
+  }
+  std::vector<ReportBlock> blocks = {heel, swing, tension};
+  std::vector<LiftingCriteria> criteria;
+  try {
+    criteria = evaluateScenarioLifts(run.scenario, *run.model.vessel.mesh, *run.model.plan,
+                                     run.model.vessel.lightship);
+  } catch (const std::exception& e) {
+    blocks.push_back(ReportText{std::string("No lifting criteria: ") + e.what(), false});
+  }
+  if (!criteria.empty()) {
+    blocks.push_back(ReportText{
+        "IMO 2008 IS Code Part B 2.9 (lifting), quasi-static: the load's weight at the boom "
+        "tip at the most unfavourable instant of its lift, with the tank water of the plan "
+        "(a controller's pumping is not in it); limits as in the README.",
+        false});
+    blocks.push_back(criteriaTable(criteria));
+  }
+  return ReportSection{"Lifting", blocks};
+}
+
+}  // namespace shipmotion
