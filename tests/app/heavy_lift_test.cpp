@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "src/core/conventions.h"
 #include "src/core/output_files.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"

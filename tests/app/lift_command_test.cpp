@@ -160,7 +160,9 @@ TEST(LiftCommand, MassAccountingHoldsAtEveryRowThroughADropAndALanding) {
     EXPECT_NEAR(std::stod(row[mass]) + std::stod(row[hanging]), on_board + module + crate_hanging,
                 1e-9 * on_board)
         << "t = " << t;
-    if (t >= 4.0) EXPECT_EQ(std::stod(row[tension]), 0.0) << "t = " << t;  // broken
+    if (t >= 4.0) {  // broken
+      EXPECT_EQ(std::stod(row[tension]), 0.0) << "t = " << t;
+    }
   }
 }
 
