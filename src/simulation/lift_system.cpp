@@ -23,9 +23,12 @@ LiftSystem::LiftSystem(const LiftPlan& plan, double gravity, SimTK::SimbodyMatte
 
 void LiftSystem::placeLoads(const SimTK::MultibodySystem& system, SimTK::State& state) const {
   system.realize(state, SimTK::Stage::Position);
+  // every pick-up point first: setting a load's q invalidates the hull's pose in the cache
+  std::vector<Vector3> pick_up;
+  for (const auto& link : links_)
+    pick_up.push_back(link->calcPickUpPoint(calcHullMotion(state, link->getHull())));
   for (size_t i = 0; i < bodies_.size(); ++i) {
-    const HullMotion hull = calcHullMotion(state, links_[i]->getHull());
-    bodies_[i].setQToFitTranslation(state, toSimTK(links_[i]->calcPickUpPoint(hull)));
+    bodies_[i].setQToFitTranslation(state, toSimTK(pick_up[i]));
     bodies_[i].setUToFitLinearVelocity(state, SimTK::Vec3(0));
   }
 }
@@ -41,11 +44,16 @@ void LiftSystem::applyPhase(SimTK::State& state) {
                        bodies_[i].getFirstQIndex(state));
     first_u_.push_back(state.getUStart(matter.getMySubsystemIndex()) +
                        bodies_[i].getFirstUIndex(state));
-    if (lift.isHeld(t) || lift.isDone(t)) {
-      if (!bodies_[i].isLocked(state)) bodies_[i].lock(state, SimTK::Motion::Position);
-    } else if (bodies_[i].isLocked(state)) {
+    const bool lock = lift.isHeld(t) || lift.isDone(t);
+    if (lock == bodies_[i].isLocked(state)) continue;
+    if (lock) {
+      bodies_[i].lock(state, SimTK::Motion::Position);
+    } else {
       bodies_[i].unlock(state);
     }
+    // a lock changes the Instance stage: realize again so that the next body's lock sees a
+    // current state (two loads may change phase at one event: a drop and a landing at once)
+    matter.getSystem().realize(state, SimTK::Stage::Time);
   }
 }
 
