@@ -3,11 +3,17 @@
 // module's body on its Translation mobilizer, its wire force on both sides, the controller)
 // and the same scenario without the lift (no crane, the module placed at its release time
 // as a plain item), both in one run of this program so that they see the same machine.
-// Counters: rtf of each (simulated / wall time), steps, evaluations (derivative
-// realizations), us_per_eval of each and extra_us_per_eval, their difference: what the
-// extra bodies and forces cost per evaluation. A benchmark only: no timing in unit tests.
+// Counters: rtf of each (simulated / wall time), steps and wall time per step. The cost per
+// evaluation is measured directly (BM_Evaluation): one realization of the whole system
+// through Stage::Acceleration (every force, the crane's prescribed motion, the load body)
+// at t = 270 s, mid-slew with the module hanging, repeated with the time nudged so that
+// nothing is cached; us_per_eval with and without the lift, and their difference
+// (extra_us_per_eval), what the extra bodies and forces cost per evaluation. (The run's
+// force_evaluations counter sums the integrator's realization counts across its restarts at
+// events, so it is not used here.) A benchmark only: no timing in unit tests.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -62,20 +68,47 @@ void BM_HeavyLiftHourWithAndWithoutTheLift(benchmark::State& state) {
     wall_without += without.wall_time;
   }
   const double n = static_cast<double>(state.iterations());
-  const double us_with = 1e6 * wall_with / n / static_cast<double>(with.force_evaluations);
-  const double us_without = 1e6 * wall_without / n / static_cast<double>(without.force_evaluations);
   state.counters["rtf_lift"] = 3600.0 * n / wall_with;
   state.counters["rtf_plain"] = 3600.0 * n / wall_without;
   state.counters["steps_lift"] = static_cast<double>(with.steps);
   state.counters["steps_plain"] = static_cast<double>(without.steps);
-  state.counters["evals_lift"] = static_cast<double>(with.force_evaluations);
-  state.counters["evals_plain"] = static_cast<double>(without.force_evaluations);
-  state.counters["us_per_eval_lift"] = us_with;
-  state.counters["us_per_eval_plain"] = us_without;
-  state.counters["extra_us_per_eval"] = us_with - us_without;
-  state.counters["completed"] = with.stop_reason == StopReason::kCompleted ? 1.0 : 0.0;
+  state.counters["us_per_step_lift"] = 1e6 * wall_with / n / static_cast<double>(with.steps);
+  state.counters["us_per_step_plain"] = 1e6 * wall_without / n / static_cast<double>(without.steps);
+  state.counters["completed"] =
+      with.stop_reason == StopReason::kCompleted && without.stop_reason == StopReason::kCompleted
+          ? 1.0
+          : 0.0;
 }
 
+// one realization through Acceleration at t = 270 s (the module hanging, the boom slewing)
+double timeEvaluations(Case& c, int count) {
+  SimTK::State s = c.ship->makeState(c.model.options.initial_pose);
+  s.setTime(270.0);
+  s = c.ship->applyCargoPlan(s);
+  const SimTK::MultibodySystem& system = c.ship->getSystem();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < count; ++i) {
+    s.setTime(270.0 + 1e-9 * i);  // invalidates Time and every stage above
+    system.realize(s, SimTK::Stage::Acceleration);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / count;
+}
+
+void BM_Evaluation(benchmark::State& state) {
+  Case lift = makeCase(true), plain = makeCase(false);
+  constexpr int kCount = 20000;
+  double with = 0.0, without = 0.0;
+  for (auto _ : state) {
+    with += timeEvaluations(lift, kCount);
+    without += timeEvaluations(plain, kCount);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["us_per_eval_lift"] = 1e6 * with / n;
+  state.counters["us_per_eval_plain"] = 1e6 * without / n;
+  state.counters["extra_us_per_eval"] = 1e6 * (with - without) / n;
+}
+
+BENCHMARK(BM_Evaluation)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_HeavyLiftHourWithAndWithoutTheLift)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

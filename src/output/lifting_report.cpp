@@ -117,8 +117,8 @@ std::optional<ReportSection> makeLiftingSection(const RunRecord& run) {
   if (!criteria.empty()) {
     blocks.push_back(ReportText{
         "IMO 2008 IS Code Part B 2.9 (lifting), quasi-static: the load's weight at the boom "
-        "tip at the most unfavourable instant of its lift, with the tank water of the plan "
-        "(a controller's pumping is not in it); limits as in the README.",
+        "tip at the most unfavourable instant of its lift, with the tank water as this run "
+        "had it (the transfers and any controller's pumping); limits as in the README.",
         false});
     blocks.push_back(criteriaTable(criteria));
   }
