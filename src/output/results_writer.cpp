@@ -16,6 +16,16 @@ std::string columnWord(const std::string& name) {
   return word;
 }
 
+// the hull's motion of a row, for the loads read back from it (mooring lines, fenders)
+HullMotion rowMotion(const OutputRow& row) {
+  HullMotion motion;
+  motion.time = row.time;
+  motion.R_WB = toEigen(rotationFromRollPitchYaw(row.eta[3], row.eta[4], row.eta[5]));
+  motion.p_WBo = row.eta.head<3>();
+  motion.nu = row.nu;
+  return motion;
+}
+
 }  // namespace
 
 std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
@@ -75,6 +85,12 @@ std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
         columns.push_back(columnWord(crane.name) + column);
     }
   }
+  for (const auto& line : model.vessel.mooring_lines) {  // issue 12: moorings, then fenders
+    columns.push_back(columnWord(line->name()) + "_tension_N");
+    columns.push_back(columnWord(line->name()) + "_slack");
+  }
+  for (const auto& fender : model.vessel.fenders)
+    columns.push_back(columnWord(fender->name()) + "_force_N");
   return columns;
 }
 
@@ -113,6 +129,15 @@ std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow
       const Vector3 tip = crane.calcTip(row.time);
       values.insert(values.end(), {tip.x(), tip.y(), tip.z()});
     }
+  }
+  if (!model.vessel.mooring_lines.empty() || !model.vessel.fenders.empty()) {
+    const HullMotion hull = rowMotion(row);
+    for (const auto& line : model.vessel.mooring_lines) {
+      const MooringReading reading = line->calcReading(hull);
+      values.insert(values.end(), {reading.tension, reading.slack ? 1.0 : 0.0});
+    }
+    for (const auto& fender : model.vessel.fenders)
+      values.push_back(fender->calcReading(hull).normal_force);
   }
   return values;
 }

@@ -9,6 +9,7 @@
 
 #include "src/core/conventions.h"
 #include "src/core/time_function.h"
+#include "src/scenario/mooring_spec.h"
 #include "src/simulation/controller.h"
 
 namespace shipmotion {
@@ -177,6 +178,8 @@ struct Scenario {
   SimulationSpec simulation;
   std::vector<std::string> compare;  // "paper", "linear"
   std::vector<ControllerSpec> controllers;
+  std::vector<MooringSpec> moorings;  // issue 12: lines to bollards or anchors
+  std::vector<FenderSpec> fenders;    // issue 12: fenders on the quay
 };
 
 }  // namespace shipmotion

@@ -165,6 +165,48 @@ JsonValue simulationToJson(const SimulationSpec& sim) {
   return simulation;
 }
 
+// a line's or fender's law: {stiffness} or {table: [[x, F], ...]}
+void setCurve(const ElasticCurve& curve, JsonValue* out) {
+  if (curve.isLinear()) {
+    out->set("stiffness", curve.getStiffness());
+    return;
+  }
+  JsonValue table = JsonValue::array();
+  for (const CurvePoint& p : curve.getPoints()) table.push(JsonValue::numbers({p.first, p.second}));
+  out->set("table", table);
+}
+
+JsonValue mooringsToJson(const std::vector<MooringSpec>& moorings) {
+  JsonValue out = JsonValue::array();
+  for (const MooringSpec& m : moorings) {
+    JsonValue line = JsonValue::object();
+    line.set("name", m.line.name).set("fairlead", vec(m.line.p_B_fairlead));
+    line.set("anchor", vec(m.line.p_W_anchor));
+    if (m.pretension > 0.0) {
+      line.set("pretension", m.pretension);
+    } else {
+      line.set("length", m.line.length);
+    }
+    setCurve(m.line.curve, &line);
+    line.set("damping", m.line.damping);
+    out.push(line);
+  }
+  return out;
+}
+
+JsonValue fendersToJson(const std::vector<FenderSpec>& fenders) {
+  JsonValue out = JsonValue::array();
+  for (const FenderSpec& f : fenders) {
+    JsonValue fender = JsonValue::object();
+    fender.set("name", f.name).set("position", vec(f.p_W_face)).set("normal", vec(f.n_W));
+    fender.set("hull_point", vec(f.p_B_contact));
+    setCurve(f.curve, &fender);
+    fender.set("friction", f.friction).set("friction_speed", f.friction_speed);
+    out.push(fender);
+  }
+  return out;
+}
+
 }  // namespace
 
 JsonValue scenarioToJson(const Scenario& s) {
@@ -184,6 +226,8 @@ JsonValue scenarioToJson(const Scenario& s) {
   JsonValue compare = JsonValue::array();
   for (const auto& m : s.compare) compare.push(m);
   root.set("compare", compare);
+  if (!s.moorings.empty()) root.set("moorings", mooringsToJson(s.moorings));
+  if (!s.fenders.empty()) root.set("fenders", fendersToJson(s.fenders));
   return root;
 }
 

@@ -14,6 +14,7 @@
 #include "src/core/output_files.h"
 #include "src/hydrostatics/equilibrium.h"
 #include "src/scenario/lift_model.h"
+#include "src/scenario/mooring_model.h"
 #include "src/scenario/yaml_input.h"
 #include "src/simulation/crane_body.h"
 
@@ -457,6 +458,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   options.initial_pose.p_WBo.z() += sim.initial_offset[2];
   addControllers(scenario, plan, &model);
   if (vm.lifts) checkHooksOutsideHull(scenario, *vm.lifts, *vm.mesh, options.initial_pose);
+  addMooring(scenario, options.initial_pose, &vm);
   return model;
 }
 

@@ -19,7 +19,9 @@ using scenario_input::readCargoList;
 using scenario_input::readControllers;
 using scenario_input::readCranes;
 using scenario_input::readEnvironment;
+using scenario_input::readFenders;
 using scenario_input::readLoads;
+using scenario_input::readMoorings;
 using scenario_input::readSimulation;
 using scenario_input::readTanks;
 using scenario_input::readTransfers;
@@ -83,7 +85,8 @@ void checkBoxHullFloats(const InputNode& root, const Scenario& s) {
 Scenario readScenarioFromNode(const InputNode& root) {
   if (!root.isMap()) root.fail("a scenario file must be a map of keys (name, vessel, ...)");
   root.checkKeys({"name", "description", "environment", "vessel", "cargo", "tanks", "transfers",
-                  "loads", "simulation", "compare", "controllers", "cranes"});
+                  "loads", "simulation", "compare", "controllers", "cranes", "moorings",
+                  "fenders"});
   Scenario s;
   s.file = root.getFile();
   s.name = readScenarioName(root, s.file);
@@ -99,6 +102,8 @@ Scenario readScenarioFromNode(const InputNode& root) {
   s.loads = readLoads(root.optionalChild("loads"));
   s.compare = readCompare(root.optionalChild("compare"));
   s.controllers = readControllers(root.optionalChild("controllers"), s.tanks, s.simulation);
+  s.moorings = readMoorings(root.optionalChild("moorings"));
+  s.fenders = readFenders(root.optionalChild("fenders"), s.moorings);
   checkBoxHullFloats(root, s);
   return s;
 }

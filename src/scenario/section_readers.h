@@ -51,6 +51,12 @@ std::vector<CraneSpec> readCranes(const std::optional<InputNode>& node, const Hu
 void checkLiftCranes(const std::optional<InputNode>& cargo_node,
                      const std::vector<CargoSpec>& cargo, const std::vector<CraneSpec>& cranes);
 
+// mooring_reader.cpp: the mooring lines and the fenders, names unique among both (they name
+// output columns)
+std::vector<MooringSpec> readMoorings(const std::optional<InputNode>& node);
+std::vector<FenderSpec> readFenders(const std::optional<InputNode>& node,
+                                    const std::vector<MooringSpec>& moorings);
+
 // tank_reader.cpp: the tanks (inside a box hull, names unique) and the transfers between
 // them and the sea (no tank running dry or overflowing)
 std::vector<TankSpec> readTanks(const std::optional<InputNode>& node, double default_density,

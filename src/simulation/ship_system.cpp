@@ -115,6 +115,8 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(std::make_shared<DampingLoad>(model.damping));
   }
   for (const auto& load : model.loads) vessel_force_->addLoad(load);
+  for (const auto& line : model.mooring_lines) vessel_force_->addLoad(line);
+  for (const auto& fender : model.fenders) vessel_force_->addLoad(fender);
   if (model.cargo && !model.cargo->empty()) {
     const SimTK::Body::Rigid empty_slot(
         SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));

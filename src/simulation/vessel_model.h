@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "forces/damping_force.h"
+#include "forces/fender.h"
 #include "forces/hull_load.h"
+#include "forces/mooring_line.h"
 #include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
@@ -32,6 +34,10 @@ struct VesselModel {
   // cranes and lifts on wires (issue 12); may be null. A lifted item is also in `cargo`,
   // on board from its release
   std::shared_ptr<const LiftPlan> lifts;
+  // mooring lines and fenders (issue 12): loads on the hull besides `loads`, kept by type
+  // for their output columns
+  std::vector<std::shared_ptr<const MooringLine>> mooring_lines;
+  std::vector<std::shared_ptr<const Fender>> fenders;
 };
 
 }  // namespace shipmotion
