@@ -74,13 +74,13 @@ TEST(MooringCommand, DemoHasTheLineAndFenderColumns) {
 
 TEST(MooringCommand, DemoStaysPutInSurgeSwayAndYawWhileLoading) {
   const CsvTable& table = demoTable();
-  // bounds: the 1 deg heel to port turns the deck edge, where lines and fenders hold the
-  // hull, about 10 m x 0.017 rad = 0.17 m towards the quay relative to Bo; the fenders give
-  // way by part of that and Bo moves away by the rest, so sway of Bo within 0.25 m. Surge
-  // and yaw have no force but the lines' small asymmetry as the barge trims: 0.02 m, 0.02 deg.
-  EXPECT_LT(largest(column(table, "x_m")), 0.02);
-  EXPECT_LT(largest(column(table, "y_m")), 0.25);
-  EXPECT_LT(largest(column(table, "yaw_deg")), 0.02);
+  // bounds: the deck edge, where lines and fenders hold the hull, stays at the fenders, so
+  // Bo moves off the quay by 10 m x sin(heel) = 0.17 m at the 0.97 deg heel to port: sway
+  // within 0.2 m. Surge and yaw have no force but small ones from the trim of the loading:
+  // 0.01 m and 0.0005 deg (the unmoored barge's yaw drifts by 0.001 deg over the run)
+  EXPECT_LT(largest(column(table, "x_m")), 0.01);
+  EXPECT_LT(largest(column(table, "y_m")), 0.2);
+  EXPECT_LT(largest(column(table, "yaw_deg")), 0.0005);
 }
 
 TEST(MooringCommand, MassAccountingIsUnchangedByTheMoorings) {

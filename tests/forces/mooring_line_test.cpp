@@ -42,10 +42,10 @@ Vector3 fairleadInWorld(const HullMotion& m, const MooringLineParameters& p) {
 
 TEST(MooringLine, TautLineIsHookesLawAlongTheLineAtTheFairlead) {
   const HullMotion hull = tiltedHull();
-  const MooringLineParameters p = breastLine(20.0);
+  const MooringLineParameters p = breastLine(14.0);
   const Vector3 r = p.p_W_anchor - fairleadInWorld(hull, p);
-  ASSERT_GT(r.norm(), 20.0);
-  const double T = kStiffness * (r.norm() - 20.0);
+  ASSERT_GT(r.norm(), 14.5);  // ~15.1 m with the hull's yaw
+  const double T = kStiffness * (r.norm() - 14.0);
   // the load on the hull recomputed in W: force T r/|r| at the fairlead, moment about Bo
   const Vector3 F_W = T * r.normalized();
   const Vector3 M_W = (fairleadInWorld(hull, p) - hull.p_WBo).cross(F_W);
@@ -63,7 +63,7 @@ TEST(MooringLine, TautLineIsHookesLawAlongTheLineAtTheFairlead) {
 
 TEST(MooringLine, SlackLineCarriesNoForce) {
   const HullMotion hull = tiltedHull();
-  const MooringLineParameters p = breastLine(30.0);  // longer than the distance (~21 m)
+  const MooringLineParameters p = breastLine(30.0);  // longer than the distance (~15 m)
   const MooringLine line(p);
   EXPECT_TRUE(line.calcLoad(hull).isZero(0.0));
   EXPECT_TRUE(line.calcReading(hull).slack);
@@ -133,10 +133,11 @@ TEST(MooringLine, ForceIsMinusTheGradientOfItsEnergy) {
   // over 2 h: ~1e-4 N, so a tolerance of 1e-6 of the force (~0.1 N) and of the moment
   for (const bool table : {false, true}) {
     const HullMotion hull = tiltedHull();
-    MooringLineParameters p = breastLine(19.5);
+    MooringLineParameters p = breastLine(14.0);  // taut by ~1.1 m
     if (table) p.curve = ElasticCurve::table({{0.5, 1e5}, {1.0, 3e5}, {3.0, 9e5}});
     const MooringLine line(p);
     const Vector6 tau = line.calcLoad(hull);
+    ASSERT_GT(line.calcReading(hull).tension, 1e5);
     const Vector3 F_W = hull.R_WB * tau.head<3>(), M_W = hull.R_WB * tau.tail<3>();
     const double h = 1e-5;
     for (int i = 0; i < 3; ++i) {
