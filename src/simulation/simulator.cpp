@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "forces/hydrostatic_force.h"
+#include "src/simulation/control_sampling.h"
 #include "src/simulation/crane_body.h"
 
 namespace shipmotion {
@@ -313,21 +315,14 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
       ship.applyCargoPlan(ship.makeState(options.initial_pose, options.initial_nu));
   ControlSystem* control = model.control.get();
   // the controllers at t = 0: a fresh start (flows zero), then their first sample
-  const auto handleControl = [&](SimTK::State& s) {
-    std::vector<double> values = ship.getControllerStates(s);
-    // the sampled row needs every body's coordinates (a hanging load's wire is a signal too)
-    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
-    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
-    control->handleEvent(s.getTime(), makeRow(context, ship.getMotion(s), nullptr, &q, &u),
-                         &values);
-    ship.setControllerStates(s, values);
-    ship.getSystem().realize(s, SimTK::Stage::Velocity);
-    ++result.control_samples;
-  };
+  std::optional<ControlSampler> sampler;
   if (control) {
-    ship.setControllerStates(state, control->reset());
-    state = ship.applyCargoPlan(state);
-    handleControl(state);
+    sampler.emplace(ship, *control, [&](const SimTK::State& s) {
+      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
+      const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
+      return makeRow(context, ship.getMotion(s), nullptr, &q, &u);
+    });
+    state = sampler->start(state);
   }
   std::unique_ptr<SimTK::Integrator> integrator =
       makeIntegrator(options.integrator, ship.getSystem());
@@ -536,15 +531,18 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
       if (!running) break;
       // the event is applied before the row at its time is taken
       if (t_event <= options.duration + kTimeTolerance) {
-        result.steps += integrator->getNumStepsTaken();  // initialize() restarts the counts
-        result.force_evaluations += integrator->getNumRealizations();
         const bool cargo = t_cargo <= t_event + kTimeTolerance;
-        SimTK::State at_event = integrator->getState();
-        at_event = cargo || (control && control->isFoldTime(t_event))
-                       ? ship.applyCargoPlan(at_event)
-                       : ship.carryState(at_event);
-        if (control) handleControl(at_event);
-        integrator->initialize(at_event);
+        const bool refold = cargo || (control && control->isFoldTime(t_event));
+        // only discrete variables change at a sample (a pump's water is continuous in time):
+        // the integrator goes on in place (control_sampling.h)
+        if (refold || !sampler->sampleInPlace(*integrator, t_event, kTimeTolerance)) {
+          result.steps += integrator->getNumStepsTaken();  // initialize() restarts the counts
+          result.force_evaluations += integrator->getNumRealizations();
+          SimTK::State at_event = integrator->getState();
+          at_event = refold ? ship.applyCargoPlan(at_event) : ship.carryState(at_event);
+          if (sampler) sampler->sample(at_event);
+          integrator->initialize(at_event);
+        }
         previous = makeKnot(ship.getSystem(), integrator->getState());
         if (cargo) ++next_event;
       }
@@ -573,6 +571,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   result.steps += integrator->getNumStepsTaken();
   result.force_evaluations += integrator->getNumRealizations();
   if (control) result.control_events = control->getEvents();
+  if (sampler) result.control_samples = sampler->getSampleCount();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
