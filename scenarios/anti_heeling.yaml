@@ -4,9 +4,9 @@
 # 2.5 deg to port. An on/off anti-heeling system, as on heavy-lift vessels and container
 # ships, runs a reversible pump at full flow (1.5 m^3/s) from the port wing tank to the
 # starboard one once the heel leaves a 0.3 deg band, and stops it inside 0.15 deg.
-# timeseries.csv shows the heel, the pump's command and the tank volumes (an uncontrolled
-# run in `compare` is not done yet); scenarios/anti_heeling_pid.yaml is the same lift with a
-# PID law.
+# timeseries.csv shows the heel, the pump's command and the tank volumes; `shipmotion compare`
+# runs the lift a second time with the pump off and reports both (the heel outside the 0.3 deg
+# band, the water moved); scenarios/anti_heeling_pid.yaml is the same lift with a PID law.
 name: anti-heeling
 vessel:
   hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}

@@ -195,6 +195,26 @@ BuiltRun buildRun(const Scenario& scenario) {
   return built;
 }
 
+// the scenario again with every controller off, beside the controlled run in comparison
+void compareWithoutControl(const Scenario& scenario, const ScenarioModel& model,
+                           const SimulationResult& result, const RunOptions& options,
+                           ComparisonResult& comparison) {
+  Scenario free = scenario;
+  free.controllers.clear();
+  ScenarioModel free_model = buildScenarioModel(free);
+  const std::unique_ptr<ShipSystem> free_ship = buildShip(free, free_model);
+  free_model.options.interrupted = options.interrupted;
+  ProgressBar bar("simulating " + scenario.name + " without control", free.simulation.duration,
+                  options.progress);
+  free_model.options.observer = [&bar](const OutputRow& row) {
+    bar.update(row.time);
+    return true;
+  };
+  const SimulationResult free_result = simulate(*free_ship, free_model.options);
+  bar.finish();
+  addControlComparison(comparison, scenario, model, result, free, free_model, free_result);
+}
+
 }  // namespace
 
 std::vector<std::string> checkScenario(const Scenario& scenario) {
@@ -226,11 +246,14 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   if (steps.run([&] { finishTimeSeries(sink, result.rows); }))
     outcome.files.push_back(files.timeseries);
 
-  // compare
+  // compare: the models, and with controllers the run with every controller off
   ComparisonResult comparison;
-  const bool compare = options.compare && !scenario.compare.empty() && !result.rows.empty();
+  const bool compare = options.compare && !result.rows.empty() &&
+                       (!scenario.compare.empty() || !scenario.controllers.empty());
   if (compare) {
     comparison = compareWithModels(scenario, model, result.rows);
+    if (!scenario.controllers.empty() && !isInterrupted(options))
+      compareWithoutControl(scenario, model, result, options, comparison);
     if (steps.run([&] { makeComparisonTable(comparison).write(files.comparison); }))
       outcome.files.push_back(files.comparison);
   }

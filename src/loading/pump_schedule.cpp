@@ -57,4 +57,13 @@ double PumpSchedule::getPumped(int pump, double t) const {
   return s ? s->pumped + std::abs(s->flow) * (t - s->t) : 0.0;
 }
 
+double PumpSchedule::getMaxFlow(int pump, double t) const {
+  double max_flow = 0.0;
+  for (const Segment& s : segments_.at(pump)) {
+    if (s.t >= t) break;  // a flow set at t itself is held for no time
+    max_flow = std::max(max_flow, std::abs(s.flow));
+  }
+  return max_flow;
+}
+
 }  // namespace shipmotion

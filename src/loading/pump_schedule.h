@@ -33,6 +33,9 @@ class PumpSchedule {
   double getMoved(int pump, double t) const;
   // water through the pump by time t in either direction (m^3, the integral of |flow|).
   double getPumped(int pump, double t) const;
+  // the largest |flow| held at any time in [0, t) (m^3/s), exact (the flows are piecewise
+  // constant).
+  double getMaxFlow(int pump, double t) const;
 
  private:
   struct Segment {

@@ -302,23 +302,31 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
   return in;
 }
 
+std::vector<Vector3> calcRelativeMotions(const ScenarioModel& model,
+                                         const std::vector<OutputRow>& rows) {
+  const FloatingEquilibrium& equilibrium = model.initial_table.equilibrium;
+  const Vector3& p_BG0 = model.initial_loading.p_BG;
+  const double z_G0 = equilibrium.p_WG.z();
+  std::vector<Vector3> motions;
+  motions.reserve(rows.size());
+  for (const OutputRow& row : rows) {
+    const SimTK::Rotation R_WB =
+        rotationFromRollPitchYaw(row.eta[kRoll], row.eta[kPitch], row.eta[kYaw]);
+    const double z_G = row.eta[kHeave] + toEigen(R_WB).row(2).dot(p_BG0);
+    motions.emplace_back(row.eta[kRoll] - equilibrium.roll, row.eta[kPitch] - equilibrium.pitch,
+                         z_G - z_G0);
+  }
+  return motions;
+}
+
 ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel& model,
                                    const std::vector<OutputRow>& rows) {
   ComparisonResult result;
   result.validity =
       "Model C (the simulation) is the reference: nonlinear 6-DOF rigid-body dynamics with "
       "the exact hydrostatics of the hull below the calm water plane, cargo as bodies.";
-  const FloatingEquilibrium& equilibrium = model.initial_table.equilibrium;
-  const Vector3& p_BG0 = model.initial_loading.p_BG;
-  const double z_G0 = equilibrium.p_WG.z();
-  for (const OutputRow& row : rows) {
-    result.time.push_back(row.time);
-    const SimTK::Rotation R_WB =
-        rotationFromRollPitchYaw(row.eta[kRoll], row.eta[kPitch], row.eta[kYaw]);
-    const double z_G = row.eta[kHeave] + toEigen(R_WB).row(2).dot(p_BG0);
-    result.simulation.emplace_back(row.eta[kRoll] - equilibrium.roll,
-                                   row.eta[kPitch] - equilibrium.pitch, z_G - z_G0);
-  }
+  for (const OutputRow& row : rows) result.time.push_back(row.time);
+  result.simulation = calcRelativeMotions(model, rows);
   try {
     // a copy: the input is a temporary
     const LinearSegment start = makeLinearModelInput(scenario, model).segments.front();
@@ -381,6 +389,16 @@ CsvTable makeComparisonTable(const ComparisonResult& comparison) {
       columns.push_back(channel + "_" + run->name + "_diff_" + unit);
     }
   }
+  // with controllers: the uncontrolled run's channels, then model B of the closed loop's
+  const ControlComparison* control = comparison.control ? &*comparison.control : nullptr;
+  const bool closed_loop = control && control->closed_loop.error.empty();
+  if (control) {
+    for (int c = 0; c < kComparedChannels; ++c)
+      columns.push_back(std::string(kChannelNames[c]) + "_uncontrolled_" + kChannelUnits[c]);
+    if (closed_loop)
+      columns.push_back(std::string(kChannelNames[control->closed_loop_channel]) + "_closed_loop_" +
+                        kChannelUnits[control->closed_loop_channel]);
+  }
   CsvTable table(columns);
   std::vector<double> values;
   for (size_t i = 0; i < comparison.time.size(); ++i) {
@@ -393,6 +411,14 @@ CsvTable makeComparisonTable(const ComparisonResult& comparison) {
         const double value = toOutputUnit(c, run->motion[i][c]);
         values.push_back(value);
         values.push_back(value - sim);
+      }
+    }
+    if (control) {
+      for (int c = 0; c < kComparedChannels; ++c)
+        values.push_back(toOutputUnit(c, control->uncontrolled[i][c]));
+      if (closed_loop) {
+        const int c = control->closed_loop_channel;
+        values.push_back(toOutputUnit(c, control->closed_loop.motion[i][c]));
       }
     }
     table.addRow(values);
@@ -428,6 +454,7 @@ JsonValue comparisonToJson(const ComparisonResult& comparison) {
     metrics.push(item);
   }
   out.set("error_metrics", metrics);
+  if (comparison.control) out.set("control", controlComparisonToJson(*comparison.control));
   return out;
 }
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,38 @@ struct ErrorMetric {
   double sim_max_abs = 0.0;           // max |simulation| in the window, for scale (deg or m)
 };
 
+// one controller's signal over one run (the controlled run or the one with every controller
+// off), from the run's output rows and the pump's exact schedule
+struct ControlRunFigures {
+  Extreme peak;               // signal unit: the value of largest magnitude and its time
+  double final_value = 0.0;   // signal unit, at the last row
+  double max_flow = 0.0;      // m^3/s, the largest |flow| of the controller's pump (0: none)
+  double water_moved = 0.0;   // m^3 through the pump, either direction
+  double time_outside = 0.0;  // s, with |signal - setpoint| > band (rows joined linearly)
+};
+
+struct ControlFigures {
+  std::string controller, signal;  // signal: its timeseries column, e.g. roll_deg
+  double band = 0.0;               // signal unit (the controller's `band`)
+  bool pump = false;               // the actuator is a pump (the flow figures apply)
+  ControlRunFigures controlled, uncontrolled;
+};
+
+// `compare` of a scenario with controllers: the same scenario run with every controller off,
+// and model B of the closed loop
+struct ControlComparison {
+  // [roll, pitch, heave] of the uncontrolled run, like ComparisonResult::simulation, at
+  // ComparisonResult::time (NaN past the end of a run that stopped early)
+  std::vector<Vector3> uncontrolled;
+  std::string uncontrolled_stop;  // why the uncontrolled run stopped early; empty: completed
+  // model B of the closed loop (closed_loop_model.h), name "closed_loop": motion holds the
+  // controlled channel (roll or pitch) and NaN in the others; error says why it is not drawn
+  // (saturation, on/off, a law or actuator it does not model)
+  ModelRun closed_loop;
+  int closed_loop_channel = 0;  // 0 roll, 1 pitch
+  std::vector<ControlFigures> figures;
+};
+
 struct ComparisonResult {
   std::vector<double> time;         // s
   std::vector<Vector3> simulation;  // [roll, pitch, heave] relative to the equilibrium at t = 0
@@ -63,6 +96,7 @@ struct ComparisonResult {
   // undamped natural periods 2 pi sqrt((M + A) / C) of model B's coefficients at t = 0
   // (s), [roll, pitch, heave]; NaN where there is no restoring or model B does not apply
   Vector3 natural_periods = Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::optional<ControlComparison> control;  // with controllers (addControlComparison)
 };
 
 // inputs of model A and B for the scenario (throw std::invalid_argument when a model does
@@ -74,11 +108,36 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
 ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel& model,
                                    const std::vector<OutputRow>& rows);
 
+// the uncontrolled run and model B of the closed loop beside the controlled run
+// (control_comparison.cpp): controlled is the scenario's own model and run (comparison holds
+// its rows' times), uncontrolled the same scenario with `controllers` empty.
+void addControlComparison(ComparisonResult& comparison, const Scenario& scenario,
+                          const ScenarioModel& controlled, const SimulationResult& controlled_run,
+                          const Scenario& uncontrolled_scenario, const ScenarioModel& uncontrolled,
+                          const SimulationResult& uncontrolled_run);
+
+// the figures of a controller's signal over one run's rows (plan, lifts: the run's, for
+// tank and lift signals, may be null; schedule and pump: the run's pump of that controller,
+// null and -1 for a run without it)
+ControlRunFigures calcControlRunFigures(const ControllerSpec& controller,
+                                        const std::vector<OutputRow>& rows, const CargoPlan* plan,
+                                        const LiftPlan* lifts, const PumpSchedule* schedule,
+                                        int pump);
+
+// [roll, pitch, heave] of rows relative to the equilibrium at t = 0 of model: heave of the
+// hull point at G of t = 0 (ComparisonResult::simulation)
+std::vector<Vector3> calcRelativeMotions(const ScenarioModel& model,
+                                         const std::vector<OutputRow>& rows);
+
 // comparison.csv: time_s, then for roll (deg), pitch (deg), heave (m): <ch>_sim, and per
 // model <ch>_<model>, <ch>_<model>_diff (model - simulation), e.g. roll_sim_deg,
 // roll_paper_deg, roll_paper_diff_deg, ..., heave_linear_diff_m.
 CsvTable makeComparisonTable(const ComparisonResult& comparison);
 
 JsonValue comparisonToJson(const ComparisonResult& comparison);
+
+// comparison.json's "control": model B of the closed loop's statement, the uncontrolled
+// run's stop and each controller's figures with and without control.
+JsonValue controlComparisonToJson(const ControlComparison& control);
 
 }  // namespace shipmotion

@@ -19,6 +19,20 @@ struct Motion {
   int channel;
 };
 
+// with controllers: the run with every controller off (orange) and, on its channel, model B
+// of the closed loop (reddish purple)
+template <typename ToPlotUnit>
+void addControlCurves(const ControlComparison& control, int c, const ToPlotUnit& toPlotUnit,
+                      std::vector<MotionCurve>& curves) {
+  MotionCurve free{"uncontrolled run (model C)", {}, false, 3};
+  for (const Vector3& m : control.uncontrolled) free.y.push_back(toPlotUnit(m[c]));
+  curves.push_back(free);
+  if (!control.closed_loop.error.empty() || control.closed_loop_channel != c) return;
+  MotionCurve loop{control.closed_loop.label, {}, false, 4};
+  for (const Vector3& m : control.closed_loop.motion) loop.y.push_back(toPlotUnit(m[c]));
+  curves.push_back(loop);
+}
+
 // the simulation's curve and every model's that ran, in the plot's unit: roll and pitch
 // absolute (the equilibrium added back), deg; heave as the models see it with compare (the
 // hull point at G of t = 0), z of Bo without
@@ -37,6 +51,7 @@ std::vector<MotionCurve> motionCurves(const RunRecord& run, int c) {
       for (const Vector3& m : model.motion) curve.y.push_back(toPlotUnit(m[c]));
       curves.push_back(curve);
     }
+    if (run.comparison->control) addControlCurves(*run.comparison->control, c, toPlotUnit, curves);
   } else {
     const int dof = c == 0 ? kRoll : c == 1 ? kPitch : kHeave;
     for (const OutputRow& r : run.result.rows)
@@ -90,7 +105,10 @@ ReportPlot makeMotionPlot(const std::string& title, const std::string& y_label,
   for (const MotionCurve& curve : curves) {
     // the models dashed over the solid simulation, each in its role's colour
     const bool is_model = &curve != &curves.front();
-    const int colour = !is_model ? kColourSimulation : curve.grows ? kColourModelA : kColourModelB;
+    const int colour = curve.colour >= 0 ? curve.colour
+                       : !is_model       ? kColourSimulation
+                       : curve.grows     ? kColourModelA
+                                         : kColourModelB;
     plot.series.push_back({curve.name, t, std::vector<double>(curve.y.begin(), curve.y.begin() + n),
                            is_model, colour});
     if (curve.grows) {

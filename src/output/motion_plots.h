@@ -19,6 +19,7 @@ struct MotionCurve {
   std::string name;
   std::vector<double> y;
   bool grows = false;  // model A: no restoring, grows without bound; does not set the y-range
+  int colour = -1;     // palette index (report.h); -1: by role (simulation, model A, model B)
 };
 
 // a time history of one motion over t <= t_to (the whole run when t_to is the last time).

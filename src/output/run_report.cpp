@@ -137,12 +137,55 @@ ReportSection comparisonSection(const ComparisonResult& comparison) {
   return {"Comparison with the analytical models", blocks};
 }
 
+// a signal's value in its unit (the column's name ends with it)
+std::string formatSignal(const std::string& signal, double value) {
+  const bool angle = signal.size() > 4 && signal.compare(signal.size() - 4, 4, "_deg") == 0;
+  return angle ? formatAngle(value) : formatSignificant(value);
+}
+
+// the run with every controller off beside the controlled one: a row per controller and run
+ReportSection controlSection(const ControlComparison& control) {
+  ReportTable table{{"controller", "signal", "run", "max |signal| (at t, s)", "final",
+                     "max pump flow (m^3/s)", "water moved (m^3)", "time outside the band (s)"},
+                    {}};
+  std::string bands;
+  for (const ControlFigures& f : control.figures) {
+    const auto row = [&](const char* run, const ControlRunFigures& r) {
+      table.rows.push_back(
+          {f.controller, f.signal, run,
+           formatSignal(f.signal, r.peak.value) + " (" + formatTime(r.peak.time) + ")",
+           formatSignal(f.signal, r.final_value), f.pump ? formatSignificant(r.max_flow) : "-",
+           f.pump ? formatSignificant(r.water_moved) : "-", formatTime(r.time_outside)});
+    };
+    row("with control", f.controlled);
+    row("without control", f.uncontrolled);
+    bands += (bands.empty() ? "" : "; ") + f.controller + ": |" + f.signal + " - setpoint| > " +
+             formatSignal(f.signal, f.band);
+  }
+  std::vector<ReportBlock> blocks = {
+      ReportText{"The same scenario run a second time with every controller off (the motion "
+                 "plots above show both runs). The band (each controller's band key; by "
+                 "default the on/off deadband): " +
+                     bands + ".",
+                 false},
+      table, ReportText{control.closed_loop.validity, false}};
+  if (!control.closed_loop.error.empty())
+    blocks.push_back(ReportText{
+        "Model B of the closed loop is not drawn: " + control.closed_loop.error + ".", false});
+  if (!control.uncontrolled_stop.empty())
+    blocks.push_back(ReportText{
+        "The run without control stopped early: " + control.uncontrolled_stop + ".", false});
+  return {"Control: with and without", blocks};
+}
+
 }  // namespace
 
 std::vector<ReportSection> makeRunReport(const RunRecord& run) {
   std::vector<ReportSection> sections = {resultSection(run), scenarioSection(run),
                                          loadingSection(run.conditions), historySection(run)};
   if (run.comparison) sections.push_back(comparisonSection(*run.comparison));
+  if (run.comparison && run.comparison->control)
+    sections.push_back(controlSection(*run.comparison->control));
   ReportTable event_table{{"time (s)", "event"}, {}};
   for (const PlanEvent& e : listPlanEvents(*run.model.plan))
     event_table.rows.push_back({formatTime(e.time), e.what});

@@ -78,15 +78,42 @@ ControllerLaw readLaw(const InputNode& law, double limit) {
   return l;
 }
 
-// the actuator; *from and *to get the pump's tank names
+// a pump pair's `from` or `to`: two tank names, one per pump
+void readTankPair(const InputNode& node, const std::string& key,
+                  const std::vector<std::string>& names, std::string* first, std::string* second) {
+  const InputNode list = node.child(key, "[tank, tank], one per pump");
+  list.requireSequence("[tank, tank], one tank per pump");
+  list.check(list.size() == 2, "must name two tanks, one per pump");
+  *first = list.element(0).asChoice(names);
+  *second = list.element(1).asChoice(names);
+}
+
+// the actuator; spec's from, to (from2, to2) get the pump's (pair's) tank names
 ActuatorDefinition readActuator(const InputNode& node, const std::vector<TankSpec>& tanks,
-                                const std::string& controller, std::string* from, std::string* to) {
-  node.requireMap("actuator: {type: pump | moment | force, ...}");
+                                const std::string& controller, ControllerSpec* spec) {
+  std::string* from = &spec->from;
+  std::string* to = &spec->to;
+  node.requireMap("actuator: {type: pump | pump_pair | moment | force, ...}");
   const std::string type =
-      node.child("type", "actuator type").asChoice({"pump", "moment", "force"});
+      node.child("type", "actuator type").asChoice({"pump", "pump_pair", "moment", "force"});
   ActuatorDefinition a;
   a.name = controller;
-  if (type == "pump") {
+  if (type == "pump_pair") {
+    node.checkKeys({"type", "name", "from", "to", "max_flow"});
+    a.type = ActuatorDefinition::Type::kPumpPair;
+    std::vector<std::string> names;
+    for (const TankSpec& t : tanks) names.push_back(t.name);
+    if (names.empty())
+      node.child("from", "").fail("a pump pair needs tanks: the scenario has none");
+    readTankPair(node, "from", names, from, &spec->from2);
+    readTankPair(node, "to", names, to, &spec->to2);
+    const InputNode to_node = node.child("to", "");
+    to_node.element(0).check(*to != *from, "a pump between a tank and itself ('from'[0])");
+    to_node.element(1).check(spec->to2 != spec->from2,
+                             "a pump between a tank and itself ('from'[1])");
+    to_node.check(*from != spec->from2 || *to != spec->to2, "the pair's two pumps are one pump");
+    a.max = rangedNumber(node, "max_flow", positive("m^3/s, the pair's total"));
+  } else if (type == "pump") {
     node.checkKeys({"type", "name", "from", "to", "max_flow"});
     a.type = ActuatorDefinition::Type::kPump;
     std::vector<std::string> names;
@@ -140,19 +167,17 @@ void checkSetpoint(const InputNode& node, const TimeFunction& setpoint, const st
 }
 
 ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>& tanks,
-                              const SimulationSpec& simulation) {
+                              const SimulationSpec& simulation, const SignalSources& sources) {
   node.requireMap("controller");
   node.checkKeys({"name", "signal", "setpoint", "law", "actuator", "sample_period", "signal_lag",
-                  "signal_noise", "seed"});
+                  "signal_noise", "seed", "band"});
   ControllerSpec spec;
   ControllerDefinition& c = spec.definition;
   const InputNode name = node.child("name", "controller name");
   c.name = name.asString();
   checkName(name, c.name, "a controller name");
-  std::vector<std::string> tank_names;
-  for (const TankSpec& t : tanks) tank_names.push_back(t.name);
   c.signal = node.child("signal", "a column of timeseries.csv, e.g. roll_deg")
-                 .asChoice(controlSignalNames(tank_names));
+                 .asChoice(controlSignalNames(sources));
   if (const auto sp = node.optionalChild("setpoint")) {
     c.setpoint = readTimeFunction(*sp);
     spec.setpoint_input = timeFunctionInputToJson(sp->getYaml()).dumpCompact();
@@ -161,8 +186,8 @@ ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>
     c.setpoint = makeConstant(0.0);
     spec.setpoint_input = "0";
   }
-  c.actuator = readActuator(node.child("actuator", "actuator: {type: pump, ...}"), tanks, c.name,
-                            &spec.from, &spec.to);
+  c.actuator =
+      readActuator(node.child("actuator", "actuator: {type: pump, ...}"), tanks, c.name, &spec);
   c.law = readLaw(node.child("law", "law: {type: pid, kp, ki, kd}"), c.actuator.max);
   const InputNode law = node.child("law", "");
   if (c.law.feed_forward && c.signal != "roll_deg" && c.signal != "pitch_deg")
@@ -178,6 +203,8 @@ ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>
                       "s, from 1 ms to the run's duration " + formatNumber(simulation.duration) +
                           " s (continuous laws, 0, are not supported)"},
                      std::min(0.1, simulation.duration));
+  spec.band = rangedNumberOr(node, "band", positive("signal unit"),
+                             c.law.type == ControllerLaw::Type::kOnOff ? c.law.deadband : 0.5);
   c.signal_lag = rangedNumberOr(node, "signal_lag", nonNegative("s"), 0.0);
   c.signal_noise = rangedNumberOr(node, "signal_noise", nonNegative("signal unit"), 0.0);
   if (const auto seed = node.optionalChild("seed"))
@@ -189,27 +216,31 @@ ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>
 
 std::vector<ControllerSpec> readControllers(const std::optional<InputNode>& node,
                                             const std::vector<TankSpec>& tanks,
-                                            const SimulationSpec& simulation) {
+                                            const SimulationSpec& simulation,
+                                            const SignalSources& sources) {
   std::vector<ControllerSpec> controllers;
   if (!node) return controllers;
   node->requireSequence("list of controllers");
   std::set<std::string> names, actuators, pumps;
   for (size_t i = 0; i < node->size(); ++i) {
     const InputNode item = node->element(i);
-    controllers.push_back(readController(item, tanks, simulation));
+    controllers.push_back(readController(item, tanks, simulation, sources));
     const ControllerSpec& spec = controllers.back();
     checkUniqueName(item, spec.definition.name, "controller", &names);
     const InputNode actuator = item.child("actuator", "");
     if (!actuators.insert(spec.definition.actuator.name).second)
       actuator.fail("two controllers drive the actuator '" + spec.definition.actuator.name +
                     "'; one actuator takes one controller");
-    if (spec.definition.actuator.type == ActuatorDefinition::Type::kPump) {
-      const std::string pair =
-          spec.from < spec.to ? spec.from + "|" + spec.to : spec.to + "|" + spec.from;
+    const auto checkPump = [&](const std::string& from, const std::string& to) {
+      const std::string pair = from < to ? from + "|" + to : to + "|" + from;
       if (!pumps.insert(pair).second)
-        actuator.fail("two controllers drive the pump between '" + spec.from + "' and '" + spec.to +
+        actuator.fail("two controllers drive the pump between '" + from + "' and '" + to +
                       "'; one actuator takes one controller");
-    }
+    };
+    const ActuatorDefinition::Type type = spec.definition.actuator.type;
+    if (type == ActuatorDefinition::Type::kPump || type == ActuatorDefinition::Type::kPumpPair)
+      checkPump(spec.from, spec.to);
+    if (type == ActuatorDefinition::Type::kPumpPair) checkPump(spec.from2, spec.to2);
   }
   return controllers;
 }

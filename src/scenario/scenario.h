@@ -148,8 +148,11 @@ struct LoadSpec {
 // model is built)
 struct ControllerSpec {
   ControllerDefinition definition;
-  std::string from, to;        // pump tanks
+  std::string from, to;        // pump tanks (a pump pair's first pump)
+  std::string from2, to2;      // a pump pair's second pump
   std::string setpoint_input;  // setpoint as written (compact JSON), for echoes
+  // signal unit, > 0: `compare` reports the time with |signal - setpoint| > band
+  double band = 0.5;
 };
 
 struct SimulationSpec {

@@ -99,9 +99,14 @@ void addControllers(const Scenario& scenario, const std::shared_ptr<CargoPlan>& 
   std::vector<ControllerDefinition> definitions;
   for (const ControllerSpec& spec : scenario.controllers) {
     ControllerDefinition definition = spec.definition;
-    if (definition.actuator.type == ActuatorDefinition::Type::kPump) {
+    const ActuatorDefinition::Type type = definition.actuator.type;
+    if (type == ActuatorDefinition::Type::kPump || type == ActuatorDefinition::Type::kPumpPair) {
       definition.actuator.from = tankIndex(spec.from);
       definition.actuator.to = tankIndex(spec.to);
+    }
+    if (type == ActuatorDefinition::Type::kPumpPair) {
+      definition.actuator.from2 = tankIndex(spec.from2);
+      definition.actuator.to2 = tankIndex(spec.to2);
     }
     definitions.push_back(definition);
   }
@@ -112,6 +117,7 @@ void addControllers(const Scenario& scenario, const std::shared_ptr<CargoPlan>& 
   } catch (const std::invalid_argument& error) {
     fail(scenario, std::string("controllers: ") + error.what());
   }
+  vm.control->setLifts(vm.lifts);
   for (auto& load : vm.control->makeActuatorLoads()) vm.loads.push_back(load);
 }
 

@@ -98,7 +98,15 @@ Scenario readScenarioFromNode(const InputNode& root) {
   s.transfers = readTransfers(root.optionalChild("transfers"), s.tanks);
   s.loads = readLoads(root.optionalChild("loads"));
   s.compare = readCompare(root.optionalChild("compare"));
-  s.controllers = readControllers(root.optionalChild("controllers"), s.tanks, s.simulation);
+  SignalSources sources;
+  for (const TankSpec& tank : s.tanks) sources.tanks.push_back(tank.name);
+  for (const CargoSpec& item : s.cargo) {
+    sources.items.push_back(item.name);
+    if (item.lift) sources.lifts.push_back(item.name);
+  }
+  for (const CraneSpec& crane : s.cranes) sources.cranes.push_back(crane.name);
+  s.controllers =
+      readControllers(root.optionalChild("controllers"), s.tanks, s.simulation, sources);
   checkBoxHullFloats(root, s);
   return s;
 }

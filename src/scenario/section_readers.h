@@ -9,6 +9,7 @@
 
 #include "src/scenario/scenario.h"
 #include "src/scenario/yaml_input.h"
+#include "src/simulation/control_signal.h"
 
 namespace shipmotion::scenario_input {
 
@@ -66,7 +67,8 @@ std::vector<LoadSpec> readLoads(const std::optional<InputNode>& node);
 // the signal's physical range
 std::vector<ControllerSpec> readControllers(const std::optional<InputNode>& node,
                                             const std::vector<TankSpec>& tanks,
-                                            const SimulationSpec& simulation);
+                                            const SimulationSpec& simulation,
+                                            const SignalSources& sources);
 
 // simulation_reader.cpp: run length, output interval, integrator, start
 SimulationSpec readSimulation(const std::optional<InputNode>& node);

@@ -55,14 +55,18 @@ ControlSystem::ControlSystem(std::vector<ControllerDefinition> controllers,
     if (!(c.actuator.max > 0.0))
       throw std::invalid_argument(what + "the actuator's limit must be > 0");
     if (!c.setpoint) throw std::invalid_argument(what + "no setpoint");
-    int pump = -1;
-    if (c.actuator.type == ActuatorDefinition::Type::kPump) {
-      if (c.actuator.from < 0 || c.actuator.from >= tanks || c.actuator.to < 0 ||
-          c.actuator.to >= tanks)
+    int pump = -1, second = -1;
+    const bool pair = c.actuator.type == ActuatorDefinition::Type::kPumpPair;
+    if (c.actuator.type == ActuatorDefinition::Type::kPump || pair) {
+      const auto isTank = [&](int i) { return i >= 0 && i < tanks; };
+      if (!isTank(c.actuator.from) || !isTank(c.actuator.to) ||
+          (pair && (!isTank(c.actuator.from2) || !isTank(c.actuator.to2))))
         throw std::invalid_argument(what + "the pump's tanks are not tanks of the plan");
       pump = schedule_->addPump(c.actuator.from, c.actuator.to);
+      if (pair) second = schedule_->addPump(c.actuator.from2, c.actuator.to2);
     }
     pump_of_.push_back(pump);
+    pair_of_.push_back(second);
     holds_.push_back(std::make_shared<Hold>());
   }
   if (!schedule_->getPumps().empty()) plan_->setPumpSchedule(schedule_);
@@ -145,15 +149,19 @@ double ControlSystem::calcFeedForward(int k, double t) const {
     // the mean of -M_c over the coming hold (exact for the plan's linear hand-overs)
     return a.axis == axis ? -(M0 + M1) / 2.0 : 0.0;
   }
-  if (a.type != ActuatorDefinition::Type::kPump) return 0.0;
+  const bool pair = a.type == ActuatorDefinition::Type::kPumpPair;
+  if (a.type != ActuatorDefinition::Type::kPump && !pair) return 0.0;
   // moving dV from -> to changes the water's moment by -rho g (y_to - y_from) dV about x_B
   // and by +rho g (x_to - x_from) dV about y_B; the flow that cancels the plan's change
-  // of moment over the coming hold
-  const BallastTank& from = plan_->getTanks()[a.from];
-  const BallastTank& to = plan_->getTanks()[a.to];
-  const double rho_g = from.water_density * gravity_;
+  // of moment over the coming hold (a pair: each pump carries half of the command)
+  const auto leverOf = [&](int from_tank, int to_tank) {
+    const Vector3& from = plan_->getTanks()[from_tank].centre;
+    const Vector3& to = plan_->getTanks()[to_tank].centre;
+    return axis == kRoll ? -(to.y() - from.y()) : (to.x() - from.x());
+  };
+  const double rho_g = plan_->getTanks()[a.from].water_density * gravity_;
   const double lever =
-      axis == kRoll ? -(to.centre.y() - from.centre.y()) : (to.centre.x() - from.centre.x());
+      pair ? 0.5 * (leverOf(a.from, a.to) + leverOf(a.from2, a.to2)) : leverOf(a.from, a.to);
   if (lever == 0.0) return 0.0;
   return -(M1 - M0) / (rho_g * lever * T);
 }
@@ -173,9 +181,25 @@ void ControlSystem::limitsOfPump(int pump, double t, double* lower, double* uppe
   *lower = to_empty || from_full ? 0.0 : -kInf;
 }
 
+// what controller k's actuator can do at t: a pump pair stops when either pump must
+void ControlSystem::limitsOfActuator(int k, double t, double* lower, double* upper) const {
+  *lower = -kInf;
+  *upper = kInf;
+  for (const int pump : {pump_of_[k], pair_of_[k]}) {
+    if (pump < 0) continue;
+    double lo, hi;
+    limitsOfPump(pump, t, &lo, &hi);
+    *lower = std::max(*lower, lo);
+    *upper = std::min(*upper, hi);
+  }
+}
+
 void ControlSystem::applyCommand(int k, double t) {
   if (pump_of_[k] >= 0) {
-    schedule_->setFlow(pump_of_[k], t, current_[k].command);
+    const int second = pair_of_[k];
+    const double share = second >= 0 ? 0.5 : 1.0;  // a pair: half the command each
+    schedule_->setFlow(pump_of_[k], t, share * current_[k].command);
+    if (second >= 0) schedule_->setFlow(second, t, share * current_[k].command);
   } else {
     holds_[k]->held = current_[k].command;
   }
@@ -183,28 +207,34 @@ void ControlSystem::applyCommand(int k, double t) {
 
 void ControlSystem::stopPumpsAtLimits(double t) {
   for (int k = 0; k < static_cast<int>(controllers_.size()); ++k) {
-    const int pump = pump_of_[k];
-    if (pump < 0) continue;
-    const double flow = schedule_->getFlow(pump, t);
-    double lower, upper;
-    limitsOfPump(pump, t, &lower, &upper);
-    if (flow == 0.0 || (flow <= upper && flow >= lower)) continue;
-    const PumpSchedule::Pump& p = schedule_->getPumps()[pump];
-    const std::string& from = plan_->getTanks()[flow > 0.0 ? p.from : p.to].name;
-    const std::string& to = plan_->getTanks()[flow > 0.0 ? p.to : p.from].name;
-    const bool dry = flow > 0.0 ? upper == 0.0 && plan_->getTankVolume(p.from, t) <=
-                                                      1e-9 * plan_->getTanks()[p.from].capacity()
-                                : lower == 0.0 && plan_->getTankVolume(p.to, t) <=
-                                                      1e-9 * plan_->getTanks()[p.to].capacity();
-    std::ostringstream out;
-    out << "controller '" << controllers_[k].name << "': the pump from '" << from << "' to '" << to
-        << "' stopped at t = " << t
-        << " s: " << (dry ? "tank '" + from + "' is empty" : "tank '" + to + "' is full");
-    events_.push_back({t, out.str()});
-    current_[k].command = 0.0;
-    current_[k].saturated = 1.0;
-    applyCommand(k, t);
+    for (const int pump : {pump_of_[k], pair_of_[k]}) {
+      if (pump >= 0) stopPumpAtLimits(k, pump, t);
+    }
   }
+}
+
+// stops controller k's actuator (both pumps of a pair) when its pump `pump` runs against an
+// empty or a full tank, with a warning
+void ControlSystem::stopPumpAtLimits(int k, int pump, double t) {
+  const double flow = schedule_->getFlow(pump, t);
+  double lower, upper;
+  limitsOfPump(pump, t, &lower, &upper);
+  if (flow == 0.0 || (flow <= upper && flow >= lower)) return;
+  const PumpSchedule::Pump& p = schedule_->getPumps()[pump];
+  const std::string& from = plan_->getTanks()[flow > 0.0 ? p.from : p.to].name;
+  const std::string& to = plan_->getTanks()[flow > 0.0 ? p.to : p.from].name;
+  const bool dry = flow > 0.0 ? upper == 0.0 && plan_->getTankVolume(p.from, t) <=
+                                                    1e-9 * plan_->getTanks()[p.from].capacity()
+                              : lower == 0.0 && plan_->getTankVolume(p.to, t) <=
+                                                    1e-9 * plan_->getTanks()[p.to].capacity();
+  std::ostringstream out;
+  out << "controller '" << controllers_[k].name << "': the pump from '" << from << "' to '" << to
+      << "' stopped at t = " << t
+      << " s: " << (dry ? "tank '" + from + "' is empty" : "tank '" + to + "' is full");
+  events_.push_back({t, out.str()});
+  current_[k].command = 0.0;
+  current_[k].saturated = 1.0;
+  applyCommand(k, t);
 }
 
 void ControlSystem::predictPumpStop(double t) {
@@ -245,7 +275,7 @@ void ControlSystem::handleEvent(double t, const OutputRow& row, std::vector<doub
     const ControllerDefinition& c = controllers_[k];
     if (!isMultiple(t, c.sample_period)) continue;
     ControllerState& s = current_[k];
-    double raw = readControlSignal(c.signal, row, plan_.get());
+    double raw = readControlSignal(c.signal, row, plan_.get(), lifts_.get());
     if (c.signal_noise > 0.0)
       raw += c.signal_noise * noiseSample(c.seed, static_cast<long long>(s.samples));
     double filtered = raw;
@@ -264,7 +294,7 @@ void ControlSystem::handleEvent(double t, const OutputRow& row, std::vector<doub
     input.limit = c.actuator.max;
     input.lower = -kInf;
     input.upper = kInf;
-    if (pump_of_[k] >= 0) limitsOfPump(pump_of_[k], t, &input.lower, &input.upper);
+    limitsOfActuator(k, t, &input.lower, &input.upper);
     input.external = external_[k];
     s = stepLaw(c.law, s, input);
     s.filtered = filtered;

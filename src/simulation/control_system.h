@@ -21,10 +21,12 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "forces/hull_load.h"
 #include "src/loading/cargo_plan.h"
+#include "src/loading/lift_plan.h"
 #include "src/loading/pump_schedule.h"
 #include "src/simulation/controller.h"
 
@@ -47,6 +49,8 @@ class ControlSystem {
                 double gravity, double fold_interval = 10.0);
 
   const std::vector<ControllerDefinition>& getControllers() const { return controllers_; }
+  // the lifts and cranes whose columns (wire tension, swing, tip) signals may name; may be null
+  void setLifts(std::shared_ptr<const LiftPlan> lifts) { lifts_ = std::move(lifts); }
   // the loads of the moment and force actuators, to add to the vessel's loads.
   std::vector<std::shared_ptr<const HullLoad>> makeActuatorLoads() const;
   // numbers of controller state in the Simbody State: ControllerState::kSize per controller.
@@ -73,8 +77,10 @@ class ControlSystem {
   void setExternalCommand(const std::string& name, double value);
   const std::vector<ControlEvent>& getEvents() const { return events_; }
   const PumpSchedule& getPumpSchedule() const { return *schedule_; }
-  // the pump index of controller k (-1 when its actuator is not a pump)
+  // the pump index of controller k (-1 when its actuator is not a pump; a pump pair's first)
   int getPump(int controller) const { return pump_of_.at(controller); }
+  // a pump pair's second pump (-1 for any other actuator)
+  int getSecondPump(int controller) const { return pair_of_.at(controller); }
 
   // the heeling (axis kRoll, N m about x_B) or trimming (kPitch, about y_B) moment of the
   // cargo's weight on the hull at t, from the plan: the share each hand-over has put on the
@@ -86,9 +92,11 @@ class ControlSystem {
   std::vector<ControllerDefinition> controllers_;
   std::shared_ptr<CargoPlan> plan_;
   std::shared_ptr<PumpSchedule> schedule_;
+  std::shared_ptr<const LiftPlan> lifts_;
   double gravity_;
   double fold_interval_;
   std::vector<int> pump_of_;
+  std::vector<int> pair_of_;                  // a pump pair's second pump, else -1
   std::vector<std::shared_ptr<Hold>> holds_;  // moment/force actuators' held commands
   std::vector<ControllerState> current_;
   std::vector<double> external_;
@@ -97,6 +105,8 @@ class ControlSystem {
 
   double calcFeedForward(int k, double t) const;
   void limitsOfPump(int pump, double t, double* lower, double* upper) const;
+  void limitsOfActuator(int k, double t, double* lower, double* upper) const;
+  void stopPumpAtLimits(int k, int pump, double t);
   void stopPumpsAtLimits(double t);
   void predictPumpStop(double t);
   void applyCommand(int k, double t);

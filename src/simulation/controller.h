@@ -46,11 +46,15 @@ struct ControllerLaw {
 };
 
 struct ActuatorDefinition {
-  enum class Type { kPump, kMoment, kForce };
+  enum class Type { kPump, kMoment, kForce, kPumpPair };
   Type type = Type::kPump;
   std::string name;
   // pump: tank indices into the cargo plan, flow limit +-max (m^3/s)
   int from = -1, to = -1;
+  // pump pair (a trim system: two pumps on one command, e.g. fore -> aft on each side): the
+  // second pump's tanks; the command is the pair's total flow, limited to +-max, each pump
+  // carrying half of it
+  int from2 = -1, to2 = -1;
   // moment: about axis (kRoll, kPitch, kYaw) in B, limit +-max (N m); force: along a unit
   // direction in B at point (m in B), limit +-max (N)
   Dof axis = kRoll;

@@ -121,8 +121,29 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"SetpointBeyond90Deg", edited("setpoint: 0.0", "setpoint: 95.0"),
                 "controllers[0].setpoint", "-90 .. 90"},
         BadCase{"PumpBetweenATankAndItself", edited("to: wing_stbd", "to: wing_port"),
-                "controllers[0].actuator.to", "a tank and itself"}),
+                "controllers[0].actuator.to", "a tank and itself"},
+        BadCase{"PumpPairOfOneTank",
+                edited("{type: pump, from: wing_port, to: wing_stbd,",
+                       "{type: pump_pair, from: [wing_port], to: [wing_stbd, wing_port],"),
+                "controllers[0].actuator.from", "two tanks"},
+        BadCase{"PumpPairBetweenATankAndItself",
+                edited("{type: pump, from: wing_port, to: wing_stbd,",
+                       "{type: pump_pair, from: [wing_port, wing_stbd], to: [wing_port, "
+                       "wing_port],"),
+                "controllers[0].actuator.to[0]", "a tank and itself"},
+        BadCase{"ZeroBand", edited("sample_period: 0.1", "sample_period: 0.1\n    band: 0"),
+                "controllers[0].band", "> 0"}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
+
+// compare's band: the on/off deadband unless given, 0.5 in the signal's unit for other laws
+TEST(ControllerReader, TheBandDefaultsToTheDeadband) {
+  EXPECT_EQ(readScenarioFromString(kHead + kExample, "ctl.yaml").controllers[0].band, 0.5);
+  const std::string on_off = edited("{type: pid, kp: 0.5, ki: 0.05, kd: 0.0}",
+                                    "{type: on_off, deadband: 0.3, hysteresis: 0.1}");
+  EXPECT_EQ(readScenarioFromString(on_off, "ctl.yaml").controllers[0].band, 0.3);
+  const std::string given = edited("sample_period: 0.1", "sample_period: 0.1\n    band: 0.25");
+  EXPECT_EQ(readScenarioFromString(given, "ctl.yaml").controllers[0].band, 0.25);
+}
 
 TEST(ControllerReader, BadInputExitsWithCode2AndWritesNothing) {
   const fs::path dir = testing::freshTestDir("controller_reader");

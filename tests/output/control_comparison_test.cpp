@@ -1,0 +1,333 @@
+// ctest-labels: analytic
+// `compare` with controllers (src/output/control_comparison.cpp) on a 100 x 20 x 10 m box
+// barge at 5 m draft with wing tanks at y = +-6 m (lever 12 m), a step heeling moment at
+// t = 5 s: the figures of the controlled and the uncontrolled run against independent
+// computation from the two runs' rows and tank volumes, the uncontrolled run against the
+// static heel M / C44, and model B of the closed loop, as compare builds it, against the loop
+// built by hand from the box formulas (PHYSICS.md sections 4 and 5).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <cmath>
+#include <string>
+
+#include "src/analytic/closed_loop_model.h"
+#include "src/output/comparison.h"
+#include "src/scenario/scenario_model.h"
+#include "src/scenario/scenario_reader.h"
+#include "src/simulation/ship_system.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
+
+namespace shipmotion {
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.81;
+constexpr double kL = 100.0, kB = 20.0, kDraft = 5.0;
+constexpr double kTankFill = 120.0;  // m^3 per wing tank, 20 x 3 m plan: 2 m of water
+constexpr double kLever = 12.0;      // m between the tank centres
+constexpr double kLightKG = 6.2;     // m
+constexpr double kRxx = 7.0;         // m
+constexpr double kB44 = 8.0e7;       // N m s/rad
+constexpr double kMoment = 2.0e6;    // N m, from t = kStepTime on
+constexpr double kStepTime = 5.0;    // s
+
+// the barge from the box formulas, independent of the code
+struct Barge {
+  double mass_total = kRho * kL * kB * kDraft;
+  double m_water = kRho * kTankFill;
+  double m_light = mass_total - 2 * m_water;
+  double KG = (m_light * kLightKG + 2 * m_water * 1.0) / mass_total;  // water centroid 1 m
+  double GM = kDraft / 2 + kB * kB / (12 * kDraft) - KG;
+  double C44 = kRho * kG * kL * kB * kDraft * GM;
+  double I = m_light * kRxx * kRxx + m_light * (kLightKG - KG) * (kLightKG - KG) +
+             2 * (m_water * (9.0 + 4.0) / 12.0 + m_water * (36.0 + (1.0 - KG) * (1.0 - KG)));
+};
+
+std::string scenarioText(const std::string& controller, double duration, double output) {
+  const Barge b;
+  return "name: compare-control\n"
+         "vessel:\n"
+         "  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}\n"
+         "  mass: " +
+         std::to_string(b.m_light) + "\n  centre_of_gravity: [0.0, 0.0, " +
+         std::to_string(kLightKG) + "]\n  radii_of_gyration: [" + std::to_string(kRxx) +
+         ", 25.0, 25.0]\n  damping: {linear: {roll: " + std::to_string(kB44) +
+         "}}\n"
+         "tanks:\n"
+         "  - {name: wing_port, centre: [0.0, 6.0, 2.0], size: [20.0, 3.0, 4.0], "
+         "initial_volume: 120.0}\n"
+         "  - {name: wing_stbd, centre: [0.0, -6.0, 2.0], size: [20.0, 3.0, 4.0], "
+         "initial_volume: 120.0}\n"
+         "loads:\n"
+         "  - {type: heeling_moment, value: {type: step, time: 5.0, value: 2.0e6}}\n"
+         "controllers:\n" +
+         controller + "simulation: {duration: " + std::to_string(duration) +
+         ", output_interval: " + std::to_string(output) + ", accuracy: 1e-8}\n";
+}
+
+// the controlled run, the one with every controller off, and compare's result
+struct Both {
+  Scenario scenario, free_scenario;
+  ScenarioModel model, free_model;
+  SimulationResult result, free_result;
+  ComparisonResult comparison;
+};
+
+Both runBoth(const std::string& text) {
+  Both both;
+  both.scenario = readScenarioFromString(text, "compare_control.yaml");
+  both.free_scenario = both.scenario;
+  both.free_scenario.controllers.clear();
+  both.model = buildScenarioModel(both.scenario);
+  both.free_model = buildScenarioModel(both.free_scenario);
+  ShipSystem ship(both.model.vessel), free_ship(both.free_model.vessel);
+  both.result = simulate(ship, both.model.options);
+  both.free_result = simulate(free_ship, both.free_model.options);
+  both.comparison = compareWithModels(both.scenario, both.model, both.result.rows);
+  addControlComparison(both.comparison, both.scenario, both.model, both.result,
+                       both.free_scenario, both.free_model, both.free_result);
+  return both;
+}
+
+double heelDeg(const OutputRow& row) { return radToDeg(row.eta[kRoll]); }
+
+bool hasColumn(const CsvTable& table, const std::string& name) {
+  const std::vector<std::string>& columns = table.getColumns();
+  return std::find(columns.begin(), columns.end(), name) != columns.end();
+}
+
+// time with |heel| > band counted row by row (each row stands for one output interval):
+// differs from the linear join by at most one interval per crossing of the band
+double rowsOutside(const std::vector<OutputRow>& rows, double band, double dt, int* crossings) {
+  double time = 0.0;
+  *crossings = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const bool out = std::abs(heelDeg(rows[i])) > band;
+    if (out != (std::abs(heelDeg(rows[i - 1])) > band)) ++*crossings;
+    if (out) time += dt;
+  }
+  return time;
+}
+
+const std::string kOnOff =
+    "  - name: anti_heel\n"
+    "    signal: roll_deg\n"
+    "    law: {type: on_off, deadband: 0.1, hysteresis: 0.05}\n"
+    "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: 0.5}\n"
+    "    sample_period: 0.5\n";
+
+// on/off pump (0.5 m^3/s, band 0.1 deg) against the same barge without it over 150 s
+TEST(ControlComparison, OnOffFiguresMatchTheRowsOfBothRuns) {
+  const double dt = 0.5;
+  const Both both = runBoth(scenarioText(kOnOff, 150.0, dt));
+  ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
+  ASSERT_EQ(both.free_result.stop_reason, StopReason::kCompleted);
+  ASSERT_TRUE(both.comparison.control.has_value());
+  const ControlComparison& control = *both.comparison.control;
+  ASSERT_EQ(control.figures.size(), 1u);
+  const ControlFigures& f = control.figures[0];
+  EXPECT_EQ(f.band, 0.1);  // the deadband
+  const std::vector<OutputRow>& rows = both.result.rows;
+  const std::vector<OutputRow>& free_rows = both.free_result.rows;
+
+  // peak and final heel, each run from its own rows
+  const auto expectPeakAndFinal = [](const ControlRunFigures& figures,
+                                     const std::vector<OutputRow>& run) {
+    const auto peak = std::max_element(run.begin(), run.end(), [](const auto& a, const auto& b) {
+      return std::abs(heelDeg(a)) < std::abs(heelDeg(b));
+    });
+    EXPECT_DOUBLE_EQ(figures.peak.value, heelDeg(*peak));
+    EXPECT_DOUBLE_EQ(figures.peak.time, peak->time);
+    EXPECT_DOUBLE_EQ(figures.final_value, heelDeg(run.back()));
+  };
+  expectPeakAndFinal(f.controlled, rows);
+  expectPeakAndFinal(f.uncontrolled, free_rows);
+  // without control the barge settles at the static heel M / C44 (positive: starboard down);
+  // 145 s after the step leave e^(-zeta omega_n 145) ~ 1e-3 of the transient, and the heel of
+  // 0.35 deg keeps GZ within 1e-4 of GM sin(phi) (wall-sided): 1 % holds both
+  const Barge b;
+  const double static_heel = radToDeg(kMoment / b.C44);
+  EXPECT_NEAR(f.uncontrolled.final_value, static_heel, 0.01 * static_heel);
+  EXPECT_EQ(f.uncontrolled.max_flow, 0.0);
+  EXPECT_EQ(f.uncontrolled.water_moved, 0.0);
+
+  // the pump from the port tank's volume at the rows: samples and rows share the 0.5 s grid,
+  // so the flow is constant over each interval and |dV| / dt is the flow
+  double moved = 0.0, max_rate = 0.0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const double dv = both.model.plan->getTankVolume(0, rows[i].time) -
+                      both.model.plan->getTankVolume(0, rows[i - 1].time);
+    moved += std::abs(dv);
+    max_rate = std::max(max_rate, std::abs(dv) / (rows[i].time - rows[i - 1].time));
+  }
+  EXPECT_NEAR(f.controlled.water_moved, moved, 1e-9 * moved);
+  EXPECT_NEAR(f.controlled.max_flow, max_rate, 1e-9);
+  EXPECT_NEAR(f.controlled.max_flow, 0.5, 1e-12);  // on/off runs at full flow
+  // the water moved to port balances the moment: rho g l V = M within the band's slack
+  // (0.1 deg of heel is C44 0.1 pi / 180 = 5.8e5 N m, about 30 % of M)
+  const double balance = kMoment / (kRho * kG * kLever);
+  EXPECT_GT(moved, 0.6 * balance);
+
+  // time outside the band: counted row by row, within one interval per crossing
+  int crossings = 0;
+  const double counted = rowsOutside(rows, f.band, dt, &crossings);
+  EXPECT_NEAR(f.controlled.time_outside, counted, (crossings + 1) * dt);
+  const double free_counted = rowsOutside(free_rows, f.band, dt, &crossings);
+  EXPECT_NEAR(f.uncontrolled.time_outside, free_counted, (crossings + 1) * dt);
+  EXPECT_GT(f.uncontrolled.time_outside, 130.0);  // out of the band from soon after the step
+  EXPECT_LT(f.controlled.time_outside, 0.5 * f.uncontrolled.time_outside);
+
+  // the uncontrolled motions beside the controlled run, and model B says why it is not drawn
+  ASSERT_EQ(control.uncontrolled.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); i += 37)
+    EXPECT_DOUBLE_EQ(control.uncontrolled[i][0], free_rows[i].eta[kRoll]);
+  EXPECT_NE(control.closed_loop.error.find("on/off"), std::string::npos)
+      << control.closed_loop.error;
+  const CsvTable table = makeComparisonTable(both.comparison);
+  EXPECT_TRUE(hasColumn(table, "roll_uncontrolled_deg"));
+  EXPECT_FALSE(hasColumn(table, "roll_closed_loop_deg"));
+}
+
+// a PI law (Kp = 200 m^3/s/rad, Ki = 10 m^3/s/(rad s), sampled at 0.1 s, pump never at its
+// limit): compare's model B of the closed loop is the loop built from the box formulas, and
+// follows the simulation within 1 % of the peak heel (below 1 deg: linear restoring)
+TEST(ControlComparison, ClosedLoopModelBIsTheLoopOfTheBoxFormulas) {
+  const double kp = 200.0, ki = 10.0;  // per rad
+  const std::string pi = "  - name: anti_heel\n"
+                         "    signal: roll_deg\n"
+                         "    law: {type: pid, kp: " +
+                         std::to_string(kp * kPi / 180.0) + ", ki: " +
+                         std::to_string(ki * kPi / 180.0) +
+                         "}\n"
+                         "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: "
+                         "100.0}\n"
+                         "    sample_period: 0.1\n";
+  const Both both = runBoth(scenarioText(pi, 60.0, 0.5));
+  ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
+  const ControlComparison& control = *both.comparison.control;
+  ASSERT_EQ(control.closed_loop.error, "");
+  ASSERT_EQ(control.closed_loop_channel, 0);
+  const Barge b;
+  ClosedLoopParameters loop;
+  loop.inertia = b.I;
+  loop.damping = kB44;
+  loop.stiffness = b.C44;
+  loop.water_moment = kRho * kG * kLever;
+  loop.kp = kp;
+  loop.ki = ki;
+  loop.sample_period = 0.1;
+  const std::vector<double> hand =
+      solveClosedLoop(loop, *makeStep(kStepTime, kMoment), both.comparison.time);
+  double peak = 0.0;
+  for (const double x : hand) peak = std::max(peak, std::abs(x));
+  EXPECT_LT(radToDeg(peak), 1.0);
+  ASSERT_EQ(control.closed_loop.motion.size(), hand.size());
+  for (size_t i = 0; i < hand.size(); ++i) {
+    const double t = both.comparison.time[i];
+    // the box formulas and the code's hydrostatic table agree to ~1e-6 in C44 and I
+    EXPECT_NEAR(control.closed_loop.motion[i][0], hand[i], 1e-3 * peak) << "t = " << t;
+    EXPECT_NEAR(both.comparison.simulation[i][0], hand[i], 0.01 * peak) << "t = " << t;
+  }
+  const CsvTable table = makeComparisonTable(both.comparison);
+  EXPECT_TRUE(hasColumn(table, "roll_closed_loop_deg"));
+}
+
+// the same PI law on a pump of 0.01 m^3/s: the command saturates, the loop is nonlinear and
+// model B of the closed loop is not drawn
+TEST(ControlComparison, ASaturatedLoopHasNoClosedLoopModel) {
+  const std::string pi =
+      "  - name: anti_heel\n"
+      "    signal: roll_deg\n"
+      "    law: {type: pid, kp: 3.0, ki: 0.2}\n"
+      "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: 0.01}\n"
+      "    sample_period: 0.1\n";
+  const Both both = runBoth(scenarioText(pi, 15.0, 0.5));
+  const ControlComparison& control = *both.comparison.control;
+  EXPECT_NE(control.closed_loop.error.find("limited from t = 5"), std::string::npos)
+      << control.closed_loop.error;
+  EXPECT_TRUE(control.closed_loop.motion.empty());
+  EXPECT_NEAR(control.figures[0].controlled.max_flow, 0.01, 1e-15);
+}
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// `shipmotion compare` of a scenario with a controller and no analytical models: the
+// uncontrolled columns in comparison.csv, the figures in summary.json, the report's table
+TEST(ControlComparison, CompareWritesTheUncontrolledRunAndTheTable) {
+  const std::filesystem::path dir = testing::freshTestDir("compare_control");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "on_off.yaml";
+  std::ofstream(file) << scenarioText(kOnOff, 30.0, 0.5);
+  const auto r = testing::cli({"compare", file.string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = readText(dir / "out" / "comparison.csv");
+  EXPECT_NE(csv.find("roll_uncontrolled_deg"), std::string::npos);
+  const std::string summary = readText(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"time_outside_band_s\""), std::string::npos);
+  EXPECT_NE(summary.find("on/off law is nonlinear"), std::string::npos);
+  const std::string report = readText(dir / "out" / "report.html");
+  EXPECT_NE(report.find("Control: with and without"), std::string::npos);
+  EXPECT_NE(report.find("uncontrolled run (model C)"), std::string::npos);
+}
+
+// scenarios/paper_fig4_pi.yaml, the paper's Fig. 4 case with a PI anti-heeling pump: model
+// A, without restoring, grows as sum M_n (t - t_n)^2 / (2 I) (the heeling moment from 0 s,
+// the 50 t item's 4.905e6 N m from 0.5 s), while the controlled roll stays bounded, decays,
+// and follows model B of the closed loop
+TEST(ControlComparison, PaperFig4WithPiStaysBoundedWhereModelAGrows) {
+  const std::string file = SHIPMOTION_SOURCE_DIR "/scenarios/paper_fig4_pi.yaml";
+  Both both;
+  both.scenario = readScenario(file);
+  both.free_scenario = both.scenario;
+  both.free_scenario.controllers.clear();
+  both.model = buildScenarioModel(both.scenario);
+  both.free_model = buildScenarioModel(both.free_scenario);
+  ShipSystem ship(both.model.vessel), free_ship(both.free_model.vessel);
+  both.result = simulate(ship, both.model.options);
+  both.free_result = simulate(free_ship, both.free_model.options);
+  ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
+  both.comparison = compareWithModels(both.scenario, both.model, both.result.rows);
+  addControlComparison(both.comparison, both.scenario, both.model, both.result,
+                       both.free_scenario, both.free_model, both.free_result);
+  const ComparisonResult& c = both.comparison;
+  const auto paper = std::find_if(c.models.begin(), c.models.end(),
+                                  [](const ModelRun& m) { return m.name == "paper"; });
+  ASSERT_NE(paper, c.models.end());
+  ASSERT_EQ(paper->error, "");
+  const size_t last = c.time.size() - 1, middle = last / 2;
+  ASSERT_DOUBLE_EQ(c.time[last], 2 * c.time[middle]);
+  const double a_end = paper->motion[last][0], a_middle = paper->motion[middle][0];
+  const auto growth = [](double t) {
+    return 5.0e5 * t * t + 50000.0 * 9.81 * 10.0 * (t - 0.5) * (t - 0.5);
+  };
+  // t^2: no restoring (the item's lever from G is 10 m; the moment of its weight only)
+  EXPECT_NEAR(a_end / a_middle, growth(c.time[last]) / growth(c.time[middle]), 1e-6);
+  double first_half = 0.0, second_half = 0.0;
+  for (size_t i = 0; i <= last; ++i)
+    (i <= middle ? first_half : second_half) =
+        std::max(i <= middle ? first_half : second_half, std::abs(c.simulation[i][0]));
+  EXPECT_GT(first_half, 0.0);
+  EXPECT_LT(second_half, 0.5 * first_half);  // bounded and decaying
+  EXPECT_GT(std::abs(a_end), 100.0 * first_half);
+  // the run without control settles at its static heel instead; the PI loop (slowest pole
+  // near -0.02 1/s) has brought the heel back well below it
+  EXPECT_LT(std::abs(c.simulation[last][0]), 0.2 * std::abs(c.control->uncontrolled[last][0]))
+      << c.simulation[last][0] << " vs " << c.control->uncontrolled[last][0];
+  // model B of the closed loop holds here (a PI law never at its limit, small heel)
+  ASSERT_EQ(c.control->closed_loop.error, "");
+  for (size_t i = 0; i <= last; ++i)
+    EXPECT_NEAR(c.control->closed_loop.motion[i][0], c.simulation[i][0], 0.05 * first_half)
+        << "t = " << c.time[i];
+}
+
+}  // namespace
+}  // namespace shipmotion
