@@ -1,7 +1,7 @@
 # Anti-heeling on a heavy lift: the barge's own crane lifts a 150 t module from the quay on
 # the port side (its weight is on the hull from lift-off; the crane's slewing is not modelled
-# yet: the module hangs where it lands, 7 m to port). Uncontrolled the barge heels about
-# 2.5 deg to port. An on/off anti-heeling system, as on heavy-lift vessels and container
+# yet: the module hangs where it lands, 7 m to port). Uncontrolled the barge heels up to
+# 2.7 deg to port as the crane takes the weight and settles at 1.55 deg. An on/off anti-heeling system, as on heavy-lift vessels and container
 # ships, runs a reversible pump at full flow (1.5 m^3/s) from the port wing tank to the
 # starboard one once the heel leaves a 0.3 deg band, and stops it inside 0.15 deg.
 # timeseries.csv shows the heel, the pump's command and the tank volumes; `shipmotion compare`
