@@ -55,8 +55,7 @@ std::string closedLoopObstacle(const Scenario& scenario, const SimulationResult&
   if (c.law.type != ControllerLaw::Type::kPid) return "it models a PI feedback law only";
   if (c.law.kd != 0.0) return "it has no derivative term (kd = 0 only)";
   if (c.law.feed_forward) return "it has no feed-forward from the cargo plan";
-  if (c.signal_lag != 0.0 || c.signal_noise != 0.0)
-    return "it has no measurement lag or noise";
+  if (c.signal_lag != 0.0 || c.signal_noise != 0.0) return "it has no measurement lag or noise";
   if (scenario.simulation.initial_offset.head<2>() != Eigen::Vector2d::Zero())
     return "it starts at rest at the equilibrium (no initial offset)";
   std::vector<double> times = c.setpoint->breakpoints();

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <cmath>
 #include <string>
 
 #include "src/analytic/closed_loop_model.h"
@@ -88,8 +88,8 @@ Both runBoth(const std::string& text) {
   both.result = simulate(ship, both.model.options);
   both.free_result = simulate(free_ship, both.free_model.options);
   both.comparison = compareWithModels(both.scenario, both.model, both.result.rows);
-  addControlComparison(both.comparison, both.scenario, both.model, both.result,
-                       both.free_scenario, both.free_model, both.free_result);
+  addControlComparison(both.comparison, both.scenario, both.model, both.result, both.free_scenario,
+                       both.free_model, both.free_result);
   return both;
 }
 
@@ -197,15 +197,15 @@ TEST(ControlComparison, OnOffFiguresMatchTheRowsOfBothRuns) {
 // follows the simulation within 1 % of the peak heel (below 1 deg: linear restoring)
 TEST(ControlComparison, ClosedLoopModelBIsTheLoopOfTheBoxFormulas) {
   const double kp = 200.0, ki = 10.0;  // per rad
-  const std::string pi = "  - name: anti_heel\n"
-                         "    signal: roll_deg\n"
-                         "    law: {type: pid, kp: " +
-                         std::to_string(kp * kPi / 180.0) + ", ki: " +
-                         std::to_string(ki * kPi / 180.0) +
-                         "}\n"
-                         "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: "
-                         "100.0}\n"
-                         "    sample_period: 0.1\n";
+  const std::string pi =
+      "  - name: anti_heel\n"
+      "    signal: roll_deg\n"
+      "    law: {type: pid, kp: " +
+      std::to_string(kp * kPi / 180.0) + ", ki: " + std::to_string(ki * kPi / 180.0) +
+      "}\n"
+      "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: "
+      "100.0}\n"
+      "    sample_period: 0.1\n";
   const Both both = runBoth(scenarioText(pi, 60.0, 0.5));
   ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
   const ControlComparison& control = *both.comparison.control;
@@ -296,8 +296,8 @@ TEST(ControlComparison, PaperFig4WithPiStaysBoundedWhereModelAGrows) {
   both.free_result = simulate(free_ship, both.free_model.options);
   ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
   both.comparison = compareWithModels(both.scenario, both.model, both.result.rows);
-  addControlComparison(both.comparison, both.scenario, both.model, both.result,
-                       both.free_scenario, both.free_model, both.free_result);
+  addControlComparison(both.comparison, both.scenario, both.model, both.result, both.free_scenario,
+                       both.free_model, both.free_result);
   const ComparisonResult& c = both.comparison;
   const auto paper = std::find_if(c.models.begin(), c.models.end(),
                                   [](const ModelRun& m) { return m.name == "paper"; });

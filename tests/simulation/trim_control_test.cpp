@@ -108,7 +108,7 @@ TEST(TrimControl, PumpPairMatchesThePitchLoopAndBalancesTheMoment) {
   EXPECT_LT(std::abs(radToDeg(r.rows.back().eta[kPitch])), 0.01 * radToDeg(peak));
   // a bow-down moment is balanced by water moved aft: the pair runs backwards, fore -> aft
   const double moved = kFill - model.plan->getTankVolume(2, 150.0);  // out of fore_port
-  const double expected = kMoment / (kRho * kG * kLever) / 2;       // half per pump
+  const double expected = kMoment / (kRho * kG * kLever) / 2;        // half per pump
   EXPECT_NEAR(moved, expected, 0.005 * expected);
   EXPECT_NEAR(kFill - model.plan->getTankVolume(3, 150.0), moved, 1e-9);  // fore_stbd
   EXPECT_NEAR(model.plan->getTankVolume(0, 150.0), kFill + moved, 1e-9);  // aft_port
