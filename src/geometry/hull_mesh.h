@@ -27,6 +27,11 @@ HullMesh makeBoxHull(double length, double beam, double depth, int divisions = 1
 HullMesh makeWigleyHull(double length, double beam, double draft, double depth, int n_length = 40,
                         int n_draft = 10);
 
+// sphere of the given radius with its bottom pole at Bo (the keel) and its centre at
+// z_B = radius; n_around panels in azimuth, n_up latitude bands from pole to pole (vertices
+// on the sphere, so the mesh is inscribed: its volume is low by O((pi / n)^2)).
+HullMesh makeSphereHull(double radius, int n_around = 64, int n_up = 32);
+
 // STL in metres, ASCII or binary (detected from the content); throws std::runtime_error
 // naming the file on any read error. The result is validated.
 HullMesh readStl(const std::string& path);

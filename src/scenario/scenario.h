@@ -3,12 +3,14 @@
 // this, never the YAML file.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "src/core/conventions.h"
 #include "src/core/time_function.h"
+#include "src/hydrodynamics/bem_data.h"
 #include "src/simulation/controller.h"
 
 namespace shipmotion {
@@ -36,8 +38,9 @@ struct EnvironmentSpec {
 };
 
 struct HullSpec {
-  enum class Type { kBox, kWigley, kStl };
+  enum class Type { kBox, kWigley, kStl, kSphere };
   Type type = Type::kBox;
+  double radius = 0.0;  // m, sphere (length = beam = depth = 2 radius)
   double length = 0.0;  // m
   double beam = 0.0;    // m
   double depth = 0.0;   // m, keel to deck
@@ -53,6 +56,25 @@ struct DampingSpec {
   std::optional<double> roll_damping_ratio;  // zeta, adds 2 zeta sqrt(C44 (Ixx + A44))
 };
 
+// vessel.hydrodynamics: BEM results (README "vessel.hydrodynamics"), read at reading
+struct HydrodynamicsSpec {
+  enum class Radiation { kConvolution, kStateSpace };
+  enum class Excitation { kLinear, kNonlinearFroudeKrylov };
+  std::string file;       // resolved relative to the scenario file
+  std::string format;     // "capytaine" or "wamit"
+  std::string body_name;  // empty: body_index
+  int body_index = 1;     // >= 1
+  Radiation radiation = Radiation::kConvolution;
+  Excitation excitation = Excitation::kLinear;
+  Vector3 origin = Vector3::Zero();        // m in B: the BEM frame's origin (on the waterline)
+  std::optional<Vector3> rotation_centre;  // m in the BEM frame (Capytaine without one)
+  double ulen = 1.0;                       // m, WAMIT's ULEN
+  double memory_duration = 40.0;           // s, kernel length T
+  double memory_time_step = 0.05;          // s, kernel sample step dt
+  double fit_tolerance = 0.005;            // state-space fit, of K's peak
+  std::shared_ptr<const BemData> data;     // as read (BEM frame, about the file's point)
+};
+
 struct VesselSpec {
   HullSpec hull;
   double mass = 0.0;                            // kg, lightship
@@ -60,6 +82,7 @@ struct VesselSpec {
   Matrix3 inertia = Matrix3::Zero();            // kg m^2 about G in B (from radii if given)
   Vector6 added_mass = Vector6::Zero();         // A11..A66 (kg, kg m^2), about G, in B
   DampingSpec damping;
+  std::optional<HydrodynamicsSpec> hydrodynamics;
   double surge_form_factor = 0.0;  // k in (1 + k) C_F for calm-water resistance; < 0: off
 };
 

@@ -70,6 +70,7 @@ JsonValue hullToJson(const HullSpec& h) {
     case HullSpec::Type::kBox: hull.set("type", "box"); break;
     case HullSpec::Type::kWigley: hull.set("type", "wigley"); break;
     case HullSpec::Type::kStl: hull.set("type", "stl").set("file", h.file); break;
+    case HullSpec::Type::kSphere: hull.set("type", "sphere").set("radius", h.radius); break;
   }
   if (h.type != HullSpec::Type::kStl) {
     hull.set("length", h.length).set("beam", h.beam).set("depth", h.depth);
@@ -92,6 +93,25 @@ JsonValue vesselToJson(const VesselSpec& v) {
                                         ? JsonValue(*v.damping.roll_damping_ratio)
                                         : JsonValue());
   vessel.set("damping", damping).set("surge_form_factor", v.surge_form_factor);
+  if (v.hydrodynamics) {
+    const HydrodynamicsSpec& h = *v.hydrodynamics;
+    JsonValue hydro = JsonValue::object();
+    hydro.set("file", h.file).set("format", h.format);
+    if (h.body_name.empty()) {
+      hydro.set("body", h.body_index);
+    } else {
+      hydro.set("body", h.body_name);
+    }
+    hydro.set("radiation", h.radiation == HydrodynamicsSpec::Radiation::kStateSpace
+                               ? "state_space"
+                               : "convolution");
+    hydro.set("excitation", h.excitation == HydrodynamicsSpec::Excitation::kLinear
+                                ? "linear"
+                                : "nonlinear_froude_krylov");
+    hydro.set("origin", vec(h.origin)).set("memory_duration", h.memory_duration);
+    hydro.set("memory_time_step", h.memory_time_step).set("fit_tolerance", h.fit_tolerance);
+    vessel.set("hydrodynamics", hydro);
+  }
   return vessel;
 }
 

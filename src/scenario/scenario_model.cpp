@@ -13,6 +13,7 @@
 #include "forces/wind_load.h"
 #include "src/core/output_files.h"
 #include "src/hydrostatics/equilibrium.h"
+#include "src/scenario/hydrodynamics_model.h"
 #include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
 #include "src/simulation/crane_body.h"
@@ -200,6 +201,9 @@ HullMesh buildHullMesh(const Scenario& scenario) {
       case HullSpec::Type::kWigley:
         return makeWigleyHull(hull.length, hull.beam, hull.draft, hull.depth,
                               hull.resolution > 0 ? hull.resolution : 40);
+      case HullSpec::Type::kSphere:
+        return makeSphereHull(hull.radius, hull.resolution > 0 ? 2 * hull.resolution : 64,
+                              hull.resolution > 0 ? hull.resolution : 32);
       case HullSpec::Type::kStl: break;
     }
   } catch (const std::exception& error) {
@@ -401,11 +405,16 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
         model.waves =
             std::make_shared<WaveField>(makeIrregularWaveField(sea, depth, g, waves.ramp_time));
       }
-      vm.loads.push_back(std::make_shared<FroudeKrylovLoad>(vm.mesh, model.waves, rho));
+      // linear BEM excitation includes Froude-Krylov (hydrodynamics_model.h)
+      const bool linear_bem = vessel.hydrodynamics && vessel.hydrodynamics->excitation ==
+                                                          HydrodynamicsSpec::Excitation::kLinear;
+      if (!linear_bem)
+        vm.loads.push_back(std::make_shared<FroudeKrylovLoad>(vm.mesh, model.waves, rho));
     } catch (const std::invalid_argument& error) {
       fail(scenario, "environment.waves (" + waveTypeName(waves.type) + "): " + error.what());
     }
   }
+  if (vessel.hydrodynamics) addHydrodynamics(scenario, model);
   if (vessel.surge_form_factor >= 0.0) {
     ResistanceParameters resistance;
     // box and Wigley: L; STL: the `length` key, else 0, the waterline length from the mesh

@@ -39,6 +39,8 @@ EnvironmentSpec readEnvironment(const std::optional<InputNode>& node);
 VesselSpec readVessel(const InputNode& node);
 // vessel_reader.cpp: an inertia {xx, yy, zz, xy, xz, yz} in kg m^2 about G (vessel, cargo)
 Matrix3 readInertia(const InputNode& node);
+// vessel.hydrodynamics: the keys, and the BEM file read (its errors at the `file` key)
+HydrodynamicsSpec readHydrodynamics(const InputNode& node);
 
 // cargo_reader.cpp: the cargo list; each item's G over the hull, names unique, one crane's
 // hand-overs not overlapping

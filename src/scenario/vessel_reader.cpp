@@ -34,7 +34,18 @@ void checkHullSize(const InputNode& node, const HullSpec& h) {
 HullSpec readHull(const InputNode& node) {
   node.requireMap("hull: {type: box|wigley|stl, ...}");
   HullSpec hull;
-  const std::string type = node.child("type", "hull type").asChoice({"box", "wigley", "stl"});
+  const std::string type =
+      node.child("type", "hull type").asChoice({"box", "wigley", "stl", "sphere"});
+  if (type == "sphere") {
+    node.checkKeys({"type", "radius", "resolution"});
+    hull.type = HullSpec::Type::kSphere;
+    hull.radius = rangedNumber(node, "radius", positive("m"));
+    hull.length = hull.beam = hull.depth = 2.0 * hull.radius;
+    if (const auto r = node.optionalChild("resolution"))
+      hull.resolution = static_cast<int>(wholeNumber(*r, 0, 1000, " (default)"));
+    checkHullSize(node, hull);
+    return hull;
+  }
   if (type == "stl") {
     node.checkKeys({"type", "file", "length"});
     hull.type = HullSpec::Type::kStl;
@@ -156,7 +167,7 @@ Matrix3 readInertia(const InputNode& node) {
 VesselSpec readVessel(const InputNode& node) {
   node.requireMap("vessel");
   node.checkKeys({"hull", "mass", "centre_of_gravity", "radii_of_gyration", "inertia", "added_mass",
-                  "damping", "surge_form_factor"});
+                  "damping", "surge_form_factor", "hydrodynamics"});
   VesselSpec vessel;
   vessel.hull = readHull(node.child("hull", "hull: {type: box|wigley|stl, ...}"));
   vessel.mass = rangedNumber(node, "mass", positive("kg, lightship"));
@@ -167,6 +178,16 @@ VesselSpec readVessel(const InputNode& node) {
   if (const auto a = node.optionalChild("added_mass"))
     vessel.added_mass = readDofMap(*a, "kg for surge, sway, heave; kg m^2 for roll, pitch, yaw");
   if (const auto d = node.optionalChild("damping")) vessel.damping = readDamping(*d);
+  if (const auto h = node.optionalChild("hydrodynamics")) {
+    // with BEM data the added mass is A_inf from the file: a constant one as well would
+    // count the water twice (README "vessel.hydrodynamics")
+    if (node.has("added_mass"))
+      node.child("added_mass", "")
+          .fail(
+              "not allowed with vessel.hydrodynamics, whose data give the added mass (A_inf); "
+              "remove added_mass");
+    vessel.hydrodynamics = readHydrodynamics(*h);
+  }
   vessel.surge_form_factor = rangedNumberOr(
       node, "surge_form_factor", {-1.0, 5.0, false, false, "< 0 turns resistance off"}, 0.0);
   return vessel;

@@ -115,6 +115,8 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(std::make_shared<DampingLoad>(model.damping));
   }
   for (const auto& load : model.loads) vessel_force_->addLoad(load);
+  if (model.radiation)
+    radiation_ = addRadiationForce(forces_, hull_, model.radiation, *vessel_force_);
   if (model.cargo && !model.cargo->empty()) {
     const SimTK::Body::Rigid empty_slot(
         SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
@@ -179,6 +181,7 @@ SimTK::State ShipSystem::carryState(const SimTK::State& state) const {
   carried.updU() = state.getU();
   carried.updZ() = state.getZ();
   if (controller_states_) controller_states_->set(carried, controller_states_->get(state));
+  if (radiation_) radiation_->carryMemory(state, carried);
   if (lifts_) lifts_->applyPhase(carried);
   system_.realize(carried, SimTK::Stage::Velocity);
   return carried;

@@ -105,6 +105,7 @@ class ShipSystem {
   ControllerStateHolder* controller_states_ = nullptr;  // owned by the handle below
   SimTK::Force::Custom controller_states_handle_;
   std::unique_ptr<LiftSystem> lifts_;
+  const RadiationMemory* radiation_ = nullptr;  // owned by forces_; null without BEM data
 
   void setSlotMasses(double t);
 };

@@ -7,6 +7,7 @@
 
 #include "forces/damping_force.h"
 #include "forces/hull_load.h"
+#include "forces/radiation_force.h"
 #include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
@@ -32,6 +33,9 @@ struct VesselModel {
   // cranes and lifts on wires (issue 12); may be null. A lifted item is also in `cargo`,
   // on board from its release
   std::shared_ptr<const LiftPlan> lifts;
+  // the Cummins radiation memory from BEM data (issue 13); null without. Its A_inf is in
+  // added_mass_Bo
+  std::shared_ptr<const RadiationModel> radiation;
 };
 
 }  // namespace shipmotion

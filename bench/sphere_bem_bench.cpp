@@ -1,0 +1,64 @@
+// Real-time factor of the BEM sphere (issue 13): 1 h of the Capytaine sphere
+// (../shared/reference/bem/capytaine-sphere) in a 100-component JONSWAP sea (Hs 2 m, Tp 8 s,
+// head seas, water 50 m deep), linear excitation, with the radiation memory by direct
+// convolution and by the state space. Counters: rtf = simulated / wall time, steps, force
+// evaluations, us per evaluation, and the state-space order. Skips (with a message naming
+// the folder) when the reference data are absent.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "src/scenario/scenario_model.h"
+#include "src/scenario/scenario_reader.h"
+#include "src/simulation/ship_system.h"
+#include "src/simulation/simulator.h"
+
+namespace shipmotion {
+namespace {
+
+const std::string kSphereDir = SHIPMOTION_SOURCE_DIR "/../shared/reference/bem/capytaine-sphere";
+
+std::string scenarioText(const std::string& radiation) {
+  return "name: sphere-jonswap\nenvironment:\n  water_density: 1000.0\n"
+         "  waves: {type: jonswap, significant_height: 2.0, peak_period: 8.0, heading_deg: 0, "
+         "components: 100, water_depth: 50.0, ramp_time: 20.0}\n"
+         "vessel:\n  hull: {type: sphere, radius: 5.0}\n  mass: 2.618e5\n"
+         "  centre_of_gravity: [0.0, 0.0, 3.0]\n  radii_of_gyration: [3.0, 3.0, 3.0]\n"
+         "  surge_form_factor: -1\n"
+         "  damping: {linear: {surge: 2.0e4, sway: 2.0e4, yaw: 1.0e5}}\n"
+         "  hydrodynamics: {file: " +
+         kSphereDir + "/sphere_hydrodynamics.nc, format: capytaine, radiation: " + radiation +
+         ", origin: [0, 0, 5], rotation_centre: [0, 0, -2]}\n"
+         "simulation:\n  duration: 3600.0\n  output_interval: 1.0\n";
+}
+
+void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiation) {
+  if (!std::filesystem::exists(kSphereDir)) {
+    state.SkipWithError((kSphereDir + " is absent").c_str());
+    return;
+  }
+  const Scenario scenario = readScenarioFromString(scenarioText(radiation), kSphereDir + "/b.yaml");
+  ScenarioModel model = buildScenarioModel(scenario);
+  ShipSystem ship(model.vessel);
+  SimulationResult result;
+  for (auto _ : state) result = simulate(ship, model.options);
+  state.counters["rtf"] = model.options.duration / result.wall_time;
+  state.counters["steps"] = static_cast<double>(result.steps);
+  state.counters["evaluations"] = static_cast<double>(result.force_evaluations);
+  state.counters["us_per_evaluation"] = 1e6 * result.wall_time / result.force_evaluations;
+  state.counters["states"] =
+      model.vessel.radiation ? model.vessel.radiation->state_space.order() : 0.0;
+}
+
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, convolution, std::string("convolution"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space, std::string("state_space"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+}  // namespace
+}  // namespace shipmotion
+
+BENCHMARK_MAIN();

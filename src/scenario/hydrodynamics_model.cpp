@@ -1,0 +1,128 @@
+#include "src/scenario/hydrodynamics_model.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "forces/added_mass.h"
+#include "forces/radiation_force.h"
+#include "forces/wave_excitation.h"
+#include "src/hydrodynamics/radiation_kernel.h"
+#include "src/hydrodynamics/radiation_state_space.h"
+#include "src/scenario/yaml_input.h"
+
+namespace shipmotion {
+
+namespace {
+
+[[noreturn]] void fail(const Scenario& scenario, const std::string& message) {
+  throw ScenarioError((scenario.file.empty() ? "<scenario>" : scenario.file) +
+                      ": vessel.hydrodynamics: " + message);
+}
+
+void checkWater(const Scenario& scenario, const BemData& data) {
+  const EnvironmentSpec& env = scenario.environment;
+  const auto mismatch = [](double a, double b) { return std::abs(a - b) > 0.005 * std::abs(b); };
+  std::ostringstream out;
+  if (mismatch(data.water_density, env.water_density)) {
+    out << data.file << " is for water of rho = " << data.water_density
+        << " kg/m^3, but environment.water_density = " << env.water_density
+        << " kg/m^3; they must agree within 0.5 %";
+    fail(scenario, out.str());
+  }
+  if (mismatch(data.gravity, env.gravity)) {
+    out << data.file << " has g = " << data.gravity
+        << " m/s^2, but environment.gravity = " << env.gravity
+        << " m/s^2; they must agree within 0.5 %";
+    fail(scenario, out.str());
+  }
+}
+
+Matrix6 calcInfiniteFrequencyAddedMass(const Scenario& scenario, const BemData& data,
+                                       const RadiationKernel& kernel) {
+  const double span = data.omega.back() - data.omega.front();
+  Matrix6 A_inf = infiniteFrequencyAddedMass(data, kernel, data.omega.front() + 0.02 * span,
+                                             data.omega.front() + 0.7 * span);
+  A_inf = 0.5 * (A_inf + A_inf.transpose());  // the solver's asymmetry is round-off
+  try {
+    validateAddedMass(A_inf);
+  } catch (const std::invalid_argument& error) {
+    fail(scenario, "the infinite-frequency added mass of " + data.file + ": " + error.what());
+  }
+  return A_inf;
+}
+
+void addExcitation(const Scenario& scenario, const HydrodynamicsSpec& spec,
+                   std::shared_ptr<const BemData> data, ScenarioModel& model) {
+  const bool linear = spec.excitation == HydrodynamicsSpec::Excitation::kLinear;
+  if (data->excitation.empty())
+    fail(scenario, data->file + " has no excitation forces; waves need them");
+  if (!linear && data->diffraction.empty()) {
+    fail(scenario,
+         "excitation = nonlinear_froude_krylov needs the diffraction force alone, "
+         "which " +
+             data->file + " does not give separately; use excitation: linear");
+  }
+  std::shared_ptr<LinearWaveExcitationLoad> load;
+  try {
+    load = std::make_shared<LinearWaveExcitationLoad>(
+        data, model.waves, linear ? ExcitationPart::kTotal : ExcitationPart::kDiffraction,
+        spec.origin);
+  } catch (const std::invalid_argument& error) {
+    fail(scenario, "environment.waves against " + data->file + ": " + error.what());
+  }
+  if (!load->getSkippedFrequencies().empty()) {
+    std::ostringstream out;
+    out << "vessel.hydrodynamics: " << load->getSkippedFrequencies().size()
+        << " wave components lie outside the frequencies of " << data->file << " ["
+        << data->omega.front() << ", " << data->omega.back()
+        << "] rad/s and get no excitation from it";
+    model.warnings.push_back(out.str());
+  }
+  model.vessel.loads.push_back(load);
+}
+
+}  // namespace
+
+void addHydrodynamics(const Scenario& scenario, ScenarioModel& model) {
+  const HydrodynamicsSpec& spec = *scenario.vessel.hydrodynamics;
+  auto data = std::make_shared<BemData>(*spec.data);
+  checkWater(scenario, *data);
+  shiftReferencePoint(*data, -spec.origin);  // about Bo, B axes
+  for (const auto& warning : data->warnings)
+    model.warnings.push_back("vessel.hydrodynamics: " + warning);
+  const double depth = scenario.environment.waves.water_depth > 0.0
+                           ? scenario.environment.waves.water_depth
+                           : kDeepWater;
+  if (scenario.environment.waves.type != WaveSpec::Type::kNone &&
+      std::abs(depth - data->water_depth) > 0.01 * std::min(depth, data->water_depth)) {
+    std::ostringstream out;
+    out << "vessel.hydrodynamics: " << data->file << " is for water " << data->water_depth
+        << " m deep, the waves for " << depth << " m (environment.waves.water_depth)";
+    model.warnings.push_back(out.str());
+  }
+
+  auto radiation = std::make_shared<RadiationModel>();
+  try {
+    radiation->kernel = computeRadiationKernel(*data, spec.memory_duration, spec.memory_time_step);
+  } catch (const std::invalid_argument& error) {
+    fail(scenario, error.what());
+  }
+  model.vessel.added_mass_Bo = calcInfiniteFrequencyAddedMass(scenario, *data, radiation->kernel);
+  if (spec.radiation == HydrodynamicsSpec::Radiation::kStateSpace) {
+    radiation->method = RadiationModel::Method::kStateSpace;
+    StateSpaceFitOptions options;
+    options.tolerance = spec.fit_tolerance;
+    try {
+      radiation->state_space = fitRadiationStateSpace(radiation->kernel, options);
+    } catch (const std::runtime_error& error) {
+      fail(scenario, "radiation = state_space, fit_tolerance = " +
+                         std::to_string(spec.fit_tolerance) + ": " + error.what());
+    }
+  }
+  model.vessel.radiation = radiation;
+  if (model.waves) addExcitation(scenario, spec, data, model);
+}
+
+}  // namespace shipmotion

@@ -1,0 +1,206 @@
+// ctest-labels: regression
+// The Capytaine sphere (../shared/reference/bem/capytaine-sphere, radius 5 m, centre on the
+// waterline) in the Simbody model with its BEM data, against the frequency domain computed
+// here from the same file (not from the program's time-domain numbers):
+//   heave RAO  X / a = F3 / (C33 - w^2 (M + A33(w)) - i w B33(w))   (e^(-i w t), bem_data.h)
+// at five periods through resonance, with both radiation memories; and free heave decay
+// against the natural period of the same coefficients, its energy never rising.
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+
+#include "src/hydrodynamics/capytaine_reader.h"
+#include "src/scenario/scenario_model.h"
+#include "src/scenario/scenario_reader.h"
+#include "src/simulation/ship_system.h"
+#include "src/simulation/simulator.h"
+#include "tests/support/deliberate_skip.h"
+
+namespace shipmotion {
+namespace {
+
+const std::string kSphereDir = SHIPMOTION_SOURCE_DIR "/../shared/reference/bem/capytaine-sphere";
+const std::string kSphereFile = kSphereDir + "/sphere_hydrodynamics.nc";
+constexpr double kMass = 2.618e5;  // kg, rho (2/3) pi R^3 with rho = 1000
+
+std::string sphereScenario(const std::string& radiation, const std::string& waves,
+                           const std::string& simulation) {
+  return "name: sphere\nenvironment:\n  water_density: 1000.0\n" + waves +
+         "vessel:\n  hull: {type: sphere, radius: 5.0}\n  mass: 2.618e5\n"
+         "  centre_of_gravity: [0.0, 0.0, 3.0]\n  radii_of_gyration: [3.0, 3.0, 3.0]\n"
+         "  surge_form_factor: -1\n"
+         "  hydrodynamics: {file: " +
+         kSphereFile + ", format: capytaine, radiation: " + radiation +
+         ", excitation: linear, origin: [0, 0, 5], rotation_centre: [0, 0, -2]}\n"
+         "simulation:\n" +
+         simulation;
+}
+
+BemData readSphere() {
+  CapytaineReadOptions options;
+  options.reference_point = Vector3(0.0, 0.0, -2.0);
+  return readCapytaine(kSphereFile, options);
+}
+
+double heaveStiffness(const BemData& data) {
+  return data.hydrostatic_stiffness ? (*data.hydrostatic_stiffness)(kHeave, kHeave)
+                                    : data.water_density * data.gravity * kPi * 25.0;
+}
+
+SimulationResult run(const std::string& text, bool record_energy = false) {
+  const Scenario scenario = readScenarioFromString(text, SHIPMOTION_SOURCE_DIR "/sphere.yaml");
+  ScenarioModel model = buildScenarioModel(scenario);
+  ShipSystem ship(model.vessel);
+  SimulationOptions options = model.options;
+  options.record_energy = record_energy;
+  return simulate(ship, options);
+}
+
+struct RaoCase {
+  double period;
+  const char* radiation;
+  const char* name;
+};
+
+class SphereRao : public ::testing::TestWithParam<RaoCase> {};
+
+// steady heave amplitude within 1 % and phase within 2 deg of the RAO. The run: a ramp of
+// two periods, then 8 periods; the last 4 are fitted by least squares to
+// z0 + Re(Z e^(-i w t)), and the incident elevation at the sphere's centre (it surges a
+// little) likewise, so Z / zeta is the transfer function of the run.
+TEST_P(SphereRao, SteadyHeaveMatchesTheFrequencyDomain) {
+  if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
+  const RaoCase c = GetParam();
+  const double T = c.period, w = 2.0 * kPi / T, a = 0.05;
+  char waves[200], sim[120];
+  std::snprintf(waves, sizeof waves,
+                "  waves: {type: regular, amplitude: %g, period: %g, heading_deg: 0, "
+                "water_depth: 50.0, ramp_time: %g}\n",
+                a, T, 2.0 * T);
+  std::snprintf(sim, sizeof sim, "  duration: %g\n  output_interval: %g\n", 10.0 * T, T / 40.0);
+  const SimulationResult result = run(sphereScenario(c.radiation, waves, sim));
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+
+  Eigen::MatrixXd basis(0, 3);
+  Eigen::VectorXd heave, elevation;
+  std::vector<double> rows_t;
+  for (const OutputRow& row : result.rows) {
+    if (row.time < 6.0 * T - 1e-9) continue;
+    rows_t.push_back(row.time);
+  }
+  basis.resize(static_cast<Eigen::Index>(rows_t.size()), 3);
+  heave.resize(basis.rows());
+  elevation.resize(basis.rows());
+  const BemData data = readSphere();
+  const double kw = [&] {  // wave number at depth 50 m: w^2 = g k tanh(k h)
+    double kk = w * w / 9.81;
+    for (int it = 0; it < 50; ++it) kk = w * w / (9.81 * std::tanh(kk * 50.0));
+    return kk;
+  }();
+  Eigen::Index r = 0;
+  for (const OutputRow& row : result.rows) {
+    if (row.time < 6.0 * T - 1e-9) continue;
+    basis(r, 0) = 1.0;
+    basis(r, 1) = std::cos(w * row.time);
+    basis(r, 2) = std::sin(w * row.time);
+    heave(r) = row.eta[kHeave];
+    // the sphere's centre is above Bo; zeta = a cos(k x - w t) there
+    elevation(r) = a * std::cos(kw * row.eta[kSurge] - w * row.time);
+    ++r;
+  }
+  const Eigen::Vector3d zc = basis.colPivHouseholderQr().solve(heave);
+  const Eigen::Vector3d ec = basis.colPivHouseholderQr().solve(elevation);
+  const std::complex<double> Z(zc(1), zc(2)), E(ec(1), ec(2));
+  const std::complex<double> simulated = Z / E;
+
+  const std::complex<double> F = interpolateExcitation(data, w, 0.0)(kHeave);
+  const double A = interpolateAddedMass(data, w)(kHeave, kHeave);
+  const double B = interpolateRadiationDamping(data, w)(kHeave, kHeave);
+  const std::complex<double> rao =
+      F / (heaveStiffness(data) - w * w * (kMass + A) - std::complex<double>(0.0, w * B));
+  std::printf("T = %.1f s %s: |X/a| %.5f (RAO %.5f), phase %.2f deg (RAO %.2f)\n", T, c.radiation,
+              std::abs(simulated), std::abs(rao), radToDeg(std::arg(simulated)),
+              radToDeg(std::arg(rao)));
+  EXPECT_NEAR(std::abs(simulated), std::abs(rao), 0.01 * std::abs(rao));
+  EXPECT_NEAR(radToDeg(std::arg(simulated / rao)), 0.0, 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Periods, SphereRao,
+                         ::testing::Values(RaoCase{3.0, "convolution", "T3sConvolution"},
+                                           RaoCase{4.5, "convolution", "T4p5sConvolution"},
+                                           RaoCase{6.0, "convolution", "T6sConvolution"},
+                                           RaoCase{8.0, "convolution", "T8sConvolution"},
+                                           RaoCase{12.0, "convolution", "T12sConvolution"},
+                                           RaoCase{3.0, "state_space", "T3sStateSpace"},
+                                           RaoCase{4.5, "state_space", "T4p5sStateSpace"},
+                                           RaoCase{6.0, "state_space", "T6sStateSpace"},
+                                           RaoCase{8.0, "state_space", "T8sStateSpace"},
+                                           RaoCase{12.0, "state_space", "T12sStateSpace"}),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// the undamped natural frequency of the frequency domain, C33 = w^2 (M + A33(w)), by
+// fixed-point iteration, and the damped period 2 pi / (w_n sqrt(1 - zeta^2)) with
+// zeta = w_n B33(w_n) / (2 C33)
+double predictedDecayPeriod(const BemData& data, double* zeta_out) {
+  const double C = heaveStiffness(data);
+  double w = std::sqrt(C / kMass);
+  for (int it = 0; it < 200; ++it)
+    w = std::sqrt(C / (kMass + interpolateAddedMass(data, w)(kHeave, kHeave)));
+  const double zeta = w * interpolateRadiationDamping(data, w)(kHeave, kHeave) / (2.0 * C);
+  *zeta_out = zeta;
+  return 2.0 * kPi / (w * std::sqrt(1.0 - zeta * zeta));
+}
+
+class SphereDecay : public ::testing::TestWithParam<const char*> {};
+
+// from 0.3 m above equilibrium: the period between the first downward zero crossings within
+// 1 % of the prediction; the energy (rigid + A_inf kinetic, gravity + hydrostatic potential)
+// never rises between rows by more than 1e-5 of the initial oscillation energy (the
+// integrator's accuracy, 1e-6 relative, over a row)
+TEST_P(SphereDecay, PeriodAndEnergyAgreeWithTheFrequencyDomain) {
+  if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
+  const double x0 = 0.3;
+  const SimulationResult result = run(sphereScenario(GetParam(), "",
+                                                     "  duration: 14.0\n  output_interval: 0.02\n"
+                                                     "  initial_offset: {heave_m: 0.3}\n"),
+                                      true);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  const double z_eq = result.rows.front().eta[kHeave] - x0;
+  std::vector<double> crossings;  // downward zero crossings of z - z_eq
+  for (std::size_t i = 1; i < result.rows.size(); ++i) {
+    const double z0 = result.rows[i - 1].eta[kHeave] - z_eq, z1 = result.rows[i].eta[kHeave] - z_eq;
+    if (z0 > 0.0 && z1 <= 0.0) {
+      const double t0 = result.rows[i - 1].time, t1 = result.rows[i].time;
+      crossings.push_back(t0 + (t1 - t0) * z0 / (z0 - z1));
+    }
+  }
+  ASSERT_GE(crossings.size(), 2u);
+  double zeta = 0.0;
+  const double predicted = predictedDecayPeriod(readSphere(), &zeta);
+  const double measured = crossings[1] - crossings[0];
+  std::printf("%s: decay period %.4f s, predicted %.4f s (zeta %.3f)\n", GetParam(), measured,
+              predicted, zeta);
+  EXPECT_NEAR(measured, predicted, 0.01 * predicted);
+  const double scale = 0.5 * heaveStiffness(readSphere()) * x0 * x0;
+  double worst_rise = 0.0;
+  for (std::size_t i = 1; i < result.rows.size(); ++i)
+    worst_rise = std::max(worst_rise, result.rows[i].energy - result.rows[i - 1].energy);
+  EXPECT_LE(worst_rise, 1e-5 * scale);
+  // and the decay is real: by the end (about three periods) more than half the energy is gone
+  EXPECT_LT(result.rows.back().energy - result.rows.front().energy, -0.5 * scale);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, SphereDecay, ::testing::Values("convolution", "state_space"),
+                         [](const auto& param_info) {
+                           return std::string(param_info.param) == "convolution"
+                                      ? std::string("Convolution")
+                                      : std::string("StateSpace");
+                         });
+
+}  // namespace
+}  // namespace shipmotion
