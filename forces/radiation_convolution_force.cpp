@@ -54,8 +54,12 @@ const RadiationHistory& RadiationConvolutionForce::getHistory(const SimTK::State
   return SimTK::Value<RadiationHistory>::downcast(forces_.getDiscreteVariable(state, index_)).get();
 }
 
+// nu from the hull's mobilizer: the matter subsystem is realized to Velocity before the
+// forces are (calcHullMotion waits for the whole system's Velocity stage, which is not yet
+// reached while this subsystem realizes it)
 Vector6 RadiationConvolutionForce::calcNu(const SimTK::State& state) const {
-  return calcHullMotion(state, hull_).nu;
+  return nuFromFreeSpeeds(hull_.getBodyAngularVelocity(state), hull_.getBodyOriginVelocity(state),
+                          hull_.getBodyRotation(state));
 }
 
 // the update value: the history advanced to this state, swapped in when the step is accepted

@@ -2,8 +2,6 @@
 
 #include <utility>
 
-#include "forces/hull_load_force.h"
-
 namespace shipmotion {
 
 RadiationStateSpaceForce::RadiationStateSpaceForce(const SimTK::Subsystem& forces,
@@ -34,7 +32,11 @@ Vector6 RadiationStateSpaceForce::calcMemoryLoad(const SimTK::State& state) cons
 void RadiationStateSpaceForce::realizeVelocity(const SimTK::State& state) const {
   const SimTK::Vector& z = forces_.getZ(state);
   SimTK::Vector& z_dot = forces_.updZDot(state);
-  const Vector6 nu = calcHullMotion(state, hull_).nu;
+  // from the mobilizer: the matter subsystem is realized to Velocity before the forces are
+  // (calcHullMotion waits for the whole system's Velocity stage)
+  const Vector6 nu =
+      nuFromFreeSpeeds(hull_.getBodyAngularVelocity(state), hull_.getBodyOriginVelocity(state),
+                       hull_.getBodyRotation(state));
   int offset = z0_;
   for (const auto& element : model_->state_space.elements) {
     const int r = element.fit.order();

@@ -42,9 +42,10 @@ void checkWater(const Scenario& scenario, const BemData& data) {
 Matrix6 calcInfiniteFrequencyAddedMass(const Scenario& scenario, const BemData& data,
                                        const RadiationKernel& kernel) {
   const double span = data.omega.back() - data.omega.front();
-  Matrix6 A_inf = infiniteFrequencyAddedMass(data, kernel, data.omega.front() + 0.02 * span,
-                                             data.omega.front() + 0.7 * span);
-  A_inf = 0.5 * (A_inf + A_inf.transpose());  // the solver's asymmetry is round-off
+  const Matrix6 fitted = infiniteFrequencyAddedMass(data, kernel, data.omega.front() + 0.02 * span,
+                                                    data.omega.front() + 0.7 * span);
+  // the solver's asymmetry is round-off (a new matrix: Eigen's transpose aliases in place)
+  const Matrix6 A_inf = 0.5 * (fitted + fitted.transpose());
   try {
     validateAddedMass(A_inf);
   } catch (const std::invalid_argument& error) {

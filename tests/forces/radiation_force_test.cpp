@@ -12,6 +12,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -112,6 +114,8 @@ TEST_P(RadiationMemoryTest, FreeHeaveDecayMatchesTheLaplaceSolution) {
     }
     const double x = ship.getMotion(integrator.getState()).p_WBo.z() + kT;
     worst = std::max(worst, std::abs(x - o.displacement(integrator.getTime())));
+    if (std::getenv("SHIPMOTION_DEBUG"))
+      std::printf("%g %g %g\n", integrator.getTime(), x, o.displacement(integrator.getTime()));
   }
   EXPECT_LT(worst, 2e-3 * o.x0);
   // the memory matters: without it the motion would hardly decay over 20 s (~4 periods)
