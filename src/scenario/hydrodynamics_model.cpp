@@ -54,6 +54,20 @@ Matrix6 calcInfiniteFrequencyAddedMass(const Scenario& scenario, const BemData& 
   return A_inf;
 }
 
+// coupling elements of K below 1e-3 of sqrt(max|K_ii| max|K_jj|) are set to zero: the
+// solver's noise (the sphere's surge-heave coupling), which no realisation of low order fits
+// and which moves nothing; the same kernel serves both memories
+void dropNegligibleCoupling(RadiationKernel& kernel) {
+  Matrix6 peak = Matrix6::Zero();
+  for (const Matrix6& k : kernel.K) peak = peak.cwiseMax(k.cwiseAbs());
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      if (i == j || peak(i, j) > 1e-3 * std::sqrt(peak(i, i) * peak(j, j))) continue;
+      for (Matrix6& k : kernel.K) k(i, j) = 0.0;
+    }
+  }
+}
+
 void addExcitation(const Scenario& scenario, const HydrodynamicsSpec& spec,
                    std::shared_ptr<const BemData> data, ScenarioModel& model) {
   const bool linear = spec.excitation == HydrodynamicsSpec::Excitation::kLinear;
@@ -111,6 +125,7 @@ void addHydrodynamics(const Scenario& scenario, ScenarioModel& model) {
     fail(scenario, error.what());
   }
   model.vessel.added_mass_Bo = calcInfiniteFrequencyAddedMass(scenario, *data, radiation->kernel);
+  dropNegligibleCoupling(radiation->kernel);
   if (spec.radiation == HydrodynamicsSpec::Radiation::kStateSpace) {
     radiation->method = RadiationModel::Method::kStateSpace;
     StateSpaceFitOptions options;
