@@ -9,6 +9,7 @@
 #include "forces/fender.h"
 #include "forces/hull_load.h"
 #include "forces/mooring_line.h"
+#include "forces/radiation_force.h"
 #include "src/core/mass_properties.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/loading/cargo_plan.h"
@@ -38,6 +39,9 @@ struct VesselModel {
   // for their output columns
   std::vector<std::shared_ptr<const MooringLine>> mooring_lines;
   std::vector<std::shared_ptr<const Fender>> fenders;
+  // the Cummins radiation memory from BEM data (issue 13); null without. Its A_inf is in
+  // added_mass_Bo
+  std::shared_ptr<const RadiationModel> radiation;
 };
 
 }  // namespace shipmotion
