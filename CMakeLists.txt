@@ -1,11 +1,13 @@
 cmake_minimum_required(VERSION 3.20)
-project(shipmotion VERSION 0.1.0 LANGUAGES CXX)
+project(shipmotion VERSION 0.2.0 LANGUAGES CXX)
 
 # C++17: Simbody 3.7's headers (ContactGeometry.h) fail to compile as C++20.
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# the static layers link into the Python module (a shared object) too
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # ccache, where installed, makes rebuilds of unchanged files free
 find_program(SHIPMOTION_CCACHE ccache)
@@ -20,6 +22,8 @@ endif()
 # built the libraries without it (a Release build with it segfaults in realizeTopology).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+
+include(GNUInstallDirs)
 
 option(SHIPMOTION_WERROR "Treat the project's own warnings as errors" OFF)
 option(SHIPMOTION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -64,7 +68,7 @@ foreach(layer IN LISTS SHIPMOTION_LAYERS)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${layer_dir}/*.cpp)
   list(FILTER layer_sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
   add_library(shipmotion_${layer} STATIC ${layer_sources})
-  target_include_directories(shipmotion_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(shipmotion_${layer} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
   target_compile_options(shipmotion_${layer} PRIVATE ${SHIPMOTION_WARNINGS})
   if(previous_layer)
     target_link_libraries(shipmotion_${layer} PUBLIC shipmotion_${previous_layer})
@@ -91,6 +95,12 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 target_link_libraries(shipmotion_hydrodynamics PUBLIC PkgConfig::NETCDF)
+# the public C++ API (include/shipmotion/shipmotion.h), the top layer; its stepped runs
+# wait on a thread of their own
+find_package(Threads REQUIRED)
+target_include_directories(shipmotion_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(shipmotion_api PUBLIC Threads::Threads)
 add_library(shipmotion INTERFACE)
 target_link_libraries(shipmotion INTERFACE shipmotion_${previous_layer})
 
@@ -108,6 +118,19 @@ foreach(program_source ${SHIPMOTION_SCENARIO_PROGRAMS})
   target_link_libraries(${program_name} PRIVATE shipmotion)
 endforeach()
 
+# examples/*.cpp: programs on the public API alone (the README's example among them)
+file(GLOB SHIPMOTION_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)
+foreach(example_source ${SHIPMOTION_EXAMPLES})
+  get_filename_component(example_name ${example_source} NAME_WE)
+  add_executable(${example_name} ${example_source})
+  target_compile_options(${example_name} PRIVATE ${SHIPMOTION_WARNINGS})
+  target_link_libraries(${example_name} PRIVATE shipmotion)
+endforeach()
+
+# the Python module (python/): on by default where Python and pybind11 are found, never
+# under the sanitizers (the interpreter is not built with them)
+include(cmake/python.cmake)
+
 if(SHIPMOTION_FUZZ)
   add_executable(scenario_reader_fuzz tests/fuzz/scenario_reader_fuzz.cpp)
   target_link_libraries(scenario_reader_fuzz PRIVATE shipmotion)
@@ -116,6 +139,11 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+
+# cmake --install: the command, the library and its public header, the scenarios, the
+# CMake package (find_package(shipmotion 0.2), target shipmotion::shipmotion)
+include(cmake/install.cmake)
+include(cmake/package_tests.cmake)
 
 if(SHIPMOTION_BENCH)
   find_package(benchmark REQUIRED)

@@ -10,7 +10,9 @@ SHIPMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$SHIPMOTION_ROOT/build}"
 
 packages=(build-essential cmake libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-          libbenchmark-dev chromium libnetcdf-dev pkg-config)
+          libbenchmark-dev chromium libnetcdf-dev pkg-config
+          nlohmann-json3-dev libcli11-dev libboost-dev pybind11-dev python3-dev python3-numpy
+          python3-pytest python3-matplotlib)
 missing=()
 for pkg in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then

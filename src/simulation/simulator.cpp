@@ -312,6 +312,10 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   SimTK::State state =
       ship.applyCargoPlan(ship.makeState(options.initial_pose, options.initial_nu));
   ControlSystem* control = model.control.get();
+  const auto stop = [&](StopReason reason, const std::string& message) {
+    result.stop_reason = reason;
+    result.stop_message = message;
+  };
   // the controllers at t = 0: a fresh start (flows zero), then their first sample
   const auto handleControl = [&](SimTK::State& s) {
     std::vector<double> values = ship.getControllerStates(s);
@@ -324,11 +328,24 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
     ship.getSystem().realize(s, SimTK::Stage::Velocity);
     ++result.control_samples;
   };
+  // a pause (options.pause) at the exact state s, before the controllers sample there:
+  // false when the caller stops the run
+  double next_pause = options.pause ? 0.0 : SimTK::Infinity;
+  const auto pauseAt = [&](SimTK::State& s) {
+    ship.getSystem().realize(s, SimTK::Stage::Velocity);
+    next_pause = options.pause(makeRow(context, ship.getMotion(s), &s));
+    if (!std::isnan(next_pause)) return true;
+    std::ostringstream out;
+    out << "stopped by the caller at t = " << s.getTime() << " s";
+    stop(StopReason::kStoppedByCaller, out.str());
+    return false;
+  };
   if (control) {
     ship.setControllerStates(state, control->reset());
     state = ship.applyCargoPlan(state);
-    handleControl(state);
   }
+  const bool paused_out = options.pause && !pauseAt(state);
+  if (control) handleControl(state);
   std::unique_ptr<SimTK::Integrator> integrator =
       makeIntegrator(options.integrator, ship.getSystem());
   integrator->setAccuracy(options.accuracy);
@@ -342,10 +359,6 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   if (!dense) integrator->setAllowInterpolation(false);
   integrator->initialize(state);
 
-  const auto stop = [&](StopReason reason, const std::string& message) {
-    result.stop_reason = reason;
-    result.stop_message = message;
-  };
   const auto isInterrupted = [&]() {
     return options.interrupted != nullptr && options.interrupted->load();
   };
@@ -475,7 +488,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   };
   long next_output = 1;
   const auto currentMotion = [&]() { return ship.getMotion(integrator->getState()); };
-  bool running = recordAndCheck(currentMotion(), &integrator->getState());
+  bool running = recordAndCheck(currentMotion(), &integrator->getState()) && !paused_out;
   Knot previous = makeKnot(ship.getSystem(), integrator->getState());
   // from here on a force evaluation throws while the interrupt flag is up
   ship.setInterruptFlag(options.interrupted);
@@ -499,7 +512,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
         next_event < result.event_times.size() ? result.event_times[next_event] : SimTK::Infinity;
     const double t_control =
         control ? control->getNextEventTime(integrator->getTime()) : SimTK::Infinity;
-    const double t_event = std::min(t_cargo, t_control);
+    const double t_event = std::min({t_cargo, t_control, next_pause});
     const double segment_end = std::min(t_event, options.duration);
     // integrate the continuous interval up to the next event (or the end)
     try {
@@ -543,7 +556,8 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
         at_event = cargo || (control && control->isFoldTime(t_event))
                        ? ship.applyCargoPlan(at_event)
                        : ship.carryState(at_event);
-        if (control) handleControl(at_event);
+        if (next_pause <= t_event + kTimeTolerance && !pauseAt(at_event)) break;
+        if (control && (cargo || t_control <= t_event + kTimeTolerance)) handleControl(at_event);
         integrator->initialize(at_event);
         previous = makeKnot(ship.getSystem(), integrator->getState());
         if (cargo) ++next_event;

@@ -35,6 +35,15 @@ struct SimulationOptions {
   // Ctrl-C: checked at every integrator step and in every force evaluation; when it is up
   // the run stops with StopReason::kStoppedByCaller at the last completed step. May be null.
   const std::atomic<bool>* interrupted = nullptr;
+  // stepping from outside (the public API's Simulation, src/api/): when set, the run pauses
+  // at t = 0 before the controllers' first sample, then at every time the call returns,
+  // before the controllers sample there, so that a command set during the pause
+  // (ControlSystem::setExternalCommand) holds from that very instant. Called with the row
+  // of the exact state at the pause; returns the next pause time (s, > the row's time;
+  // +inf: no more pauses) or NaN to stop the run (StopReason::kStoppedByCaller). The loop's
+  // own state (rows, extremes, counters) carries on; the integrator restarts from the
+  // paused State as at any event. May be empty.
+  std::function<double(const OutputRow&)> pause;
   // the step-collapse guard: the run stops (kIntegratorFailure) when step_window steps in
   // a row advance the time by less than step_window * min_mean_step, i.e. more than
   // 1 / min_mean_step steps per simulated second, where the loads are beyond what the
