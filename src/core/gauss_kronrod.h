@@ -1,6 +1,15 @@
 // Adaptive Gauss-Kronrod (G7-K15) quadrature, the fallback of the analytical models when
 // the integrand of paper eqs. (2)-(3) has no closed form (continuously varying mass).
 // Nodes and weights of QUADPACK's qk15 (Piessens et al. 1983).
+//
+// Why not Boost.Math's gauss_kronrod (libboost-dev, checked with Boost 1.74 for issue 16):
+// model A integrates twelve components at once (a(tau) and (t2 - tau) a(tau) of six axes,
+// src/analytic/paper_model.cpp) from one evaluation of the right-hand side, each with its
+// own absolute tolerance (rad/s and rad: units that a common norm would mix, and axes
+// without load whose integral is zero). Boost's rule is scalar with a relative tolerance
+// on the L1 norm only, so it needs one call per component; on model A's integrands the two
+// agree to 1e-9 and Boost needs several times the evaluations
+// (tests/core/gauss_kronrod_boost_test.cpp).
 #pragma once
 
 #include <functional>
