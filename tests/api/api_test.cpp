@@ -85,6 +85,30 @@ TEST(Api, ObserverSeesEveryRowAndCanStop) {
   EXPECT_NE(stopped.summary_json.find("\"complete\": false"), std::string::npos);
 }
 
+// KG 12 m: GM_T < 0 and no angle of loll below the deck edge, so from 5 deg the barge
+// falls over; the run stops where the heel crosses 30 deg (found by bisection inside the
+// step), and that last row, which the observer is not shown, is in the result
+TEST(Api, APhysicalStopKeepsItsLastRow) {
+  std::string text = kBarge;
+  text.replace(text.find("centre_of_gravity: [0.0, 0.0, 6.0]"), 34,
+               "centre_of_gravity: [0.0, 0.0, 12.0]");
+  text.replace(text.find("simulation: {"), 13, "simulation: {capsize_heel_deg: 30.0, ");
+  text.replace(text.find("duration: 8.0"), 13, "duration: 120.0");
+  // a roll damping ratio needs GM_T > 0
+  text.replace(text.find(", roll_damping_ratio: 0.05"), 26, "");
+  size_t seen = 0;
+  const api::RunResult result = api::simulate(api::Scenario::fromYaml(text), [&](const auto&) {
+    ++seen;
+    return true;
+  });
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_NE(result.stop_message.find("capsized"), std::string::npos) << result.stop_message;
+  ASSERT_EQ(result.rows.size(), seen + 1);
+  const size_t roll = columnIndex(result.columns, "roll_deg");
+  EXPECT_NEAR(std::abs(result.rows.back()[roll]), 30.0, 1e-6);
+  EXPECT_NE(result.summary_json.find("\"stop_reason\": \"capsize\""), std::string::npos);
+}
+
 // the box barge's closed forms: V = m / rho, T = V / (L B), GM_T = T/2 + B^2/(12 T) - KG
 TEST(Api, HydrostaticsOfTheBoxBargeInClosedForm) {
   const testing::BoxBarge barge;

@@ -30,7 +30,7 @@ struct ModelAIntegrand {
     // cargo of 150 t lifted over [5, 35] s on a cosine ramp, at 7 m from the centreline
     const double s = std::clamp((tau - 5.0) / 30.0, 0.0, 1.0);
     const double m = 1.5e5 * 0.5 * (1.0 - std::cos(kPi * s));
-    const double inertia[6] = {9e6 + m,         9e6 + m + 1e7,       9e6 + m,
+    const double inertia[6] = {9e6 + m,        9e6 + m + 1e7,         9e6 + m,
                                6e8 + m * 49.0, 5.6e9 + 6.4e9 + m * 1, 5.6e9 + m * 49.0};
     const double moment[6] = {0.0,
                               2e5 * std::sin(0.7 * tau),
