@@ -7,6 +7,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "include/shipmotion/shipmotion.h"
@@ -143,8 +144,9 @@ void Simulation::setInput(const std::string& name, double value) {
 void Simulation::advance(double dt) {
   std::unique_lock<std::mutex> lock(impl_->mutex);
   if (!(dt > 1e-9) || !std::isfinite(dt)) {
-    throw InputError("advance: dt = " + std::to_string(dt) +
-                     " s is invalid; allowed: finite and > 1e-9 s");
+    std::ostringstream out;
+    out << "advance: dt = " << dt << " s is invalid; allowed: finite and > 1e-9 s";
+    throw InputError(out.str());
   }
   if (impl_->finished) throw std::logic_error("advance: the run has ended");
   // a time within 1e-9 s of a whole multiple of dt is that multiple, so that steps of a
