@@ -1,6 +1,8 @@
 """Notebook-style example: how far does the barge heel while its own crane lifts a module
-aboard, as the module gets heavier? Sweeps the cargo mass through shipmotion.run, plots
-the largest heel against the mass and saves the figure.
+aboard, as the module gets heavier? The crane takes the module's weight onto the hull at
+lift-off (a step of heeling moment), so the heel overshoots its static value. Sweeps the
+cargo mass through shipmotion.run, plots the largest heel against the mass and saves the
+figure.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/sweep_cargo_mass.py [OUT.png]
 """

@@ -40,6 +40,14 @@ size_t columnIndex(const std::vector<std::string>& columns, const std::string& n
   return static_cast<size_t>(it - columns.begin());
 }
 
+// the text without its "wall_time_s" line (run_info's timing)
+std::string withoutWallTime(const std::string& text) {
+  const size_t at = text.find("\"wall_time_s\"");
+  if (at == std::string::npos) return text;
+  const size_t begin = text.rfind('\n', at), end = text.find('\n', at);
+  return text.substr(0, begin) + text.substr(end);
+}
+
 TEST(Api, VersionIsTheProjects) { EXPECT_EQ(api::version(), SHIPMOTION_VERSION); }
 
 // the rows are those of the command's timeseries.csv, digit for digit (the CSV numbers
@@ -61,11 +69,9 @@ TEST(Api, RowsAreTheCommandsTimeseries) {
   for (size_t r = 0; r < result.rows.size(); ++r)
     for (size_t c = 0; c < result.columns.size(); ++c)
       EXPECT_EQ(formatCsvNumber(result.rows[r][c]), csv.getRow(r)[c]) << result.columns[c];
-  const std::string summary = readFile(options.out_dir + "/summary.json");
-  // same text but for the run's wall time
-  for (const char* key : {"\"extremes\"", "\"max_heel_deg\"", "\"final\"", "\"complete\": true"})
-    EXPECT_NE(result.summary_json.find(key), std::string::npos) << key;
-  EXPECT_EQ(result.summary_json.substr(0, 200), summary.substr(0, 200));
+  // summary.json's text but for the run's wall time
+  EXPECT_EQ(withoutWallTime(result.summary_json),
+            withoutWallTime(readFile(options.out_dir + "/summary.json")));
 }
 
 TEST(Api, ObserverSeesEveryRowAndCanStop) {
@@ -162,13 +168,17 @@ vessel:
   centre_of_gravity: [0.0, 0.0, 6.0]
   radii_of_gyration: [8.0, 25.0, 26.0]
   damping: {linear: {heave: 2.0e6, pitch: 1.0e9}, roll_damping_ratio: 0.02}
+# an empty tank: without any tank or cargo a run with controllers fails on main (exit 4,
+# "State Cache entry was out of date"; reported with issue 16)
+tanks:
+  - {name: spare, centre: [0.0, 0.0, 2.5], size: [10.0, 4.0, 5.0], initial_volume: 0.0}
 controllers:
   - name: fin
     signal: roll_deg
     setpoint: 0.5
     law: )" +
          law + R"(
-    actuator: {type: moment, axis: roll, max: 1.0e9}
+    actuator: {type: moment, axis: roll, max_moment: 1.0e9}
     sample_period: 0.1
 simulation: {duration: 6.0, output_interval: 0.25, initial_offset: {roll_deg: 4.0}}
 )";

@@ -1,6 +1,8 @@
-"""examples/sweep_cargo_mass.py: it runs, saves a PNG, and its numbers are physics: the heel
-grows with the cargo mass, and once the lift is over and the roll has decayed the heel is
-the wall-sided box's static heel tan(phi) (GM + BM tan^2(phi) / 2) = w y / Delta."""
+"""examples/sweep_cargo_mass.py: it runs, saves a PNG, and its numbers are physics. The
+barge's own crane takes the module's weight onto the hull at lift-off, a step of heeling
+moment: the heel settles at the wall-sided box's static heel,
+tan(phi) (GM + BM tan^2(phi) / 2) = w y / Delta, and its largest value is that of a damped
+oscillator's step response, 1 + exp(-pi zeta / sqrt(1 - zeta^2)) times the static heel."""
 
 import importlib.util
 import math
@@ -51,6 +53,9 @@ def test_the_example_sweeps_and_saves_its_figure(source_dir, tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert png.stat().st_size > 10000  # a drawn figure, not an empty canvas
     assert all(b > a for a, b in zip(heels, heels[1:]))
+    zeta = 0.1  # the scenario's roll_damping_ratio
+    overshoot = 1 + math.exp(-math.pi * zeta / math.sqrt(1 - zeta * zeta))
     for m, h in zip(masses, heels):
-        # the largest heel is at least the static one and overshoots it by little
-        assert static_heel_deg(m) * 0.99 < h < static_heel_deg(m) * 1.2
+        # zeta is set from the loading at t = 0; the module changes GM and the roll inertia
+        # by a few per cent, zeta and so the overshoot factor by well under 1 %
+        assert h == pytest.approx(static_heel_deg(m) * overshoot, rel=0.01), m
