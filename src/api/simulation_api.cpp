@@ -127,18 +127,37 @@ bool Simulation::isFinished() const {
   return impl_->finished;
 }
 
+namespace {
+
+// the names set_input accepts: each external-law controller and its actuator
+std::string listInputs(const ControlSystem* control) {
+  std::string names;
+  if (control) {
+    for (const ControllerDefinition& c : control->getControllers()) {
+      if (c.law.type != ControllerLaw::Type::kExternal) continue;
+      names += (names.empty() ? "" : ", ") + c.name;
+      if (c.actuator.name != c.name) names += ", " + c.actuator.name;
+    }
+  }
+  return names.empty() ? "none (an input is a controller with law {type: external}, or its "
+                         "actuator)"
+                       : names;
+}
+
+}  // namespace
+
 void Simulation::setInput(const std::string& name, double value) {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   ControlSystem* control = impl_->built->model.vessel.control.get();
-  if (!control) {
-    throw InputError(impl_->scenario.file + ": no input named '" + name +
-                     "': the scenario has no controllers (an input is a controller with law "
-                     "{type: external}, or its actuator)");
-  }
-  translateInputErrors([&] {
+  try {
+    if (!control) throw std::invalid_argument("no controllers");
     control->setExternalCommand(name, value);
-    return 0;
-  });
+  } catch (const std::invalid_argument& error) {
+    std::ostringstream out;
+    out << impl_->scenario.file << ": set_input(" << name << ", " << value << "): " << error.what()
+        << "; the inputs: " << listInputs(control);
+    throw InputError(out.str());
+  }
 }
 
 void Simulation::advance(double dt) {

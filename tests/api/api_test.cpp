@@ -285,7 +285,15 @@ simulation: {duration: 20.0, output_interval: 1.0}
   // the weight moved to starboard (y < 0) heels the barge to starboard: roll > 0 is
   // starboard down (PHYSICS.md section 1)
   EXPECT_GT(state.eta[3], 0.0);
-  EXPECT_THROW(sim.setInput("nothing", 1.0), api::InputError);
+  try {
+    sim.setInput("nothing", 1.0);
+    ADD_FAILURE() << "no InputError";
+  } catch (const api::InputError& error) {
+    // names the scenario, the call and what there is to set
+    EXPECT_EQ(std::string(error.what()),
+              "<string>: set_input(nothing, 1): no controller or actuator named 'nothing'; the "
+              "inputs: trim, pump");
+  }
   EXPECT_THROW(sim.setInput("pump", std::nan("")), api::InputError);
   EXPECT_THROW(sim.advance(0.0), api::InputError);
   sim.advance(100.0);  // beyond the end: the run finishes
