@@ -4,10 +4,17 @@ if(SHIPMOTION_SANITIZE OR SHIPMOTION_TSAN)
   return()
 endif()
 
-# install into a fresh prefix, build and run tests/package/ against it (about 30 s)
+# install into a fresh prefix, build and run tests/package/ against it (about 20 s), and
+# import the installed Python module
+set(shipmotion_package_python "")
+if(SHIPMOTION_PYTHON)
+  set(shipmotion_package_python -DPYTHON=${Python3_EXECUTABLE}
+                                -DPYTHON_INSTALL_DIR=${SHIPMOTION_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME Package.InstallAndConsume
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/package_test -DVERSION=${PROJECT_VERSION}
+                 ${shipmotion_package_python}
                  -P ${PROJECT_SOURCE_DIR}/tests/package/install_and_consume.cmake)
 set_tests_properties(Package.InstallAndConsume PROPERTIES LABELS package TIMEOUT 600)
 

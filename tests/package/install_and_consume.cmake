@@ -1,6 +1,7 @@
 # Package.InstallAndConsume: installs the build tree into a fresh prefix, configures and
 # builds tests/package/ against it with find_package(shipmotion 0.2), and runs it.
-#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=... -P install_and_consume.cmake
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=... [-DPYTHON=python3
+#         -DPYTHON_INSTALL_DIR=lib/python3.11/site-packages] -P install_and_consume.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
@@ -34,6 +35,16 @@ run_step("run the consumer" ${WORK_DIR}/consumer/app ${VERSION})
 message(STATUS "${step_output}")
 if(NOT step_output MATCHES "consumer ok")
   message(FATAL_ERROR "the consumer did not finish: ${step_output}")
+endif()
+
+# the installed Python module imports from the prefix and says the same version
+if(PYTHON)
+  run_step("import the installed Python module" ${CMAKE_COMMAND} -E env
+           PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR} PYTHONDONTWRITEBYTECODE=1 ${PYTHON} -c
+           "import shipmotion, sys\nprint(shipmotion.__version__, shipmotion.__file__)")
+  if(NOT step_output MATCHES "^${VERSION} ${prefix}/")
+    message(FATAL_ERROR "the installed Python module: ${step_output}")
+  endif()
 endif()
 
 # an older minor version is refused (SameMinorVersion: 0.2 accepts 0.2.x only)
