@@ -1,6 +1,5 @@
 #include "src/simulation/control_sampling.h"
 
-#include <cmath>
 #include <utility>
 
 #include "src/simulation/simulator.h"
@@ -10,12 +9,10 @@ namespace shipmotion {
 ControlSampler::ControlSampler(ShipSystem& ship, ControlSystem& control, RowOf row_of)
     : ship_(ship), control_(control), row_of_(std::move(row_of)) {}
 
-SimTK::State ControlSampler::start(const SimTK::State& state) {
+SimTK::State ControlSampler::reset(const SimTK::State& state) {
   SimTK::State started = state;
   ship_.setControllerStates(started, control_.reset());
-  started = ship_.applyCargoPlan(started);
-  sample(started);
-  return started;
+  return ship_.applyCargoPlan(started);
 }
 
 void ControlSampler::sample(SimTK::State& state) {
@@ -26,11 +23,9 @@ void ControlSampler::sample(SimTK::State& state) {
   ++samples_;
 }
 
-bool ControlSampler::sampleInPlace(SimTK::Integrator& integrator, double t, double tolerance) {
-  if (std::abs(integrator.getAdvancedTime() - t) > tolerance) return false;
+void ControlSampler::sampleInPlace(SimTK::Integrator& integrator) {
   sample(integrator.updAdvancedState());
   integrator.reinitialize(SimTK::Stage::Dynamics, false);
-  return true;
 }
 
 }  // namespace shipmotion

@@ -21,13 +21,13 @@ class ControlSampler {
   using RowOf = std::function<OutputRow(const SimTK::State&)>;
   ControlSampler(ShipSystem& ship, ControlSystem& control, RowOf row_of);
 
-  // a fresh start at t = 0 (flows zero, the plan applied), then the first sample
-  SimTK::State start(const SimTK::State& state);
+  // a fresh start at t = 0 (flows zero, the plan applied); the first sample is sample()'s
+  SimTK::State reset(const SimTK::State& state);
   // the controllers due at the state's time sample it; the state is realized to Velocity
   void sample(SimTK::State& state);
-  // a sample on the integrator's advanced state, continued from Stage::Dynamics; false (and
-  // nothing done) when the integrator's advanced time is not t (within tolerance, s)
-  bool sampleInPlace(SimTK::Integrator& integrator, double t, double tolerance);
+  // a sample on the integrator's advanced state (at the sample's time), continued from
+  // Stage::Dynamics
+  void sampleInPlace(SimTK::Integrator& integrator);
   long getSampleCount() const { return samples_; }
 
  private:

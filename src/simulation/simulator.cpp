@@ -315,7 +315,12 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   SimTK::State state =
       ship.applyCargoPlan(ship.makeState(options.initial_pose, options.initial_nu));
   ControlSystem* control = model.control.get();
-  // the controllers at t = 0: a fresh start (flows zero), then their first sample
+  const auto stop = [&](StopReason reason, const std::string& message) {
+    result.stop_reason = reason;
+    result.stop_message = message;
+  };
+  // the controllers at t = 0: a fresh start (flows zero); their first sample follows the
+  // pause at t = 0
   std::optional<ControlSampler> sampler;
   if (control) {
     sampler.emplace(ship, *control, [&](const SimTK::State& s) {
@@ -323,8 +328,22 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
       const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
       return makeRow(context, ship.getMotion(s), nullptr, &q, &u);
     });
-    state = sampler->start(state);
+    state = sampler->reset(state);
   }
+  // a pause (options.pause) at the exact state s, before the controllers sample there:
+  // false when the caller stops the run
+  double next_pause = options.pause ? 0.0 : SimTK::Infinity;
+  const auto pauseAt = [&](SimTK::State& s) {
+    ship.getSystem().realize(s, SimTK::Stage::Velocity);
+    next_pause = options.pause(makeRow(context, ship.getMotion(s), &s));
+    if (!std::isnan(next_pause)) return true;
+    std::ostringstream out;
+    out << "stopped by the caller at t = " << s.getTime() << " s";
+    stop(StopReason::kStoppedByCaller, out.str());
+    return false;
+  };
+  const bool paused_out = options.pause && !pauseAt(state);
+  if (sampler) sampler->sample(state);
   std::unique_ptr<SimTK::Integrator> integrator =
       makeIntegrator(options.integrator, ship.getSystem());
   integrator->setAccuracy(options.accuracy);
@@ -338,10 +357,6 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   if (!dense) integrator->setAllowInterpolation(false);
   integrator->initialize(state);
 
-  const auto stop = [&](StopReason reason, const std::string& message) {
-    result.stop_reason = reason;
-    result.stop_message = message;
-  };
   const auto isInterrupted = [&]() {
     return options.interrupted != nullptr && options.interrupted->load();
   };
@@ -471,7 +486,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   };
   long next_output = 1;
   const auto currentMotion = [&]() { return ship.getMotion(integrator->getState()); };
-  bool running = recordAndCheck(currentMotion(), &integrator->getState());
+  bool running = recordAndCheck(currentMotion(), &integrator->getState()) && !paused_out;
   Knot previous = makeKnot(ship.getSystem(), integrator->getState());
   // from here on a force evaluation throws while the interrupt flag is up
   ship.setInterruptFlag(options.interrupted);
@@ -495,7 +510,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
         next_event < result.event_times.size() ? result.event_times[next_event] : SimTK::Infinity;
     const double t_control =
         control ? control->getNextEventTime(integrator->getTime()) : SimTK::Infinity;
-    const double t_event = std::min(t_cargo, t_control);
+    const double t_event = std::min({t_cargo, t_control, next_pause});
     const double segment_end = std::min(t_event, options.duration);
     // integrate the continuous interval up to the next event (or the end)
     try {
@@ -534,14 +549,20 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
       if (t_event <= options.duration + kTimeTolerance) {
         const bool cargo = t_cargo <= t_event + kTimeTolerance;
         const bool refold = cargo || (control && control->isFoldTime(t_event));
-        // only discrete variables change at a sample (a pump's water is continuous in time):
-        // the integrator goes on in place (control_sampling.h)
-        if (refold || !sampler->sampleInPlace(*integrator, t_event, kTimeTolerance)) {
+        const bool pausing = next_pause <= t_event + kTimeTolerance;
+        const bool sampling = sampler && (cargo || t_control <= t_event + kTimeTolerance);
+        // only discrete variables change at a sample or a pause (a pump's water is continuous
+        // in time): the integrator goes on in place (control_sampling.h)
+        if (!refold && std::abs(integrator->getAdvancedTime() - t_event) <= kTimeTolerance) {
+          if (pausing && !pauseAt(integrator->updAdvancedState())) break;
+          if (sampling) sampler->sampleInPlace(*integrator);
+        } else {
           result.steps += integrator->getNumStepsTaken();  // initialize() restarts the counts
           result.force_evaluations += integrator->getNumRealizations();
           SimTK::State at_event = integrator->getState();
           at_event = refold ? ship.applyCargoPlan(at_event) : ship.carryState(at_event);
-          if (sampler) sampler->sample(at_event);
+          if (pausing && !pauseAt(at_event)) break;
+          if (sampling) sampler->sample(at_event);
           integrator->initialize(at_event);
         }
         previous = makeKnot(ship.getSystem(), integrator->getState());
