@@ -10,8 +10,8 @@
 
 #include "src/core/conventions.h"
 #include "src/core/time_function.h"
-#include "src/scenario/mooring_spec.h"
 #include "src/hydrodynamics/bem_data.h"
+#include "src/scenario/mooring_spec.h"
 #include "src/simulation/controller.h"
 
 namespace shipmotion {
