@@ -65,6 +65,7 @@ TEST(ControlSignal, ReadsTheRowsFieldsAndTheLiftPlan) {
   crane.boom_length = 25.0;
   crane.slew = makeConstant(kPi / 2);
   crane.luff = makeConstant(kPi / 4);
+  crane.prepareMotion();
   lifts.cranes = {crane};
   const auto read = [&](const char* name) { return readControlSignal(name, row, nullptr, &lifts); };
   EXPECT_EQ(read("zg_m"), 6.5);
