@@ -16,6 +16,9 @@ SimTK::State ControlSampler::reset(const SimTK::State& state) {
 }
 
 void ControlSampler::sample(SimTK::State& state) {
+  // the row reads positions and velocities: a state fresh from the plan (no cargo, no tank:
+  // nothing realized it) is realized here
+  ship_.getSystem().realize(state, SimTK::Stage::Velocity);
   std::vector<double> values = ship_.getControllerStates(state);
   control_.handleEvent(state.getTime(), row_of_(state), &values);
   ship_.setControllerStates(state, values);

@@ -168,10 +168,8 @@ vessel:
   centre_of_gravity: [0.0, 0.0, 6.0]
   radii_of_gyration: [8.0, 25.0, 26.0]
   damping: {linear: {heave: 2.0e6, pitch: 1.0e9}, roll_damping_ratio: 0.02}
-# an empty tank: without any tank or cargo a run with controllers fails on main (exit 4,
-# "State Cache entry was out of date"; reported with issue 16)
-tanks:
-  - {name: spare, centre: [0.0, 0.0, 2.5], size: [10.0, 4.0, 5.0], initial_volume: 0.0}
+# no tank and no cargo: the first sample then reads a state nothing had realized (exit 4,
+# "State Cache entry was out of date", before control_sampling realized it)
 controllers:
   - name: fin
     signal: roll_deg

@@ -17,10 +17,6 @@ SETPOINT = 0.5  # deg
 def controlled(law):
     scenario = copy.deepcopy(BARGE)
     scenario["vessel"]["damping"]["roll_damping_ratio"] = 0.02
-    # an empty tank: without any tank or cargo a run with controllers fails on main
-    # (exit 4, "State Cache entry was out of date"; reported with issue 16)
-    scenario["tanks"] = [{"name": "spare", "centre": [0.0, 0.0, 2.5], "size": [10.0, 4.0, 5.0],
-                          "initial_volume": 0.0}]
     scenario["controllers"] = [{
         "name": "fin", "signal": "roll_deg", "setpoint": SETPOINT, "law": law,
         "actuator": {"type": "moment", "axis": "roll", "max_moment": 1.0e9}, "sample_period": T}]
