@@ -95,6 +95,10 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 target_link_libraries(shipmotion_hydrodynamics PUBLIC PkgConfig::NETCDF)
+# the command line is parsed with CLI11 (Debian libcli11-dev, header-only); a private, build-only
+# dependency, so that the installed package does not need it
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(shipmotion_app PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>)
 # the public C++ API (include/shipmotion/shipmotion.h), the top layer; its stepped runs
 # wait on a thread of their own
 find_package(Threads REQUIRED)
