@@ -17,17 +17,19 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   # The browser test (label browser) checks the pages in Chromium, not memory: the report's
   # C++ side runs under the sanitizers in the output tests, so the pass skips its slow demo.
   LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs" -LE browser
-  # parallel sweeps under ThreadSanitizer: only the command and the sweep test are built
-  # (a data race is an error: halt_on_error, exit code 66)
+  # parallel sweeps and the stepping API's worker thread under ThreadSanitizer: only the
+  # command, the sweep test and the API test are built (a data race is an error:
+  # halt_on_error, exit code 66)
   BUILD_DIR="$SHIPMOTION_ROOT/build-tsan" BUILD_TARGET=shipmotion_cli \
     CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_TSAN=ON -DSHIPMOTION_WERROR=OFF -DSHIPMOTION_BENCH=OFF" \
     source "$here/setup.sh"
-  cmake --build "$SHIPMOTION_ROOT/build-tsan" -j "$jobs" --target sweep_test
+  cmake --build "$SHIPMOTION_ROOT/build-tsan" -j "$jobs" --target sweep_test api_test
   tsan_out="$(mktemp -d)"
   (
     cd "$SHIPMOTION_ROOT/build-tsan"
     export TSAN_OPTIONS="halt_on_error=1 exitcode=66"
     ./tests/sweep_test --gtest_filter='SweepCases.ThreadsBuildTheCasesOneThreadBuilds:SweepRun.*'
+    ./tests/api_test
     ./shipmotion sweep "$SHIPMOTION_ROOT/tests/data/scenarios/parallel_sweep.yaml" --jobs 2 \
       --out "$tsan_out/sweep"
   )
