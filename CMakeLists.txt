@@ -98,6 +98,11 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 target_link_libraries(shipmotion_hydrodynamics PUBLIC PkgConfig::NETCDF)
+# JSON documents are written with nlohmann-json (Debian nlohmann-json3-dev, header-only,
+# src/core/json.h); build-only like CLI11: the public header does not expose it, so the
+# installed package does not need it
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+target_link_libraries(shipmotion_core PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # the command line is parsed with CLI11 (Debian libcli11-dev, header-only); a private, build-only
 # dependency, so that the installed package does not need it
 find_package(CLI11 CONFIG REQUIRED)

@@ -7,10 +7,8 @@
 #include <vector>
 
 #include "include/shipmotion/shipmotion.h"
-#include "src/output/static_conditions.h"
+#include "src/output/built_run.h"
 #include "src/scenario/scenario.h"
-#include "src/scenario/scenario_model.h"
-#include "src/simulation/ship_system.h"
 #include "src/simulation/simulator.h"
 
 namespace shipmotion::api {
@@ -20,11 +18,10 @@ struct Scenario::Impl {
 };
 
 // the model, its Simbody system and its static conditions: every check `run` makes
-// (src/app/commands.cpp buildRun); throws InputError with the command's exit-2 message.
-struct BuiltRun {
-  ScenarioModel model;
-  std::unique_ptr<ShipSystem> ship;
-  StaticConditions conditions;
+// (shipmotion::buildRun, src/output/built_run.h); throws InputError with the command's
+// exit-2 message.
+struct BuiltRun : shipmotion::BuiltRun {
+  explicit BuiltRun(shipmotion::BuiltRun built);
   std::vector<std::string> columns;  // timeSeriesColumns(model)
 };
 std::unique_ptr<BuiltRun> buildRun(const shipmotion::Scenario& scenario);

@@ -1,5 +1,6 @@
 // The public API's scenarios, runs and hydrostatics (include/shipmotion/shipmotion.h).
 #include <limits>
+#include <utility>
 
 #include "include/shipmotion/shipmotion.h"
 #include "src/api/built_run.h"
@@ -24,21 +25,12 @@ Scenario Scenario::fromYaml(const std::string& text, const std::string& name) {
 
 std::string Scenario::getName() const { return impl_->scenario.name; }
 
+BuiltRun::BuiltRun(shipmotion::BuiltRun built)
+    : shipmotion::BuiltRun(std::move(built)), columns(timeSeriesColumns(model)) {}
+
 std::unique_ptr<BuiltRun> buildRun(const shipmotion::Scenario& scenario) {
-  return translateInputErrors([&] {
-    auto built = std::make_unique<BuiltRun>();
-    built->model = buildScenarioModel(scenario);
-    try {
-      built->ship = std::make_unique<ShipSystem>(built->model.vessel);
-    } catch (const std::invalid_argument& error) {
-      throw ScenarioError(scenario.file + ": " + error.what());
-    }
-    const ScenarioModel& model = built->model;
-    built->conditions =
-        computeStaticConditions(scenario, *model.vessel.mesh, *model.plan, model.vessel.lightship);
-    built->columns = timeSeriesColumns(model);
-    return built;
-  });
+  return translateInputErrors(
+      [&] { return std::make_unique<BuiltRun>(shipmotion::buildRun(scenario)); });
 }
 
 namespace {
@@ -65,9 +57,7 @@ RunResult makeRunResult(const shipmotion::Scenario& scenario, const BuiltRun& bu
   const bool interrupted = result.stop_reason == StopReason::kStoppedByCaller;
   const RunRecord record{scenario, built.model, result,       built.conditions,
                          nullptr,  interrupted, out.exit_code};
-  JsonValue summary = makeRunSummary(record);
-  summary.setFirst("complete", !interrupted);
-  out.summary_json = summary.dump();
+  out.summary_json = dumpJson(markComplete(makeRunSummary(record), !interrupted));
   out.warnings = built.model.warnings;
   for (const ControlEvent& event : result.control_events) out.warnings.push_back(event.message);
   return out;
@@ -80,7 +70,7 @@ std::vector<std::string> getColumns(const Scenario& scenario) {
 
 RunResult simulate(const Scenario& scenario, const RowObserver& observer) {
   const shipmotion::Scenario& input = scenario.getImpl().scenario;
-  const std::unique_ptr<BuiltRun> built = buildRun(input);
+  const std::unique_ptr<BuiltRun> built = api::buildRun(input);
   std::vector<std::vector<double>> rows;
   built->model.options.observer = [&](const OutputRow& row) {
     rows.push_back(timeSeriesValues(built->model, row));
@@ -91,21 +81,8 @@ RunResult simulate(const Scenario& scenario, const RowObserver& observer) {
 }
 
 std::string computeHydrostaticsJson(const Scenario& scenario) {
-  return translateInputErrors([&] {
-    const shipmotion::Scenario& input = scenario.getImpl().scenario;
-    const HullMesh mesh = buildHullMesh(input);
-    const CargoPlan plan = buildCargoPlan(input);
-    MassProperties lightship;
-    lightship.mass = input.vessel.mass;
-    lightship.p_BG = input.vessel.centre_of_gravity;
-    lightship.I_G_B = input.vessel.inertia;
-    const StaticConditions conditions = computeStaticConditions(input, mesh, plan, lightship);
-    // as the command's hydrostatics.json (src/app/commands.cpp computeHydrostatics)
-    JsonValue json = *conditions.json.find("before_loading");
-    json.setFirst("name", input.name);
-    json.set("after_loading", *conditions.json.find("after_loading"));
-    return json.dump();
-  });
+  return translateInputErrors(
+      [&] { return dumpJson(computeScenarioHydrostatics(scenario.getImpl().scenario).json); });
 }
 
 }  // namespace shipmotion::api

@@ -80,7 +80,7 @@ struct Simulation::Impl {
 
 Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
   impl_->scenario = scenario.getImpl().scenario;
-  impl_->built = buildRun(impl_->scenario);
+  impl_->built = api::buildRun(impl_->scenario);
   impl_->worker = std::thread([impl = impl_.get()] { impl->run(); });
   try {
     std::unique_lock<std::mutex> lock(impl_->mutex);

@@ -10,6 +10,7 @@
 #include "src/app/command_line.h"
 #include "src/app/commands.h"
 #include "src/app/sweep.h"
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/output/progress_bar.h"
 #include "src/scenario/scenario_reader.h"
@@ -116,7 +117,7 @@ int runCommand(const std::string& command, const CommandLine& args, std::ostream
     // build the model as run does, so that validate and run can never disagree
     for (const std::string& w : checkScenario(scenario))
       err << "shipmotion validate: warning: " << w << "\n";
-    if (args.flags.count("--echo")) out << scenarioToJson(scenario).dump();
+    if (args.flags.count("--echo")) out << dumpJson(scenarioToJson(scenario));
     out << path << ": ok (" << scenario.cargo.size() << " cargo items, " << scenario.loads.size()
         << " loads, " << scenario.simulation.duration << " s)\n";
     return kExitOk;

@@ -8,7 +8,9 @@
 #include <limits>
 #include <memory>
 
+#include "src/core/json.h"
 #include "src/core/output_files.h"
+#include "src/output/built_run.h"
 #include "src/output/comparison.h"
 #include "src/output/lifting_report.h"
 #include "src/output/progress_bar.h"
@@ -100,14 +102,6 @@ void finishTimeSeries(RowSink& sink, const std::vector<OutputRow>& rows) {
   sink.series.commit();
 }
 
-std::unique_ptr<ShipSystem> buildShip(const Scenario& scenario, const ScenarioModel& model) {
-  try {
-    return std::make_unique<ShipSystem>(model.vessel);
-  } catch (const std::invalid_argument& error) {
-    throw ScenarioError(scenario.file + ": " + error.what());
-  }
-}
-
 int exitCode(const SimulationResult& result, const RunOptions& options, bool interrupted) {
   if (interrupted) return isTerminated(options) ? kExitTerminated : kExitInterrupted;
   return result.stop_reason != StopReason::kCompleted ? kExitPhysicalStop : kExitOk;
@@ -163,12 +157,8 @@ void writeRunSummary(RunRecord& record, const RunOptions& options, const RunFile
   record.exit_code = steps.getFailure().empty()
                          ? exitCode(record.result, options, record.interrupted)
                          : kExitFailure;
-  JsonValue summary = makeRunSummary(record);
-  if (!steps.getFailure().empty()) {
-    JsonValue status = *summary.find("status");
-    status.set("write_error", steps.getFailure());
-    summary.set("status", status);
-  }
+  Json summary = makeRunSummary(record);
+  if (!steps.getFailure().empty()) summary["status"]["write_error"] = steps.getFailure();
   const bool complete = !record.interrupted && steps.getFailure().empty();
   if (steps.run([&] { writeSummary(files.summary, summary, complete); }, true))
     outcome.files.push_back(files.summary);
@@ -177,23 +167,6 @@ void writeRunSummary(RunRecord& record, const RunOptions& options, const RunFile
                         ? outcomeMessage(record.result, options, record.interrupted)
                         : "could not write the results: " + steps.getFailure() +
                               "; summary.json is marked incomplete";
-}
-
-// what a run builds before it writes anything: every input check (`validate` builds it too)
-struct BuiltRun {
-  ScenarioModel model;
-  std::unique_ptr<ShipSystem> ship;
-  StaticConditions conditions;
-};
-
-BuiltRun buildRun(const Scenario& scenario) {
-  BuiltRun built;
-  built.model = buildScenarioModel(scenario);
-  built.ship = buildShip(scenario, built.model);
-  const ScenarioModel& model = built.model;
-  built.conditions =
-      computeStaticConditions(scenario, *model.vessel.mesh, *model.plan, model.vessel.lightship);
-  return built;
 }
 
 // the scenario again with every controller off, beside the controlled run in comparison
@@ -277,27 +250,15 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
 }
 
 RunOutcome computeHydrostatics(const Scenario& scenario, const RunOptions& options) {
-  const HullMesh mesh = buildHullMesh(scenario);
-  const CargoPlan plan = buildCargoPlan(scenario);
-  MassProperties lightship;
-  lightship.mass = scenario.vessel.mass;
-  lightship.p_BG = scenario.vessel.centre_of_gravity;
-  lightship.I_G_B = scenario.vessel.inertia;
-  const StaticConditions conditions = computeStaticConditions(scenario, mesh, plan, lightship);
-  const std::vector<LiftingCriteria> lifting =
-      evaluateScenarioLifts(scenario, mesh, plan, lightship);
+  const ScenarioHydrostatics hydrostatics = computeScenarioHydrostatics(scenario);
+  const StaticConditions& conditions = hydrostatics.conditions;
 
   RunOutcome outcome;
   const std::unique_ptr<OutputFolderLock> lock = lockOutputFolder(options.out_dir);
   const std::filesystem::path dir(options.out_dir);
   const std::string json_path = (dir / "hydrostatics.json").string();
   const std::string curve_path = (dir / "gz_curve.csv").string();
-  // the condition at t = 0 at the top level, the one after loading under after_loading
-  JsonValue json = *conditions.json.find("before_loading");
-  json.setFirst("name", scenario.name);
-  json.set("after_loading", *conditions.json.find("after_loading"));
-  if (!lifting.empty()) json.set("lifting_criteria", makeLiftingJson(lifting));
-  writeJsonFile(json_path, json);
+  writeJsonFile(json_path, hydrostatics.json);
 
   CsvTable curve({"heel_deg", "gz_m", "gz_after_loading_m"});
   for (size_t i = 0; i < conditions.before_curve.size(); ++i) {

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/core/output_files.h"
 #include "src/output/progress_bar.h"
 #include "src/output/run_summary.h"
 #include "src/scenario/scenario_reader.h"

@@ -1,5 +1,5 @@
-// Result files: atomic writes, CSV tables and JSON documents with byte-stable formatting,
-// so that identical inputs give identical files.
+// Result files: atomic writes and CSV tables with byte-stable formatting, so that identical
+// inputs give identical files (JSON documents: src/core/json.h).
 #pragma once
 
 #include <cstdio>
@@ -100,74 +100,5 @@ class CsvTable {
   std::vector<std::string> columns_;
   std::vector<std::vector<std::string>> rows_;
 };
-
-// a JSON value; objects keep their keys in insertion order, so output is deterministic.
-class JsonValue {
- public:
-  enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject, kRaw };
-
-  JsonValue() = default;  // null
-  JsonValue(bool value);  // NOLINT: implicit on purpose, like a JSON literal
-  JsonValue(int value);
-  JsonValue(long value);
-  JsonValue(long long value);
-  JsonValue(unsigned value);
-  JsonValue(unsigned long value);
-  JsonValue(unsigned long long value);
-  JsonValue(double value);  // non-finite numbers are written as null
-  JsonValue(const char* value);
-  JsonValue(std::string value);
-
-  static JsonValue array();
-  static JsonValue object();
-  // array of numbers.
-  static JsonValue numbers(const std::vector<double>& values);
-  // JSON text inserted verbatim (must be valid JSON, e.g. from dumpCompact()).
-  static JsonValue raw(std::string json_text);
-
-  Kind getKind() const { return kind_; }
-  // object: set key (replacing an existing key in place); aborts unless an object.
-  JsonValue& set(const std::string& key, JsonValue value);
-  // object: like set, but the key goes first.
-  JsonValue& setFirst(const std::string& key, JsonValue value);
-  // array: append; aborts unless an array.
-  JsonValue& push(JsonValue value);
-  // object member or nullptr.
-  const JsonValue* find(const std::string& key) const;
-  const std::vector<std::pair<std::string, JsonValue>>& getMembers() const { return members_; }
-  const std::vector<JsonValue>& getItems() const { return items_; }
-  double getNumber() const { return number_; }
-  const std::string& getString() const { return string_; }
-  bool getBool() const { return bool_; }
-
-  // pretty-printed with two-space indent and a final newline at top level.
-  std::string dump() const;
-  // on one line, ", " and ": " separated, no final newline.
-  std::string dumpCompact() const;
-
- private:
-  void dumpTo(std::string& out, int indent) const;
-  void dumpCompactTo(std::string& out) const;
-  Kind kind_ = Kind::kNull;
-  bool bool_ = false;
-  double number_ = 0.0;
-  std::string string_;
-  std::vector<JsonValue> items_;
-  std::vector<std::pair<std::string, JsonValue>> members_;
-};
-
-// a JSON number: the shortest of %.15g, %.16g, %.17g that reads back exactly; integers without a
-// fraction; non-finite as null.
-std::string formatJsonNumber(double value);
-
-// JSON string literal with escapes.
-std::string quoteJson(const std::string& text);
-
-void writeJsonFile(const std::string& path, const JsonValue& value);
-
-// summary.json protocol for interrupted runs: the summary is written with
-// "complete": false (first key) before the run starts and rewritten with "complete": true
-// at the end, so a file left by a killed run says so.
-void writeSummary(const std::string& path, JsonValue summary, bool complete);
 
 }  // namespace shipmotion

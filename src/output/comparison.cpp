@@ -428,35 +428,37 @@ CsvTable makeComparisonTable(const ComparisonResult& comparison) {
   return table;
 }
 
-JsonValue comparisonToJson(const ComparisonResult& comparison) {
-  JsonValue out = JsonValue::object();
-  JsonValue models = JsonValue::array();
+Json comparisonToJson(const ComparisonResult& comparison) {
+  Json out = Json::object();
+  Json models = Json::array();
   for (const ModelRun& run : comparison.models) {
-    JsonValue item = JsonValue::object();
-    item.set("name", run.name).set("label", run.label).set("holds", run.validity);
-    if (!run.error.empty()) item.set("error", run.error);
-    models.push(item);
+    Json item = Json::object();
+    item["name"] = run.name;
+    item["label"] = run.label;
+    item["holds"] = run.validity;
+    if (!run.error.empty()) item["error"] = run.error;
+    models.push_back(item);
   }
-  out.set("models", models);
-  out.set("reference", comparison.validity);
-  out.set("motions",
-          "roll, pitch, and heave of the hull point at G of t = 0, relative to the equilibrium "
-          "at t = 0");
-  JsonValue metrics = JsonValue::array();
+  out["models"] = models;
+  out["reference"] = comparison.validity;
+  out["motions"] =
+      "roll, pitch, and heave of the hull point at G of t = 0, relative to the equilibrium "
+      "at t = 0";
+  Json metrics = Json::array();
   for (const ErrorMetric& m : comparison.metrics) {
-    JsonValue item = JsonValue::object();
-    item.set("model", m.model)
-        .set("channel", m.channel)
-        .set("window", m.window)
-        .set("t_start_s", m.t_start)
-        .set("t_end_s", m.t_end)
-        .set("max_abs", m.max_abs)
-        .set("rms", m.rms)
-        .set("sim_max_abs", m.sim_max_abs);
-    metrics.push(item);
+    Json item = Json::object();
+    item["model"] = m.model;
+    item["channel"] = m.channel;
+    item["window"] = m.window;
+    item["t_start_s"] = m.t_start;
+    item["t_end_s"] = m.t_end;
+    item["max_abs"] = m.max_abs;
+    item["rms"] = m.rms;
+    item["sim_max_abs"] = m.sim_max_abs;
+    metrics.push_back(item);
   }
-  out.set("error_metrics", metrics);
-  if (comparison.control) out.set("control", controlComparisonToJson(*comparison.control));
+  out["error_metrics"] = metrics;
+  if (comparison.control) out["control"] = controlComparisonToJson(*comparison.control);
   return out;
 }
 

@@ -25,6 +25,7 @@
 
 #include "src/analytic/linear_model.h"
 #include "src/analytic/paper_model.h"
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario.h"
 #include "src/scenario/scenario_model.h"
@@ -134,10 +135,10 @@ std::vector<Vector3> calcRelativeMotions(const ScenarioModel& model,
 // roll_paper_deg, roll_paper_diff_deg, ..., heave_linear_diff_m.
 CsvTable makeComparisonTable(const ComparisonResult& comparison);
 
-JsonValue comparisonToJson(const ComparisonResult& comparison);
+Json comparisonToJson(const ComparisonResult& comparison);
 
 // comparison.json's "control": model B of the closed loop's statement, the uncontrolled
 // run's stop and each controller's figures with and without control.
-JsonValue controlComparisonToJson(const ControlComparison& control);
+Json controlComparisonToJson(const ControlComparison& control);
 
 }  // namespace shipmotion

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "src/analytic/closed_loop_model.h"
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/output/comparison.h"
 #include "src/simulation/control_signal.h"
@@ -134,36 +135,39 @@ ModelRun runClosedLoop(const ComparisonResult& comparison, const Scenario& scena
   return run;
 }
 
-JsonValue controlRunToJson(const ControlRunFigures& f, bool pump) {
-  JsonValue out = JsonValue::object();
-  out.set("peak", f.peak.value)
-      .set("peak_time_s", f.peak.time)
-      .set("final", f.final_value)
-      .set("time_outside_band_s", f.time_outside);
-  if (pump) out.set("max_flow_m3_s", f.max_flow).set("water_moved_m3", f.water_moved);
+Json controlRunToJson(const ControlRunFigures& f, bool pump) {
+  Json out = Json::object();
+  out["peak"] = f.peak.value;
+  out["peak_time_s"] = f.peak.time;
+  out["final"] = f.final_value;
+  out["time_outside_band_s"] = f.time_outside;
+  if (pump) {
+    out["max_flow_m3_s"] = f.max_flow;
+    out["water_moved_m3"] = f.water_moved;
+  }
   return out;
 }
 
 }  // namespace
 
-JsonValue controlComparisonToJson(const ControlComparison& control) {
-  JsonValue out = JsonValue::object();
-  JsonValue closed_loop = JsonValue::object();
-  closed_loop.set("holds", control.closed_loop.validity);
-  if (!control.closed_loop.error.empty()) closed_loop.set("not_drawn", control.closed_loop.error);
-  out.set("closed_loop", closed_loop);
-  if (!control.uncontrolled_stop.empty()) out.set("uncontrolled_stop", control.uncontrolled_stop);
-  JsonValue figures = JsonValue::array();
+Json controlComparisonToJson(const ControlComparison& control) {
+  Json out = Json::object();
+  Json closed_loop = Json::object();
+  closed_loop["holds"] = control.closed_loop.validity;
+  if (!control.closed_loop.error.empty()) closed_loop["not_drawn"] = control.closed_loop.error;
+  out["closed_loop"] = closed_loop;
+  if (!control.uncontrolled_stop.empty()) out["uncontrolled_stop"] = control.uncontrolled_stop;
+  Json figures = Json::array();
   for (const ControlFigures& f : control.figures) {
-    JsonValue item = JsonValue::object();
-    item.set("controller", f.controller)
-        .set("signal", f.signal)
-        .set("band", f.band)
-        .set("controlled", controlRunToJson(f.controlled, f.pump))
-        .set("uncontrolled", controlRunToJson(f.uncontrolled, f.pump));
-    figures.push(item);
+    Json item = Json::object();
+    item["controller"] = f.controller;
+    item["signal"] = f.signal;
+    item["band"] = f.band;
+    item["controlled"] = controlRunToJson(f.controlled, f.pump);
+    item["uncontrolled"] = controlRunToJson(f.uncontrolled, f.pump);
+    figures.push_back(item);
   }
-  out.set("figures", figures);
+  out["figures"] = figures;
   return out;
 }
 

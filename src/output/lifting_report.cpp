@@ -30,29 +30,32 @@ std::vector<LiftingCriteria> evaluateScenarioLifts(const Scenario& scenario, con
   return out;
 }
 
-JsonValue makeLiftingJson(const std::vector<LiftingCriteria>& lifts) {
-  JsonValue out = JsonValue::array();
+Json makeLiftingJson(const std::vector<LiftingCriteria>& lifts) {
+  Json out = Json::array();
   for (const LiftingCriteria& c : lifts) {
-    JsonValue criteria = JsonValue::array();
+    Json criteria = Json::array();
     for (const StabilityCriterion& s : c.criteria) {
-      JsonValue one = JsonValue::object();
-      one.set("name", s.name).set("value", s.value).set("required", s.required).set("pass", s.pass);
-      criteria.push(one);
+      Json one = Json::object();
+      one["name"] = s.name;
+      one["value"] = s.value;
+      one["required"] = s.required;
+      one["pass"] = s.pass;
+      criteria.push_back(one);
     }
-    JsonValue item = JsonValue::object();
-    item.set("item", c.name)
-        .set("time_s", c.time)
-        .set("heel_deg", radToDeg(c.heel))
-        .set("trim_deg", radToDeg(c.trim))
-        .set("residual_freeboard_m", c.residual_freeboard)
-        .set("residual_area_m_rad", c.residual_area)
-        .set("heel_after_drop_deg", radToDeg(c.heel_after_drop))
-        .set("roll_back_deg", radToDeg(c.roll_back))
-        .set("area_A1_m_rad", c.area_A1)
-        .set("area_A2_m_rad", c.area_A2)
-        .set("pass", c.pass())
-        .set("criteria", criteria);
-    out.push(item);
+    Json item = Json::object();
+    item["item"] = c.name;
+    item["time_s"] = c.time;
+    item["heel_deg"] = radToDeg(c.heel);
+    item["trim_deg"] = radToDeg(c.trim);
+    item["residual_freeboard_m"] = c.residual_freeboard;
+    item["residual_area_m_rad"] = c.residual_area;
+    item["heel_after_drop_deg"] = radToDeg(c.heel_after_drop);
+    item["roll_back_deg"] = radToDeg(c.roll_back);
+    item["area_A1_m_rad"] = c.area_A1;
+    item["area_A2_m_rad"] = c.area_A2;
+    item["pass"] = c.pass();
+    item["criteria"] = criteria;
+    out.push_back(item);
   }
   return out;
 }

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "src/core/output_files.h"
+#include "src/core/json.h"
 #include "src/hydrostatics/lifting_criteria.h"
 #include "src/loading/cargo_plan.h"
 #include "src/output/report.h"
@@ -25,7 +25,7 @@ std::vector<LiftingCriteria> evaluateScenarioLifts(const Scenario& scenario, con
 // [{item, time_s, heel_deg, trim_deg, residual_freeboard_m, residual_area_m_rad,
 //   heel_after_drop_deg, roll_back_deg, area_A1_m_rad, area_A2_m_rad, pass,
 //   criteria: [{name, value, required, pass}]}]
-JsonValue makeLiftingJson(const std::vector<LiftingCriteria>& lifts);
+Json makeLiftingJson(const std::vector<LiftingCriteria>& lifts);
 
 // plots of heel, swing and wire tension against time and the criteria table; nullopt for a
 // run without lifts

@@ -171,39 +171,39 @@ std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loa
   return computeGzCurve(mesh, loading.mass, loading.p_BG, gzCurveHeels(), rho, g, true);
 }
 
-JsonValue hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties& loading,
-                                 const std::vector<GzPoint>& curve) {
-  JsonValue out = JsonValue::object();
-  out.set("mass_kg", loading.mass)
-      .set("xg_m", loading.p_BG.x())
-      .set("yg_m", loading.p_BG.y())
-      .set("zg_m", loading.p_BG.z())
-      .set("displacement_m3", table.volume)
-      .set("displacement_t", table.displacement / 1000.0)
-      .set("draft_m", table.draft_mid)
-      .set("draft_fwd_m", table.draft_fp)
-      .set("draft_aft_m", table.draft_ap)
-      .set("trim_by_bow_m", table.trim_by_bow)
-      .set("heel_deg", radToDeg(table.heel))
-      .set("trim_deg", radToDeg(table.trim))
-      .set("kb_m", table.KB)
-      .set("bm_t_m", table.BM_T)
-      .set("bm_l_m", table.BM_L)
-      .set("km_t_m", table.KM_T)
-      .set("km_l_m", table.KM_L)
-      .set("kg_m", table.KG)
-      .set("gm_t_m", table.GM_T)
-      .set("gm_l_m", table.GM_L)
-      .set("gm_t_fluid_m", table.GM_T_fluid)
-      .set("tpc_t_cm", table.TPC)
-      .set("mct1cm_t_m_cm", table.MCT1cm)
-      .set("waterplane_area_m2", table.waterplane_area)
-      .set("lcf_m", table.LCF)
-      .set("lcb_m", table.LCB)
-      .set("wetted_area_m2", table.wetted_area)
-      .set("c33_N_m", table.C33)
-      .set("c44_N_m_rad", table.C44)
-      .set("c55_N_m_rad", table.C55);
+Json hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties& loading,
+                            const std::vector<GzPoint>& curve) {
+  Json out = Json::object();
+  out["mass_kg"] = loading.mass;
+  out["xg_m"] = loading.p_BG.x();
+  out["yg_m"] = loading.p_BG.y();
+  out["zg_m"] = loading.p_BG.z();
+  out["displacement_m3"] = table.volume;
+  out["displacement_t"] = table.displacement / 1000.0;
+  out["draft_m"] = table.draft_mid;
+  out["draft_fwd_m"] = table.draft_fp;
+  out["draft_aft_m"] = table.draft_ap;
+  out["trim_by_bow_m"] = table.trim_by_bow;
+  out["heel_deg"] = radToDeg(table.heel);
+  out["trim_deg"] = radToDeg(table.trim);
+  out["kb_m"] = table.KB;
+  out["bm_t_m"] = table.BM_T;
+  out["bm_l_m"] = table.BM_L;
+  out["km_t_m"] = table.KM_T;
+  out["km_l_m"] = table.KM_L;
+  out["kg_m"] = table.KG;
+  out["gm_t_m"] = table.GM_T;
+  out["gm_l_m"] = table.GM_L;
+  out["gm_t_fluid_m"] = table.GM_T_fluid;
+  out["tpc_t_cm"] = table.TPC;
+  out["mct1cm_t_m_cm"] = table.MCT1cm;
+  out["waterplane_area_m2"] = table.waterplane_area;
+  out["lcf_m"] = table.LCF;
+  out["lcb_m"] = table.LCB;
+  out["wetted_area_m2"] = table.wetted_area;
+  out["c33_N_m"] = table.C33;
+  out["c44_N_m_rad"] = table.C44;
+  out["c55_N_m_rad"] = table.C55;
   if (!curve.empty()) {
     double max_gz = curve.front().GZ, max_heel = curve.front().heel;
     for (const GzPoint& point : curve) {
@@ -212,17 +212,18 @@ JsonValue hydrostaticTableToJson(const HydrostaticTable& table, const MassProper
         max_heel = point.heel;
       }
     }
-    out.set("gz_max_m", max_gz).set("gz_max_heel_deg", radToDeg(max_heel));
-    JsonValue criteria = JsonValue::array();
+    out["gz_max_m"] = max_gz;
+    out["gz_max_heel_deg"] = radToDeg(max_heel);
+    Json criteria = Json::array();
     for (const StabilityCriterion& c : evaluateImoIntactStability(curve, table.GM_T_fluid)) {
-      JsonValue item = JsonValue::object();
-      item.set("name", c.name)
-          .set("value", c.value)
-          .set("required", c.required)
-          .set("pass", c.pass);
-      criteria.push(item);
+      Json item = Json::object();
+      item["name"] = c.name;
+      item["value"] = c.value;
+      item["required"] = c.required;
+      item["pass"] = c.pass;
+      criteria.push_back(item);
     }
-    out.set("imo_criteria", criteria);
+    out["imo_criteria"] = criteria;
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/hydrostatics/hydrostatic_table.h"
 #include "src/scenario/scenario_model.h"
@@ -56,7 +57,7 @@ std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loa
 // a loading condition and its hydrostatics: displacement_m3, mass_kg, draft_m, ...,
 // gm_t_m, gm_l_m, km_t_m, tpc_t_cm, mct1cm_t_m_cm, waterplane_area_m2, lcf_m, lcb_m and, if
 // curve is not empty, the IMO 2008 IS Code 2.2 criteria on GM_T fluid.
-JsonValue hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties& loading,
-                                 const std::vector<GzPoint>& curve);
+Json hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties& loading,
+                            const std::vector<GzPoint>& curve);
 
 }  // namespace shipmotion

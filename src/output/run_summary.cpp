@@ -38,61 +38,61 @@ double lastTime(const std::vector<OutputRow>& rows) {
   return rows.empty() ? 0.0 : rows.back().time;
 }
 
-JsonValue rowToJson(const OutputRow& row) {
-  JsonValue out = JsonValue::object();
-  out.set("time_s", row.time)
-      .set("heel_deg", radToDeg(row.eta[kRoll]))
-      .set("trim_deg", radToDeg(row.eta[kPitch]))
-      .set("yaw_deg", radToDeg(row.eta[kYaw]))
-      .set("z_m", row.eta[kHeave])
-      .set("mass_kg", row.mass.mass)
-      .set("xg_m", row.mass.p_BG.x())
-      .set("yg_m", row.mass.p_BG.y())
-      .set("zg_m", row.mass.p_BG.z())
-      .set("draft_mid_m", row.draft_mid)
-      .set("draft_fwd_m", row.draft_fwd)
-      .set("draft_aft_m", row.draft_aft)
-      .set("gm_t_m", row.GM_T)
-      .set("gm_l_m", row.GM_L)
-      .set("gm_t_fluid_m", row.GM_T - row.free_surface_correction)
-      .set("hook_load_N", row.hook_load)
-      .set("items_on_board", row.items_on_board);
+Json rowToJson(const OutputRow& row) {
+  Json out = Json::object();
+  out["time_s"] = row.time;
+  out["heel_deg"] = radToDeg(row.eta[kRoll]);
+  out["trim_deg"] = radToDeg(row.eta[kPitch]);
+  out["yaw_deg"] = radToDeg(row.eta[kYaw]);
+  out["z_m"] = row.eta[kHeave];
+  out["mass_kg"] = row.mass.mass;
+  out["xg_m"] = row.mass.p_BG.x();
+  out["yg_m"] = row.mass.p_BG.y();
+  out["zg_m"] = row.mass.p_BG.z();
+  out["draft_mid_m"] = row.draft_mid;
+  out["draft_fwd_m"] = row.draft_fwd;
+  out["draft_aft_m"] = row.draft_aft;
+  out["gm_t_m"] = row.GM_T;
+  out["gm_l_m"] = row.GM_L;
+  out["gm_t_fluid_m"] = row.GM_T - row.free_surface_correction;
+  out["hook_load_N"] = row.hook_load;
+  out["items_on_board"] = row.items_on_board;
   return out;
 }
 
-JsonValue extremeToJson(const Extreme& extreme, const char* unit) {
-  JsonValue out = JsonValue::object();
-  out.set(std::string("value_") + unit, extreme.value).set("time_s", extreme.time);
+Json extremeToJson(const Extreme& extreme, const char* unit) {
+  Json out = Json::object();
+  out[std::string("value_") + unit] = extreme.value;
+  out["time_s"] = extreme.time;
   return out;
 }
 
-JsonValue statusJson(const RunRecord& run) {
-  JsonValue status = JsonValue::object();
-  status
-      .set("stop_reason", run.interrupted ? std::string("interrupted")
-                                          : std::string(stopReasonName(run.result.stop_reason)))
-      .set("stop_message", run.result.stop_message)
-      .set("exit_code", run.exit_code)
-      .set("simulated_until_s", lastTime(run.result.rows));
+Json statusJson(const RunRecord& run) {
+  Json status = Json::object();
+  status["stop_reason"] = run.interrupted ? std::string("interrupted")
+                                          : std::string(stopReasonName(run.result.stop_reason));
+  status["stop_message"] = run.result.stop_message;
+  status["exit_code"] = run.exit_code;
+  status["simulated_until_s"] = lastTime(run.result.rows);
   return status;
 }
 
 // the plan's events, and the stop when the run ended early
-JsonValue eventsJson(const RunRecord& run) {
-  JsonValue events = JsonValue::array();
+Json eventsJson(const RunRecord& run) {
+  Json events = Json::array();
   for (const PlanEvent& event : listPlanEvents(*run.model.plan)) {
-    JsonValue item = JsonValue::object();
-    item.set("time_s", event.time).set("event", event.what);
-    events.push(item);
+    Json item = Json::object();
+    item["time_s"] = event.time;
+    item["event"] = event.what;
+    events.push_back(item);
   }
   const StopReason reason = run.result.stop_reason;
   if (reason != StopReason::kCompleted) {
-    JsonValue item = JsonValue::object();
+    Json item = Json::object();
     const bool by_caller = reason == StopReason::kStoppedByCaller;
-    item.set("time_s", lastTime(run.result.rows))
-        .set("event",
-             by_caller ? "interrupted (Ctrl-C); the run ends here" : run.result.stop_message);
-    events.push(item);
+    item["time_s"] = lastTime(run.result.rows);
+    item["event"] = by_caller ? "interrupted (Ctrl-C); the run ends here" : run.result.stop_message;
+    events.push_back(item);
   }
   return events;
 }
@@ -100,7 +100,7 @@ JsonValue eventsJson(const RunRecord& run) {
 // max heel, trim, draft and hook load (by magnitude) over every integrator step (the
 // simulator's extremes) and min GM_T fluid over the rows (it needs the waterplane, which
 // only a row computes); rows not empty
-JsonValue extremesJson(const SimulationResult& result) {
+Json extremesJson(const SimulationResult& result) {
   const std::vector<OutputRow>& rows = result.rows;
   const Extreme& heel = result.extremes.heel;
   const Extreme& trim = result.extremes.trim;
@@ -111,39 +111,38 @@ JsonValue extremesJson(const SimulationResult& result) {
     const double value = r.GM_T - r.free_surface_correction;
     if (value < gm.value) gm = {value, r.time};
   }
-  JsonValue extremes = JsonValue::object();
-  extremes.set("max_heel", extremeToJson({radToDeg(heel.value), heel.time}, "deg"))
-      .set("max_trim", extremeToJson({radToDeg(trim.value), trim.time}, "deg"))
-      .set("max_draft", extremeToJson(draft, "m"))
-      .set("min_gm_t_fluid", extremeToJson(gm, "m"))
-      .set("max_hook_load", extremeToJson(hook, "N"));
+  Json extremes = Json::object();
+  extremes["max_heel"] = extremeToJson({radToDeg(heel.value), heel.time}, "deg");
+  extremes["max_trim"] = extremeToJson({radToDeg(trim.value), trim.time}, "deg");
+  extremes["max_draft"] = extremeToJson(draft, "m");
+  extremes["min_gm_t_fluid"] = extremeToJson(gm, "m");
+  extremes["max_hook_load"] = extremeToJson(hook, "N");
   return extremes;
 }
 
-JsonValue modelJson(const ScenarioModel& model) {
+Json modelJson(const ScenarioModel& model) {
   const Vector6& linear = model.vessel.damping.linear;
   const double start_heel =
       rollPitchYawFromRotation(toSimTKRotation(model.options.initial_pose.R_WB))[0];
-  JsonValue out = JsonValue::object();
-  out.set("hull", model.vessel.mesh->source)
-      .set("roll_damping_from_ratio_N_m_s_rad", model.roll_damping_from_ratio)
-      .set("damping_linear",
-           JsonValue::numbers(std::vector<double>(linear.data(), linear.data() + 6)))
-      .set("start_heel_deg", radToDeg(start_heel))
-      .set("start_z_m", model.options.initial_pose.p_WBo.z());
+  Json out = Json::object();
+  out["hull"] = model.vessel.mesh->source;
+  out["roll_damping_from_ratio_N_m_s_rad"] = model.roll_damping_from_ratio;
+  out["damping_linear"] = Json(std::vector<double>(linear.data(), linear.data() + 6));
+  out["start_heel_deg"] = radToDeg(start_heel);
+  out["start_z_m"] = model.options.initial_pose.p_WBo.z();
   return out;
 }
 
-JsonValue runInfoJson(const RunRecord& run) {
-  JsonValue run_info = JsonValue::object();
-  run_info.set("version", SHIPMOTION_VERSION)
-      .set("integrator", run.model.options.integrator)
-      .set("accuracy", run.model.options.accuracy)
-      .set("output_rows", static_cast<long>(run.result.rows.size()))
-      .set("event_times_handled", static_cast<long>(run.result.event_times.size()))
-      .set("steps", run.result.steps)
-      .set("force_evaluations", run.result.force_evaluations)
-      .set("wall_time_s", run.result.wall_time);
+Json runInfoJson(const RunRecord& run) {
+  Json run_info = Json::object();
+  run_info["version"] = SHIPMOTION_VERSION;
+  run_info["integrator"] = run.model.options.integrator;
+  run_info["accuracy"] = run.model.options.accuracy;
+  run_info["output_rows"] = static_cast<long>(run.result.rows.size());
+  run_info["event_times_handled"] = static_cast<long>(run.result.event_times.size());
+  run_info["steps"] = run.result.steps;
+  run_info["force_evaluations"] = run.result.force_evaluations;
+  run_info["wall_time_s"] = run.result.wall_time;
   return run_info;
 }
 
@@ -180,36 +179,37 @@ std::vector<PlanEvent> listPlanEvents(const CargoPlan& plan) {
   return events;
 }
 
-JsonValue makeStartSummary(const Scenario& scenario) {
-  JsonValue summary = JsonValue::object();
-  summary.set("name", scenario.name);
-  summary.set("scenario", scenarioToJson(scenario));
+Json makeStartSummary(const Scenario& scenario) {
+  Json summary = Json::object();
+  summary["name"] = scenario.name;
+  summary["scenario"] = scenarioToJson(scenario);
   return summary;
 }
 
-JsonValue makeRunSummary(const RunRecord& run) {
+Json makeRunSummary(const RunRecord& run) {
   const std::vector<OutputRow>& rows = run.result.rows;
-  JsonValue summary = makeStartSummary(run.scenario);
-  summary.set("status", statusJson(run));
-  summary.set("events", eventsJson(run));
+  Json summary = makeStartSummary(run.scenario);
+  summary["status"] = statusJson(run);
+  summary["events"] = eventsJson(run);
   if (!rows.empty()) {
-    summary.set("final", rowToJson(rows.back()));
-    summary.set("extremes", extremesJson(run.result));
+    summary["final"] = rowToJson(rows.back());
+    summary["extremes"] = extremesJson(run.result);
   }
-  summary.set("static_equilibrium", run.conditions.json);
-  summary.set("model", modelJson(run.model));
-  if (run.comparison) summary.set("comparison", comparisonToJson(*run.comparison));
-  JsonValue warnings = JsonValue::array();
-  for (const std::string& w : run.model.warnings) warnings.push(w);
-  summary.set("warnings", warnings);
-  JsonValue control_events = JsonValue::array();
+  summary["static_equilibrium"] = run.conditions.json;
+  summary["model"] = modelJson(run.model);
+  if (run.comparison) summary["comparison"] = comparisonToJson(*run.comparison);
+  Json warnings = Json::array();
+  for (const std::string& w : run.model.warnings) warnings.push_back(w);
+  summary["warnings"] = warnings;
+  Json control_events = Json::array();
   for (const ControlEvent& event : run.result.control_events) {
-    JsonValue item = JsonValue::object();
-    item.set("time_s", event.time).set("message", event.message);
-    control_events.push(item);
+    Json item = Json::object();
+    item["time_s"] = event.time;
+    item["message"] = event.message;
+    control_events.push_back(item);
   }
-  summary.set("control_events", control_events);
-  summary.set("run_info", runInfoJson(run));
+  summary["control_events"] = control_events;
+  summary["run_info"] = runInfoJson(run);
   return summary;
 }
 

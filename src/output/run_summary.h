@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "src/core/output_files.h"
+#include "src/core/json.h"
 #include "src/loading/cargo_plan.h"
 #include "src/output/comparison.h"
 #include "src/output/static_conditions.h"
@@ -38,10 +38,10 @@ struct RunRecord {
 };
 
 // the summary written before the run starts: name and scenario
-JsonValue makeStartSummary(const Scenario& scenario);
+Json makeStartSummary(const Scenario& scenario);
 
 // the whole summary of a run, every documented key
-JsonValue makeRunSummary(const RunRecord& run);
+Json makeRunSummary(const RunRecord& run);
 
 // names (with units) of summaryValues(): the columns of a sweep table. Fixed, so that
 // sweep shards always have the same columns.

@@ -17,16 +17,16 @@ namespace {
 // (null where GZ does not return to zero within 90 deg) in its JSON block
 void addAngleOfLoll(const HullMesh& mesh, const MassProperties& loading,
                     const HydrostaticTable& table, double rho, double g, const std::string& when,
-                    JsonValue* json, std::vector<std::string>* warnings, AngleOfLoll* loll_out) {
+                    Json* json, std::vector<std::string>* warnings, AngleOfLoll* loll_out) {
   AngleOfLoll& loll = *loll_out;
   const std::vector<std::string> found =
       checkInitialStability(mesh, loading, table, rho, g, when, &loll);
   warnings->insert(warnings->end(), found.begin(), found.end());
   if (!(table.GM_T < 0.0)) return;
-  JsonValue angles = JsonValue::array();
-  angles.push(loll.found_starboard ? JsonValue(radToDeg(loll.starboard)) : JsonValue());
-  angles.push(loll.found_port ? JsonValue(radToDeg(loll.port)) : JsonValue());
-  json->set("angle_of_loll_deg", angles);
+  Json angles = Json::array();
+  angles.push_back(loll.found_starboard ? Json(radToDeg(loll.starboard)) : Json());
+  angles.push_back(loll.found_port ? Json(radToDeg(loll.port)) : Json());
+  (*json)["angle_of_loll_deg"] = angles;
 }
 
 }  // namespace
@@ -54,24 +54,26 @@ StaticConditions computeStaticConditions(const Scenario& scenario, const HullMes
   } catch (const std::exception& error) {
     out.after_error = error.what();
   }
-  JsonValue before_json = hydrostaticTableToJson(out.before, before, out.before_curve);
-  before_json.setFirst("time_s", 0.0);
+  // time_s first, then the condition's hydrostatics
+  Json before_json = Json::object();
+  before_json["time_s"] = 0.0;
+  before_json.update(hydrostaticTableToJson(out.before, before, out.before_curve));
   addAngleOfLoll(mesh, before, out.before, rho, g, "at t = 0", &before_json, &out.warnings,
                  &out.before_loll);
-  JsonValue after_json = JsonValue::object();
+  Json after_json = Json::object();
+  after_json["time_s"] = std::max(out.after_time, t_tanks);
   if (out.after_error.empty()) {
-    after_json = hydrostaticTableToJson(out.after, out.after_loading, out.after_curve);
+    after_json.update(hydrostaticTableToJson(out.after, out.after_loading, out.after_curve));
     addAngleOfLoll(mesh, out.after_loading, out.after, rho, g, "with all cargo on board",
                    &after_json, &out.warnings, &out.after_loll);
   } else {
-    after_json.set("error", out.after_error);
+    after_json["error"] = out.after_error;
   }
-  after_json.setFirst("time_s", std::max(out.after_time, t_tanks));
-  after_json.set("note",
-                 "every cargo item on board (unloads ignored), tank water after the last "
-                 "transfer");
-  out.json = JsonValue::object();
-  out.json.set("before_loading", before_json).set("after_loading", after_json);
+  after_json["note"] =
+      "every cargo item on board (unloads ignored), tank water after the last transfer";
+  out.json = Json::object();
+  out.json["before_loading"] = before_json;
+  out.json["after_loading"] = after_json;
   return out;
 }
 

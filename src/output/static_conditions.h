@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "src/core/json.h"
 #include "src/core/mass_properties.h"
-#include "src/core/output_files.h"
 #include "src/geometry/hull_mesh.h"
 #include "src/hydrostatics/angle_of_loll.h"
 #include "src/hydrostatics/hydrostatic_table.h"
@@ -27,7 +27,7 @@ struct StaticConditions {
   std::string after_error;              // no equilibrium after loading (the run may still show why)
   std::vector<std::string> warnings;    // unstable conditions (GM_T < 0) with their angle of loll
   AngleOfLoll before_loll, after_loll;  // found_* false unless GM_T < 0 and GZ returns to 0
-  JsonValue json;                       // {"before_loading": ..., "after_loading": ...}
+  Json json;                            // {"before_loading": ..., "after_loading": ...}
 };
 
 // throws ScenarioError when the condition at t = 0 has no equilibrium; the condition after

@@ -180,7 +180,7 @@ ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>
                  .asChoice(controlSignalNames(sources));
   if (const auto sp = node.optionalChild("setpoint")) {
     c.setpoint = readTimeFunction(*sp);
-    spec.setpoint_input = timeFunctionInputToJson(sp->getYaml()).dumpCompact();
+    spec.setpoint_input = dumpJsonLine(timeFunctionInputToJson(sp->getYaml()));
     checkSetpoint(*sp, *c.setpoint, c.signal, simulation.duration);
   } else {
     c.setpoint = makeConstant(0.0);

@@ -26,7 +26,7 @@ double sampledMinimum(const TimeFunction& f, double t_end) {
 
 // a time function in degrees, returned in radians
 TimeFunctionPtr readAngle(const InputNode& node, std::string* input) {
-  *input = timeFunctionInputToJson(node.getYaml()).dumpCompact();
+  *input = dumpJsonLine(timeFunctionInputToJson(node.getYaml()));
   return makeScaled(kPi / 180.0, readTimeFunction(node));
 }
 
@@ -104,7 +104,7 @@ LiftSpec readLift(const InputNode& node) {
                  formatNumber(l.start + l.duration) + " s");
   const InputNode length = node.child("wire_length", "m, a time function (hoisting)");
   l.wire_length = readTimeFunction(length);
-  l.wire_length_input = timeFunctionInputToJson(length.getYaml()).dumpCompact();
+  l.wire_length_input = dumpJsonLine(timeFunctionInputToJson(length.getYaml()));
   const double shortest = sampledMinimum(*l.wire_length, l.release);
   if (!(shortest > 0.0))
     length.fail("the wire must be longer than 0 m until release, but its length falls to " +

@@ -32,7 +32,7 @@ std::vector<std::string> loadKeys(LoadSpec::Type type) {
 // the value's time function, and the value as written for echoes
 void readLoadValue(const InputNode& value, LoadSpec* load) {
   load->value = readTimeFunction(value);
-  load->value_input = timeFunctionInputToJson(value.getYaml()).dumpCompact();
+  load->value_input = dumpJsonLine(timeFunctionInputToJson(value.getYaml()));
 }
 
 // wind: speed, area and lever; the value is an optional gust factor, 1 by default

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "src/core/output_files.h"
 #include "src/scenario/input_checks.h"
 #include "src/scenario/section_readers.h"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "src/core/output_files.h"
+#include "src/core/json.h"
 #include "src/scenario/scenario.h"
 #include "src/scenario/yaml_input.h"
 
@@ -23,6 +23,6 @@ Scenario readScenarioFromNode(const InputNode& root);
 
 // the scenario with its defaults filled, in the file's units and key names (degrees), for
 // summary.json.
-JsonValue scenarioToJson(const Scenario& scenario);
+Json scenarioToJson(const Scenario& scenario);
 
 }  // namespace shipmotion

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 
 namespace shipmotion {
@@ -123,19 +124,20 @@ TimeFunctionPtr readTimeFunction(const InputNode& node) {
   return makeScaled(factor, readTimeFunction(node.child("function", "a time function")));
 }
 
-JsonValue timeFunctionInputToJson(const YAML::Node& node) {
+Json timeFunctionInputToJson(const YAML::Node& node) {
   if (node.IsMap()) {
-    JsonValue out = JsonValue::object();
+    Json out = Json::object();
     for (auto it = node.begin(); it != node.end(); ++it)
-      out.set(it->first.Scalar(), timeFunctionInputToJson(it->second));
+      out[it->first.Scalar()] = timeFunctionInputToJson(it->second);
     return out;
   }
   if (node.IsSequence()) {
-    JsonValue out = JsonValue::array();
-    for (auto it = node.begin(); it != node.end(); ++it) out.push(timeFunctionInputToJson(*it));
+    Json out = Json::array();
+    for (auto it = node.begin(); it != node.end(); ++it)
+      out.push_back(timeFunctionInputToJson(*it));
     return out;
   }
-  if (!node.IsScalar()) return JsonValue();
+  if (!node.IsScalar()) return Json();
   const std::string& text = node.Scalar();
   if (node.Tag() != "!") {
     char* end = nullptr;

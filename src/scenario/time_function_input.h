@@ -10,7 +10,7 @@
 // the scenario file.
 #pragma once
 
-#include "src/core/output_files.h"
+#include "src/core/json.h"
 #include "src/core/time_function.h"
 #include "src/scenario/yaml_input.h"
 
@@ -20,6 +20,6 @@ namespace shipmotion {
 TimeFunctionPtr readTimeFunction(const InputNode& node);
 
 // the time function as written, as JSON (for echoing the scenario in summary.json).
-JsonValue timeFunctionInputToJson(const YAML::Node& node);
+Json timeFunctionInputToJson(const YAML::Node& node);
 
 }  // namespace shipmotion

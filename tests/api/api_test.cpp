@@ -141,6 +141,17 @@ TEST(Api, HydrostaticsAreTheCommandsFile) {
             readFile(dir + "/out/hydrostatics.json"));
 }
 
+// with a ship's crane lift, lifting_criteria too (the API once left it out)
+TEST(Api, HydrostaticsWithLiftsAreTheCommandsFile) {
+  const std::string dir = testing::freshTestDir("api_hydrostatics_lift").string();
+  const std::string scenario = SHIPMOTION_SOURCE_DIR "/scenarios/heavy_lift.yaml";
+  const testing::CliResult command = testing::cli({"hydrostatics", scenario, "--out", dir});
+  ASSERT_EQ(command.code, kExitOk) << command.err;
+  const std::string json = api::computeHydrostaticsJson(api::Scenario::fromFile(scenario));
+  EXPECT_NE(json.find("\"lifting_criteria\": ["), std::string::npos);
+  EXPECT_EQ(json, readFile(dir + "/hydrostatics.json"));
+}
+
 TEST(Api, BadInputThrowsTheCommandsExit2Message) {
   const std::string dir = testing::freshTestDir("api_bad").string();
   std::string text = kBarge;

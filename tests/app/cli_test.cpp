@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
@@ -189,7 +190,7 @@ TEST_P(CliSignal, StopsTheRunAndKeepsTheRowsSoFarMarkedIncomplete) {
   const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
   ASSERT_GE(rows.getRowCount(), 50u);
   const std::string last_time = rows.getRow(rows.getRowCount() - 1)[0];
-  EXPECT_NE(summary.find("\"simulated_until_s\": " + last_time + "\n"), std::string::npos)
+  EXPECT_EQ(Json::parse(summary)["status"]["simulated_until_s"].get<double>(), std::stod(last_time))
       << last_time;
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "src/app/cli.h"
+#include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
 #include "tests/support/cli_runner.h"
@@ -105,7 +106,7 @@ TEST(Commands, HydrostaticsWritesTablesAndGzCurve) {
                           "lcf_m", "lcb_m", "imo_criteria", "after_loading"})
     EXPECT_TRUE(has(json, std::string("\"") + key + "\"")) << key;
   // the box of PHYSICS.md section 4: V = 10000 m^3, GM_T = 3.1667 m
-  EXPECT_TRUE(has(json, "\"displacement_m3\": 10000,")) << json;
+  EXPECT_EQ(Json::parse(json)["displacement_m3"].get<double>(), 10000.0) << json;
   const CsvTable curve = CsvTable::parse(readFile(dir + "/gz_curve.csv"), "gz_curve.csv");
   EXPECT_EQ(curve.getColumns()[0], "heel_deg");
   EXPECT_EQ(curve.getColumns()[1], "gz_m");
@@ -173,7 +174,7 @@ TEST(Commands, InterruptedRunStopsAtTheFirstRowAndIsMarkedIncomplete) {
   const std::string summary = readFile(options.out_dir + "/summary.json");
   EXPECT_EQ(summary.rfind("{\n  \"complete\": false,", 0), 0u);
   EXPECT_TRUE(has(summary, "\"stop_reason\": \"interrupted\""));
-  EXPECT_TRUE(has(summary, "\"simulated_until_s\": 0\n")) << summary;
+  EXPECT_EQ(Json::parse(summary)["status"]["simulated_until_s"].get<double>(), 0.0) << summary;
   for (const char* file : {"timeseries.csv", "comparison.csv"}) {
     const std::string path = options.out_dir + "/" + file;
     EXPECT_EQ(CsvTable::parse(readFile(path), path).getRowCount(), 1u) << file;
@@ -217,7 +218,8 @@ simulation:
   ASSERT_GE(rows.getRowCount(), 1u);
   EXPECT_LT(rows.getRowCount(), 7201u);
   const std::string last_time = rows.getRow(rows.getRowCount() - 1)[0];
-  EXPECT_TRUE(has(summary, "\"simulated_until_s\": " + last_time + "\n")) << last_time;
+  EXPECT_EQ(Json::parse(summary)["status"]["simulated_until_s"].get<double>(), std::stod(last_time))
+      << last_time;
 }
 
 // the names in dir, sorted

@@ -157,10 +157,6 @@ TEST(OutputFiles, NumbersAreFormattedStably) {
   EXPECT_EQ(formatNumber(6.4e19), "6.4e+19");
   EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
   EXPECT_EQ(formatNumber(-HUGE_VAL), "-inf");
-  EXPECT_EQ(formatJsonNumber(0.1), "0.1");
-  EXPECT_EQ(formatJsonNumber(1.0 / 3.0), "0.3333333333333333");
-  EXPECT_EQ(formatJsonNumber(3.0), "3");
-  EXPECT_EQ(formatJsonNumber(HUGE_VAL), "null");
 }
 
 TEST(OutputFiles, CsvNumbersAreTheShortestTextThatReadsBack) {
@@ -209,28 +205,6 @@ TEST(OutputFiles, CsvBytesAndParse) {
   EXPECT_EQ(back.getColumns(), table.getColumns());
   EXPECT_EQ(back.toString(), text);
   EXPECT_THROW(CsvTable::parse("a,b\n1\n", "bad.csv"), std::runtime_error);
-}
-
-TEST(OutputFiles, JsonIsDeterministicWithKeyOrderKept) {
-  JsonValue value = JsonValue::object();
-  value.set("z", 1).set("a", "text \"quoted\"\n").set("list", JsonValue::numbers({1.5, 2}));
-  JsonValue nested = JsonValue::object();
-  nested.set("ok", true).set("none", JsonValue());
-  value.set("nested", nested).set("z", 2);
-  EXPECT_EQ(value.dump(),
-            "{\n  \"z\": 2,\n  \"a\": \"text \\\"quoted\\\"\\n\",\n  \"list\": [1.5, 2],\n"
-            "  \"nested\": {\n    \"ok\": true,\n    \"none\": null\n  }\n}\n");
-  EXPECT_EQ(nested.dumpCompact(), "{\"ok\": true, \"none\": null}");
-}
-
-TEST(OutputFiles, SummaryMarksCompletionFirst) {
-  const std::string path = tempDir("summary") + "/summary.json";
-  JsonValue summary = JsonValue::object();
-  summary.set("name", "x");
-  writeSummary(path, summary, false);
-  EXPECT_EQ(readFile(path), "{\n  \"complete\": false,\n  \"name\": \"x\"\n}\n");
-  writeSummary(path, summary, true);
-  EXPECT_EQ(readFile(path), "{\n  \"complete\": true,\n  \"name\": \"x\"\n}\n");
 }
 
 }  // namespace

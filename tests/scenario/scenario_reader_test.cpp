@@ -534,13 +534,12 @@ TEST(ScenarioReader, ShippedScenariosAreValid) {
 TEST(ScenarioReader, EchoIsDeterministicAndInFileUnits) {
   const Scenario a = readScenarioFromString(kIssueExample, "example.yaml");
   const Scenario b = readScenarioFromString(kIssueExample, "example.yaml");
-  const std::string text = scenarioToJson(a).dump();
-  EXPECT_EQ(text, scenarioToJson(b).dump());
-  EXPECT_NE(text.find("\"heading_deg\": 90"), std::string::npos) << text;
-  EXPECT_NE(
-      text.find("\"value\": {\"type\": \"ramp\", \"start\": 0, \"duration\": 20, \"to\": 500000}"),
-      std::string::npos)
-      << text;
+  const Json echo = scenarioToJson(a);
+  EXPECT_EQ(dumpJson(echo), dumpJson(scenarioToJson(b)));
+  EXPECT_EQ(echo["environment"]["waves"]["heading_deg"].get<double>(), 90.0) << echo;
+  // the time function as written, its numbers read as doubles
+  EXPECT_EQ(dumpJsonLine(echo["loads"][0]["value"]),
+            R"({"type":"ramp","start":0.0,"duration":20.0,"to":500000.0})");
 }
 
 TEST(EditDistance, SuggestsCloseWords) {
