@@ -85,8 +85,8 @@ ModelRun runClosedLoop(const ComparisonResult& comparison, const Scenario& scena
   run.validity =
       "Model B of the closed loop (linearised restoring, the pump as an integrator of the "
       "water's moment, the PI law sampled with a zero-order hold) holds for small heel and "
-      "trim while the command stays within its limits; its coefficients are those of the "
-      "loading at t = 0.";
+      "trim while the command stays within its limits; its coefficients are open-loop model "
+      "B's, rebuilt at each cargo event with the state carried across.";
   const FloatingEquilibrium& eq = controlled.initial_table.equilibrium;
   const bool pitch = !scenario.controllers.empty() &&
                      scenario.controllers.front().definition.signal == "pitch_deg";
@@ -112,6 +112,10 @@ ModelRun runClosedLoop(const ComparisonResult& comparison, const Scenario& scena
     p.inertia = start.inertia[dof];
     p.damping = start.damping[dof];
     p.stiffness = start.stiffness[dof];
+    for (size_t k = 1; k < input.segments.size(); ++k) {
+      const LinearSegment& s = input.segments[k];
+      p.changes.push_back({s.start, s.inertia[dof], s.damping[dof], s.stiffness[dof]});
+    }
     // a pair: half the flow through each pump
     p.water_moment = tanks.at(c.actuator.from).water_density * scenario.environment.gravity *
                      (pair ? 0.5 * (lever(c.actuator.from, c.actuator.to) +

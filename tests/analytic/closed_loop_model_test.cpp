@@ -65,6 +65,98 @@ TEST(ClosedLoopModel, SampledLawApproachesTheContinuousOneAsThePeriodShrinks) {
   for (size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(a[k], b[k], 0.01 * peak) << times[k];
 }
 
+// exp(A t) y for a diagonalisable A, from its complex eigen-decomposition V diag(e^(l t)) V^-1
+// (not the model's Pade scaling and squaring)
+template <int N>
+Eigen::Matrix<double, N, 1> propagateByEigenvectors(const Eigen::Matrix<double, N, N>& A,
+                                                    const Eigen::Matrix<double, N, 1>& y,
+                                                    double t) {
+  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(A);
+  const Eigen::Matrix<std::complex<double>, N, N> V = solver.eigenvectors();
+  Eigen::Matrix<std::complex<double>, N, 1> w =
+      V.partialPivLu().solve(y.template cast<std::complex<double>>());
+  for (int i = 0; i < N; ++i) w[i] *= std::exp(solver.eigenvalues()[i] * t);
+  return (V * w).real();
+}
+
+// the continuous PI loop whose coefficients change at one cargo event (an item placed on
+// deck at 8 s, mid-transient: more inertia, less GM, more damping): solved by hand piecewise,
+// the state y = [x, x', M_w, int x, M] (M_w in N m, unscaled) carried through the event
+// unchanged, each interval by the eigen-decomposition of its own 5 x 5 matrix
+TEST(ClosedLoopModel, CoefficientsChangeAtACargoEventWithTheStateCarriedAcross) {
+  ClosedLoopParameters p = barge();
+  p.ki = 4.0;
+  const ClosedLoopSegment after{8.0, 6.1e8, 9.0e7, 2.3e8};
+  p.changes.push_back(after);
+  const double M = 2.0e6, t_event = after.start;
+  const auto matrix = [&](double I, double b, double C) {
+    Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
+    A(0, 1) = 1.0;
+    A(1, 0) = -C / I;
+    A(1, 1) = -b / I;
+    A(1, 2) = 1.0 / I;
+    A(1, 4) = 1.0 / I;
+    A(2, 0) = -p.water_moment * p.kp;
+    A(2, 3) = -p.water_moment * p.ki;
+    A(3, 0) = 1.0;
+    return A;
+  };
+  const Eigen::Matrix<double, 5, 5> A0 = matrix(p.inertia, p.damping, p.stiffness);
+  const Eigen::Matrix<double, 5, 5> A1 = matrix(after.inertia, after.damping, after.stiffness);
+  Eigen::Matrix<double, 5, 1> y0 = Eigen::Matrix<double, 5, 1>::Zero();
+  y0[4] = M;
+  const Eigen::Matrix<double, 5, 1> y_event = propagateByEigenvectors<5>(A0, y0, t_event);
+  std::vector<double> times, hand;
+  for (int i = 0; i <= 160; ++i) {
+    const double t = 0.25 * i;
+    times.push_back(t);
+    hand.push_back(t <= t_event ? propagateByEigenvectors<5>(A0, y0, t)[0]
+                                : propagateByEigenvectors<5>(A1, y_event, t - t_event)[0]);
+  }
+  const std::vector<double> x = solveClosedLoop(p, *makeStep(0.0, M), times);
+  // the loop without the change: the event must matter for the test to mean anything
+  ClosedLoopParameters unchanged = p;
+  unchanged.changes.clear();
+  const std::vector<double> before = solveClosedLoop(unchanged, *makeStep(0.0, M), times);
+  double peak = 0.0, difference = 0.0;
+  for (size_t k = 0; k < times.size(); ++k) {
+    peak = std::max(peak, std::abs(hand[k]));
+    difference = std::max(difference, std::abs(before[k] - hand[k]));
+  }
+  ASSERT_GT(peak, 1e-3);
+  EXPECT_GT(difference, 0.1 * peak);
+  for (size_t k = 0; k < times.size(); ++k) {
+    // two exact solutions: agreement to the rounding of the exponentials (measured ~1e-8 of
+    // the peak: the eigenvectors' condition number, about 1e3, times the scaling and squaring's
+    // rounding over 40 s); 1e-6 leaves margin and is 1e5 times below the event's effect
+    EXPECT_NEAR(x[k], hand[k], 1e-6 * peak) << "t = " << times[k];
+  }
+}
+
+// a change to the same coefficients is no change at all, sampled or not
+TEST(ClosedLoopModel, AChangeToTheSameCoefficientsChangesNothing) {
+  for (const double period : {0.0, 0.1}) {
+    ClosedLoopParameters p = barge();
+    p.ki = 4.0;
+    p.sample_period = period;
+    ClosedLoopParameters split = p;
+    split.changes.push_back({7.05, p.inertia, p.damping, p.stiffness});
+    const std::vector<double> times = {1.0, 7.05, 9.0, 30.0};
+    const std::vector<double> a = solveClosedLoop(p, *makeStep(2.0, 2.0e6), times);
+    const std::vector<double> b = solveClosedLoop(split, *makeStep(2.0, 2.0e6), times);
+    for (size_t k = 0; k < times.size(); ++k)
+      EXPECT_NEAR(a[k], b[k], 1e-9 * std::abs(a[k])) << period << " " << times[k];
+  }
+}
+
+TEST(ClosedLoopModel, RefusesChangesOutOfOrderOrWithoutStiffness) {
+  ClosedLoopParameters p = barge();
+  p.changes = {{5.0, 1e8, 1e7, 1e8}, {5.0, 1e8, 1e7, 1e8}};
+  EXPECT_THROW(solveClosedLoop(p, *makeStep(0.0, 1.0), {1.0}), std::invalid_argument);
+  p.changes = {{5.0, 1e8, 1e7, 0.0}};
+  EXPECT_THROW(solveClosedLoop(p, *makeStep(0.0, 1.0), {1.0}), std::invalid_argument);
+}
+
 TEST(ClosedLoopModel, RefusesAMomentWithHarmonics) {
   EXPECT_THROW(solveClosedLoop(barge(), *makeSine(1.0, 10.0, 0.0, 0.0), {1.0}),
                std::invalid_argument);

@@ -47,7 +47,8 @@ struct Barge {
              2 * (m_water * (9.0 + 4.0) / 12.0 + m_water * (36.0 + (1.0 - KG) * (1.0 - KG)));
 };
 
-std::string scenarioText(const std::string& controller, double duration, double output) {
+std::string scenarioText(const std::string& controller, double duration, double output,
+                         const std::string& cargo = "") {
   const Barge b;
   return "name: compare-control\n"
          "vessel:\n"
@@ -61,7 +62,8 @@ std::string scenarioText(const std::string& controller, double duration, double 
          "  - {name: wing_port, centre: [0.0, 6.0, 2.0], size: [20.0, 3.0, 4.0], "
          "initial_volume: 120.0}\n"
          "  - {name: wing_stbd, centre: [0.0, -6.0, 2.0], size: [20.0, 3.0, 4.0], "
-         "initial_volume: 120.0}\n"
+         "initial_volume: 120.0}\n" +
+         cargo +
          "loads:\n"
          "  - {type: heeling_moment, value: {type: step, time: 5.0, value: 2.0e6}}\n"
          "controllers:\n" +
@@ -234,6 +236,45 @@ TEST(ControlComparison, ClosedLoopModelBIsTheLoopOfTheBoxFormulas) {
   }
   const CsvTable table = makeComparisonTable(both.comparison);
   EXPECT_TRUE(hasColumn(table, "roll_closed_loop_deg"));
+}
+
+// the same PI law while a 1000 t block is placed on deck at 20 s, 0.3 m to starboard of the
+// centreline (KG 12 m): the mass, the roll inertia and GM_T (3.2 m -> 2.3 m) change mid-run
+// and model B of the closed loop, its coefficients rebuilt at the event with the state
+// carried across, follows the simulation within 1 % of the peak heel (below 2 deg)
+TEST(ControlComparison, ClosedLoopModelBFollowsTheRunAcrossACargoEvent) {
+  const std::string pi =
+      "  - name: anti_heel\n"
+      "    signal: roll_deg\n"
+      "    law: {type: pid, kp: 3.4907, ki: 0.17453}\n"
+      "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: 100.0}\n"
+      "    sample_period: 0.1\n";
+  const std::string block =
+      "cargo:\n"
+      "  - {name: block, mass: 1.0e6, size: [10.0, 10.0, 4.0], centre_of_gravity: [0.0, -0.3, "
+      "12.0], load: {time: 20.0, duration: 0.0}}\n";
+  // heave damped near critical (zeta 0.7): the sinkage of 0.49 m at the event settles within
+  // seconds instead of modulating GM_T (by about 0.6 m per m of draft) for the rest of the run
+  std::string text = scenarioText(pi, 60.0, 0.5, block);
+  const std::string roll_damping = "damping: {linear: {roll: " + std::to_string(kB44);
+  text.replace(text.find(roll_damping), roll_damping.size(), roll_damping + ", heave: 2.0e7");
+  const Both both = runBoth(text);
+  ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
+  const ControlComparison& control = *both.comparison.control;
+  ASSERT_EQ(control.closed_loop.error, "");
+  ASSERT_EQ(control.closed_loop.motion.size(), both.comparison.time.size());
+  double peak = 0.0, peak_after = 0.0;
+  for (size_t i = 0; i < both.comparison.time.size(); ++i) {
+    peak = std::max(peak, std::abs(both.comparison.simulation[i][0]));
+    if (both.comparison.time[i] > 20.0)
+      peak_after = std::max(peak_after, std::abs(both.comparison.simulation[i][0]));
+  }
+  EXPECT_LT(radToDeg(peak), 2.0);     // the range of the linear loop
+  EXPECT_GT(peak_after, 0.5 * peak);  // the block's moment heels the barge again
+  for (size_t i = 0; i < both.comparison.time.size(); ++i) {
+    EXPECT_NEAR(control.closed_loop.motion[i][0], both.comparison.simulation[i][0], 0.01 * peak)
+        << "t = " << both.comparison.time[i];
+  }
 }
 
 // the same PI law on a pump of 0.01 m^3/s: the command saturates, the loop is nonlinear and
