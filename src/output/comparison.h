@@ -116,12 +116,12 @@ void addControlComparison(ComparisonResult& comparison, const Scenario& scenario
                           const Scenario& uncontrolled_scenario, const ScenarioModel& uncontrolled,
                           const SimulationResult& uncontrolled_run);
 
-// the figures of a controller's signal over one run's rows (plan, lifts: the run's, for
-// tank and lift signals, may be null; schedule and pump: the run's pump of that controller,
+// the figures of a controller's signal over one run's rows (model: the run's, whose
+// timeseries columns give the signal; schedule and pump: the run's pump of that controller,
 // null and -1 for a run without it)
 ControlRunFigures calcControlRunFigures(const ControllerSpec& controller,
-                                        const std::vector<OutputRow>& rows, const CargoPlan* plan,
-                                        const LiftPlan* lifts, const PumpSchedule* schedule,
+                                        const std::vector<OutputRow>& rows,
+                                        const ScenarioModel& model, const PumpSchedule* schedule,
                                         int pump);
 
 // [roll, pitch, heave] of rows relative to the equilibrium at t = 0 of model: heave of the

@@ -9,6 +9,7 @@
 #include "src/analytic/closed_loop_model.h"
 #include "src/core/output_files.h"
 #include "src/output/comparison.h"
+#include "src/scenario/timeseries_sources.h"
 #include "src/simulation/control_signal.h"
 #include "src/simulation/control_system.h"
 
@@ -172,15 +173,17 @@ JsonValue controlComparisonToJson(const ControlComparison& control) {
 }
 
 ControlRunFigures calcControlRunFigures(const ControllerSpec& controller,
-                                        const std::vector<OutputRow>& rows, const CargoPlan* plan,
-                                        const LiftPlan* lifts, const PumpSchedule* schedule,
+                                        const std::vector<OutputRow>& rows,
+                                        const ScenarioModel& model, const PumpSchedule* schedule,
                                         int pump) {
   const ControllerDefinition& c = controller.definition;
+  const std::vector<TimeSeriesColumn> columns = makeTimeSeriesColumns(model);
+  const TimeSeriesColumn& signal = findControlSignal(columns, c.signal);
   ControlRunFigures figures;
   double previous_time = 0.0, previous_offset = 0.0;
   for (size_t i = 0; i < rows.size(); ++i) {
     const double t = rows[i].time;
-    const double value = readControlSignal(c.signal, rows[i], plan, lifts);
+    const double value = signal.value(rows[i]);
     const double offset = value - c.setpoint->value(t);
     figures.peak.update(value, t);
     figures.final_value = value;
@@ -223,8 +226,8 @@ void addControlComparison(ComparisonResult& comparison, const Scenario& scenario
         type == ActuatorDefinition::Type::kPump || type == ActuatorDefinition::Type::kPumpPair;
     const int pump = system ? system->getPump(static_cast<int>(k)) : -1;
     const PumpSchedule* schedule = system ? &system->getPumpSchedule() : nullptr;
-    figures.controlled = calcControlRunFigures(spec, controlled_run.rows, controlled.plan.get(),
-                                               controlled.vessel.lifts.get(), schedule, pump);
+    figures.controlled =
+        calcControlRunFigures(spec, controlled_run.rows, controlled, schedule, pump);
     const int second = system ? system->getSecondPump(static_cast<int>(k)) : -1;
     if (second >= 0 && !controlled_run.rows.empty()) {  // a pair: the flows of both pumps
       const double t_end = controlled_run.rows.back().time;
@@ -232,8 +235,7 @@ void addControlComparison(ComparisonResult& comparison, const Scenario& scenario
       figures.controlled.water_moved += schedule->getPumped(second, t_end);
     }
     figures.uncontrolled =
-        calcControlRunFigures(spec, uncontrolled_run.rows, uncontrolled.plan.get(),
-                              uncontrolled.vessel.lifts.get(), nullptr, -1);
+        calcControlRunFigures(spec, uncontrolled_run.rows, uncontrolled, nullptr, -1);
     control.figures.push_back(figures);
   }
   comparison.control = control;

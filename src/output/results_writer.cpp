@@ -1,162 +1,49 @@
 #include "src/output/results_writer.h"
 
-#include <cctype>
+#include "src/scenario/timeseries_sources.h"
 
 namespace shipmotion {
 
 namespace {
 
-// an item name as part of a column name: letters, digits and '_' only
-std::string columnWord(const std::string& name) {
-  std::string word;
-  for (char c : name) {
-    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-    word += plain ? c : '_';
-  }
-  return word;
+std::vector<double> valuesOf(const std::vector<TimeSeriesColumn>& columns, const OutputRow& row) {
+  std::vector<double> values;
+  values.reserve(columns.size());
+  for (const TimeSeriesColumn& column : columns) values.push_back(column.value(row));
+  return values;
 }
 
-// the hull's motion of a row, for the loads read back from it (mooring lines, fenders)
-HullMotion rowMotion(const OutputRow& row) {
-  HullMotion motion;
-  motion.time = row.time;
-  motion.R_WB = toEigen(rotationFromRollPitchYaw(row.eta[3], row.eta[4], row.eta[5]));
-  motion.p_WBo = row.eta.head<3>();
-  motion.nu = row.nu;
-  return motion;
+std::vector<std::string> namesOf(const std::vector<TimeSeriesColumn>& columns) {
+  std::vector<std::string> names;
+  names.reserve(columns.size());
+  for (const TimeSeriesColumn& column : columns) names.push_back(column.name);
+  return names;
 }
 
 }  // namespace
 
 std::vector<std::string> timeSeriesColumns(const ScenarioModel& model) {
-  std::vector<std::string> columns = {"time_s",
-                                      "x_m",
-                                      "y_m",
-                                      "z_m",
-                                      "roll_deg",
-                                      "pitch_deg",
-                                      "yaw_deg",
-                                      "u_m_s",
-                                      "v_m_s",
-                                      "w_m_s",
-                                      "p_deg_s",
-                                      "q_deg_s",
-                                      "r_deg_s",
-                                      "mass_kg",
-                                      "xg_m",
-                                      "yg_m",
-                                      "zg_m",
-                                      "ixx_kg_m2",
-                                      "iyy_kg_m2",
-                                      "izz_kg_m2",
-                                      "draft_mid_m",
-                                      "draft_fwd_m",
-                                      "draft_aft_m",
-                                      "gm_t_m",
-                                      "gm_l_m",
-                                      "gm_t_fluid_m",
-                                      "free_surface_correction_m",
-                                      "displacement_m3",
-                                      "hook_load_N",
-                                      "items_on_board"};
-  if (model.vessel.cargo) {
-    for (const CargoItem& item : model.vessel.cargo->getItems())
-      columns.push_back("on_board_" + columnWord(item.name));
-  }
-  for (const LoadChannel& channel : model.load_channels) columns.push_back(channel.column);
-  if (model.waves) columns.push_back("wave_elevation_m");
-  for (const BallastTank& tank : model.plan->getTanks())
-    columns.push_back("tank_" + columnWord(tank.name) + "_m3");
-  if (model.vessel.control) {
-    for (const ControllerDefinition& c : model.vessel.control->getControllers()) {
-      for (const char* suffix : {"_measured", "_setpoint", "_command", "_saturated"})
-        columns.push_back(columnWord(c.name) + suffix);
-    }
-  }
-  if (model.vessel.lifts) {  // issue 12: lifts on wires, then the ship's cranes
-    for (const SuspendedLoad& lift : model.vessel.lifts->lifts) {
-      const std::string item = columnWord(lift.name);
-      for (const char* column :
-           {"_wire_tension_N", "_swing_deg", "_offset_x_m", "_offset_y_m", "_wire_slack"})
-        columns.push_back(item + column);
-    }
-    for (const ShipCrane& crane : model.vessel.lifts->cranes) {
-      for (const char* column : {"_tip_x_m", "_tip_y_m", "_tip_z_m"})
-        columns.push_back(columnWord(crane.name) + column);
-    }
-    if (!model.vessel.lifts->lifts.empty()) columns.push_back("hanging_load_kg");
-  }
-  for (const auto& line : model.vessel.mooring_lines) {  // issue 12: moorings, then fenders
-    columns.push_back(columnWord(line->name()) + "_tension_N");
-    columns.push_back(columnWord(line->name()) + "_slack");
-  }
-  for (const auto& fender : model.vessel.fenders)
-    columns.push_back(columnWord(fender->name()) + "_force_N");
-  return columns;
+  return namesOf(makeTimeSeriesColumns(model));
 }
 
 std::vector<double> timeSeriesValues(const ScenarioModel& model, const OutputRow& row) {
-  std::vector<double> values;
-  values.push_back(row.time);
-  for (int i = 0; i < 3; ++i) values.push_back(row.eta[i]);
-  for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.eta[i]));
-  for (int i = 0; i < 3; ++i) values.push_back(row.nu[i]);
-  for (int i = 3; i < 6; ++i) values.push_back(radToDeg(row.nu[i]));
-  values.push_back(row.mass.mass);
-  for (int i = 0; i < 3; ++i) values.push_back(row.mass.p_BG[i]);
-  for (int i = 0; i < 3; ++i) values.push_back(row.mass.I_G_B(i, i));
-  values.insert(values.end(),
-                {row.draft_mid, row.draft_fwd, row.draft_aft, row.GM_T, row.GM_L,
-                 row.GM_T - row.free_surface_correction, row.free_surface_correction,
-                 row.submerged_volume, row.hook_load, static_cast<double>(row.items_on_board)});
-  if (model.vessel.cargo) {
-    for (const CargoItem& item : model.vessel.cargo->getItems())
-      values.push_back(CargoPlan::isAttached(item, row.time) ? 1.0 : 0.0);
-  }
-  for (const LoadChannel& channel : model.load_channels)
-    values.push_back(channel.value->value(row.time));
-  if (model.waves) values.push_back(model.waves->calcElevation(row.eta[0], row.eta[1], row.time));
-  for (int i = 0; i < static_cast<int>(model.plan->getTanks().size()); ++i)
-    values.push_back(model.plan->getTankVolume(i, row.time));
-  if (model.vessel.control) values.insert(values.end(), row.control.begin(), row.control.end());
-  if (model.vessel.lifts) {
-    const auto& lifts = model.vessel.lifts->lifts;
-    for (size_t i = 0; i < lifts.size(); ++i) {
-      const WireReading wire = i < row.wires.size() ? row.wires[i] : WireReading();
-      values.insert(values.end(), {wire.tension, radToDeg(wire.swing), wire.offsetX(),
-                                   wire.offsetY(), wire.slack ? 1.0 : 0.0});
-    }
-    for (const ShipCrane& crane : model.vessel.lifts->cranes) {
-      const Vector3 tip = crane.calcTip(row.time);
-      values.insert(values.end(), {tip.x(), tip.y(), tip.z()});
-    }
-    if (!lifts.empty()) values.push_back(row.hanging_mass);
-  }
-  if (!model.vessel.mooring_lines.empty() || !model.vessel.fenders.empty()) {
-    const HullMotion hull = rowMotion(row);
-    for (const auto& line : model.vessel.mooring_lines) {
-      const MooringReading reading = line->calcReading(hull);
-      values.insert(values.end(), {reading.tension, reading.slack ? 1.0 : 0.0});
-    }
-    for (const auto& fender : model.vessel.fenders)
-      values.push_back(fender->calcReading(hull).normal_force);
-  }
-  return values;
+  return valuesOf(makeTimeSeriesColumns(model), row);
 }
 
 CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<OutputRow>& rows) {
-  CsvTable table(timeSeriesColumns(model));
-  for (const OutputRow& row : rows) table.addRow(timeSeriesValues(model, row));
+  const std::vector<TimeSeriesColumn> columns = makeTimeSeriesColumns(model);
+  CsvTable table(namesOf(columns));
+  for (const OutputRow& row : rows) table.addRow(valuesOf(columns, row));
   return table;
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const ScenarioModel& model, const std::string& path)
-    : model_(model), file_(path) {
-  file_.write(csvLine(timeSeriesColumns(model)));
+    : columns_(makeTimeSeriesColumns(model)), file_(path) {
+  file_.write(csvLine(namesOf(columns_)));
 }
 
 void TimeSeriesWriter::addRow(const OutputRow& row) {
-  file_.write(csvLine(timeSeriesValues(model_, row)));
+  file_.write(csvLine(valuesOf(columns_, row)));
   ++row_count_;
 }
 

@@ -10,18 +10,21 @@
 #include "src/hydrostatics/hydrostatic_table.h"
 #include "src/scenario/scenario_model.h"
 #include "src/simulation/simulator.h"
+#include "src/simulation/timeseries_columns.h"
 
 namespace shipmotion {
 
-// the documented columns of timeseries.csv, in order: time_s, x_m, y_m, z_m, roll_deg,
-// pitch_deg, yaw_deg, u_m_s, v_m_s, w_m_s, p_deg_s, q_deg_s, r_deg_s, mass_kg, xg_m, yg_m,
-// zg_m, ixx_kg_m2, iyy_kg_m2, izz_kg_m2 (diagonal of the rigid inertia about the current G,
-// in B), draft_mid_m, draft_fwd_m, draft_aft_m, gm_t_m, gm_l_m, then gm_t_fluid_m,
+// the documented columns of timeseries.csv (src/simulation/timeseries_columns.h), in order: time_s,
+// x_m, y_m, z_m, roll_deg, pitch_deg, yaw_deg, u_m_s, v_m_s, w_m_s, p_deg_s, q_deg_s, r_deg_s,
+// mass_kg, xg_m, yg_m, zg_m, ixx_kg_m2, iyy_kg_m2, izz_kg_m2 (diagonal of the rigid inertia about
+// the current G, in B), draft_mid_m, draft_fwd_m, draft_aft_m, gm_t_m, gm_l_m, then gm_t_fluid_m,
 // free_surface_correction_m, displacement_m3, hook_load_N, items_on_board, one
 // on_board_<item> (0 or 1) per cargo item, one column per load (its value at that time),
 // and wave_elevation_m (the incident wave at the horizontal position of Bo) with waves, then
 // tank_<name>_m3 per tank and <name>_measured, _setpoint, _command, _saturated per
-// controller.
+// controller, per lift <item>_wire_tension_N, _swing_deg, _offset_x_m, _offset_y_m,
+// _wire_slack, per ship's crane <crane>_tip_x_m, _tip_y_m, _tip_z_m, hanging_load_kg with
+// lifts, per mooring line <line>_tension_N, _slack and per fender <fender>_force_N.
 std::vector<std::string> timeSeriesColumns(const ScenarioModel& model);
 
 // the values of one row of timeseries.csv, in timeSeriesColumns(model) order.
@@ -41,7 +44,7 @@ class TimeSeriesWriter {
   void commit() { file_.commit(); }
 
  private:
-  const ScenarioModel& model_;
+  std::vector<TimeSeriesColumn> columns_;
   AtomicFile file_;
   size_t row_count_ = 0;
 };

@@ -176,8 +176,10 @@ ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>
   const InputNode name = node.child("name", "controller name");
   c.name = name.asString();
   checkName(name, c.name, "a controller name");
-  c.signal = node.child("signal", "a column of timeseries.csv, e.g. roll_deg")
-                 .asChoice(controlSignalNames(sources));
+  const InputNode signal = node.child("signal", "a column of timeseries.csv, e.g. roll_deg");
+  std::string loop;
+  if (signal.isScalar() && isControllerColumn(sources, signal.asString(), &loop)) signal.fail(loop);
+  c.signal = signal.asChoice(controlSignalNames(sources));
   if (const auto sp = node.optionalChild("setpoint")) {
     c.setpoint = readTimeFunction(*sp);
     spec.setpoint_input = timeFunctionInputToJson(sp->getYaml()).dumpCompact();
@@ -213,6 +215,18 @@ ControllerSpec readController(const InputNode& node, const std::vector<TankSpec>
 }
 
 }  // namespace
+
+std::vector<std::string> listControllerNames(const std::optional<InputNode>& node) {
+  std::vector<std::string> names;
+  if (!node || !node->isSequence()) return names;
+  for (size_t i = 0; i < node->size(); ++i) {
+    const InputNode item = node->element(i);
+    if (!item.isMap()) continue;
+    const std::optional<InputNode> name = item.optionalChild("name");
+    if (name && name->isScalar()) names.push_back(name->asString());
+  }
+  return names;
+}
 
 std::vector<ControllerSpec> readControllers(const std::optional<InputNode>& node,
                                             const std::vector<TankSpec>& tanks,

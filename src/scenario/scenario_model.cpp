@@ -16,6 +16,7 @@
 #include "src/scenario/hydrodynamics_model.h"
 #include "src/scenario/lift_model.h"
 #include "src/scenario/mooring_model.h"
+#include "src/scenario/timeseries_sources.h"
 #include "src/scenario/yaml_input.h"
 #include "src/simulation/crane_body.h"
 
@@ -119,7 +120,6 @@ void addControllers(const Scenario& scenario, const std::shared_ptr<CargoPlan>& 
   } catch (const std::invalid_argument& error) {
     fail(scenario, std::string("controllers: ") + error.what());
   }
-  vm.control->setLifts(vm.lifts);
   for (auto& load : vm.control->makeActuatorLoads()) vm.loads.push_back(load);
 }
 
@@ -354,7 +354,6 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
     const TimeVector3 along = {component(0), component(1), component(2)};
     const LoadFrame frame = load.world_frame ? LoadFrame::kWorld : LoadFrame::kBody;
     std::shared_ptr<const HullLoad> element;
-    std::string unit = "_N_m";
     switch (load.type) {
       case LoadSpec::Type::kHeelingMoment:
         element = std::make_shared<AxisMomentLoad>(kRoll, load.value, load.name);
@@ -368,7 +367,6 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
       case LoadSpec::Type::kForce:
       case LoadSpec::Type::kThrust:
         element = std::make_shared<PointLoad>(load.name, frame, load.point, along);
-        unit = "_N";
         break;
       case LoadSpec::Type::kMoment:
         element = std::make_shared<PointLoad>(load.name, frame, load.point, TimeVector3{}, along);
@@ -388,7 +386,7 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
       }
     }
     vm.loads.push_back(element);
-    model.load_channels.push_back({load.name + unit, calcLoadValue(load)});
+    model.load_channels.push_back({loadColumnName(load), calcLoadValue(load)});
   }
   const WaveSpec& waves = scenario.environment.waves;
   if (waves.type != WaveSpec::Type::kNone) {
@@ -477,6 +475,8 @@ ScenarioModel buildScenarioModel(const Scenario& scenario) {
   addControllers(scenario, plan, &model);
   if (vm.lifts) checkHooksOutsideHull(scenario, *vm.lifts, *vm.mesh, options.initial_pose);
   addMooring(scenario, options.initial_pose, &vm);
+  // the controllers' signals read the columns of timeseries.csv
+  if (vm.control) vm.control->setSignalSources(signalSourcesOf(model), columnReadersOf(model));
   return model;
 }
 

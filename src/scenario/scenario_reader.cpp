@@ -8,6 +8,7 @@
 
 #include "src/scenario/input_checks.h"
 #include "src/scenario/section_readers.h"
+#include "src/scenario/timeseries_sources.h"
 
 namespace shipmotion {
 
@@ -15,6 +16,7 @@ namespace {
 
 using scenario_input::checkLiftCranes;
 using scenario_input::checkName;
+using scenario_input::listControllerNames;
 using scenario_input::readCargoList;
 using scenario_input::readControllers;
 using scenario_input::readCranes;
@@ -101,17 +103,11 @@ Scenario readScenarioFromNode(const InputNode& root) {
   s.transfers = readTransfers(root.optionalChild("transfers"), s.tanks);
   s.loads = readLoads(root.optionalChild("loads"));
   s.compare = readCompare(root.optionalChild("compare"));
-  SignalSources sources;
-  for (const TankSpec& tank : s.tanks) sources.tanks.push_back(tank.name);
-  for (const CargoSpec& item : s.cargo) {
-    sources.items.push_back(item.name);
-    if (item.lift) sources.lifts.push_back(item.name);
-  }
-  for (const CraneSpec& crane : s.cranes) sources.cranes.push_back(crane.name);
-  s.controllers =
-      readControllers(root.optionalChild("controllers"), s.tanks, s.simulation, sources);
   s.moorings = readMoorings(root.optionalChild("moorings"));
   s.fenders = readFenders(root.optionalChild("fenders"), s.moorings);
+  const std::optional<InputNode> controllers = root.optionalChild("controllers");
+  s.controllers = readControllers(controllers, s.tanks, s.simulation,
+                                  signalSourcesOf(s, listControllerNames(controllers)));
   checkBoxHullFloats(root, s);
   return s;
 }

@@ -73,6 +73,9 @@ std::vector<LoadSpec> readLoads(const std::optional<InputNode>& node);
 // controller_reader.cpp: the controllers in the loop: known signals and tanks, one
 // controller per actuator, sample periods from 1 ms to the run's duration, setpoints within
 // the signal's physical range
+// the names the controllers give themselves, as written (those without a plain name left
+// out: readControllers reports them), for the signals that name a controller's column
+std::vector<std::string> listControllerNames(const std::optional<InputNode>& node);
 std::vector<ControllerSpec> readControllers(const std::optional<InputNode>& node,
                                             const std::vector<TankSpec>& tanks,
                                             const SimulationSpec& simulation,

@@ -1,36 +1,31 @@
-// The signals a controller can measure: columns of timeseries.csv, in that column's unit,
-// taken from an output row of the run, the cargo plan (tank volumes, items on board) and
-// the lift plan (wires, crane tips).
+// The signals a controller can measure: the columns of timeseries.csv (timeseries_columns.h),
+// in that column's unit, but the controllers' own columns.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "src/simulation/timeseries_columns.h"
+
 namespace shipmotion {
 
-struct OutputRow;
-class CargoPlan;
-struct LiftPlan;
-
-// the names behind the per-tank, per-item, per-lift and per-crane columns
-struct SignalSources {
-  std::vector<std::string> tanks;   // tank_<name>_m3
-  std::vector<std::string> items;   // on_board_<item>
-  std::vector<std::string> lifts;   // items on wires: <item>_wire_tension_N, _swing_deg, ...
-  std::vector<std::string> cranes;  // ship's cranes: <crane>_tip_x_m, _tip_y_m, _tip_z_m
-};
-
-// the names a controller's `signal` accepts: every column of timeseries.csv but time_s,
-// the external loads' values, the wave elevation and the controllers' own columns.
+// the names a controller's `signal` accepts: every column of timeseries.csv but the
+// controllers' columns (<controller>_measured, _setpoint, _command, _saturated), which the
+// controllers set at the very sample where they read their signals: reading one would be an
+// algebraic loop.
 std::vector<std::string> controlSignalNames(const SignalSources& sources);
+
+// whether signal names a controller's column of sources, and if so why it is refused (the
+// algebraic loop) in *why.
+bool isControllerColumn(const SignalSources& sources, const std::string& signal, std::string* why);
 
 // the physical range of a signal's setpoint (signal unit): +-90 deg for roll_deg and
 // pitch_deg, unlimited (+-inf) for the others.
 void controlSignalRange(const std::string& signal, double* lo, double* hi);
 
-// the signal's value in row (plan, lifts: may be null when there are none); throws
-// std::invalid_argument for an unknown name.
-double readControlSignal(const std::string& signal, const OutputRow& row, const CargoPlan* plan,
-                         const LiftPlan* lifts = nullptr);
+// the column of signal in columns; throws std::invalid_argument with
+// controlSignalProblem's message for a controller's column or an unknown name.
+const TimeSeriesColumn& findControlSignal(const std::vector<TimeSeriesColumn>& columns,
+                                          const std::string& signal);
 
 }  // namespace shipmotion

@@ -72,7 +72,51 @@ ControlSystem::ControlSystem(std::vector<ControllerDefinition> controllers,
   if (!schedule_->getPumps().empty()) plan_->setPumpSchedule(schedule_);
   current_.resize(controllers_.size());
   external_.resize(controllers_.size());
+  for (const CargoItem& item : plan_->getItems()) signal_names_.items.push_back(item.name);
+  for (const BallastTank& tank : plan_->getTanks()) signal_names_.tanks.push_back(tank.name);
+  signal_readers_.plan = plan_;
+  resolveSignals();
   reset();
+}
+
+void ControlSystem::setSignalSources(SignalSources names, ColumnReaders readers) {
+  signal_names_ = std::move(names);
+  signal_readers_ = std::move(readers);
+  resolveSignals();
+}
+
+void ControlSystem::setLifts(std::shared_ptr<const LiftPlan> lifts) {
+  signal_names_.lifts.clear();
+  signal_names_.cranes.clear();
+  if (lifts) {
+    for (const SuspendedLoad& lift : lifts->lifts) signal_names_.lifts.push_back(lift.name);
+    for (const ShipCrane& crane : lifts->cranes) signal_names_.cranes.push_back(crane.name);
+  }
+  signal_readers_.lifts = std::move(lifts);
+  resolveSignals();
+}
+
+void ControlSystem::resolveSignals() {
+  signal_names_.controllers.clear();
+  for (const ControllerDefinition& c : controllers_) signal_names_.controllers.push_back(c.name);
+  const std::vector<TimeSeriesColumn> columns =
+      makeTimeSeriesColumns(signal_names_, &signal_readers_);
+  signals_.clear();
+  signal_problem_.clear();
+  try {
+    for (const ControllerDefinition& c : controllers_)
+      signals_.push_back(findControlSignal(columns, c.signal));
+  } catch (const std::invalid_argument& error) {
+    signal_problem_ = error.what();
+    signals_.clear();
+  }
+}
+
+unsigned ControlSystem::getSignalParts() const {
+  if (!signal_problem_.empty()) return kRowAll;
+  unsigned parts = kRowMotion;
+  for (const TimeSeriesColumn& column : signals_) parts |= column.parts;
+  return parts;
 }
 
 std::vector<std::shared_ptr<const HullLoad>> ControlSystem::makeActuatorLoads() const {
@@ -268,6 +312,7 @@ void ControlSystem::handleEvent(double t, const OutputRow& row, std::vector<doub
   const int n = static_cast<int>(controllers_.size());
   if (static_cast<int>(states->size()) != getStateSize())
     throw std::logic_error("control system: the State's controller vector has a wrong size");
+  if (!signal_problem_.empty()) throw std::invalid_argument(signal_problem_);
   for (int k = 0; k < n; ++k)
     current_[k] = ControllerState::fromVector(&(*states)[k * ControllerState::kSize]);
   stopPumpsAtLimits(t);
@@ -275,7 +320,7 @@ void ControlSystem::handleEvent(double t, const OutputRow& row, std::vector<doub
     const ControllerDefinition& c = controllers_[k];
     if (!isMultiple(t, c.sample_period)) continue;
     ControllerState& s = current_[k];
-    double raw = readControlSignal(c.signal, row, plan_.get(), lifts_.get());
+    double raw = signals_[k].value(row);
     if (c.signal_noise > 0.0)
       raw += c.signal_noise * noiseSample(c.seed, static_cast<long long>(s.samples));
     double filtered = raw;

@@ -29,6 +29,7 @@
 #include "src/loading/lift_plan.h"
 #include "src/loading/pump_schedule.h"
 #include "src/simulation/controller.h"
+#include "src/simulation/timeseries_columns.h"
 
 namespace shipmotion {
 
@@ -49,8 +50,16 @@ class ControlSystem {
                 double gravity, double fold_interval = 10.0);
 
   const std::vector<ControllerDefinition>& getControllers() const { return controllers_; }
+  // the columns of timeseries.csv the signals may name (timeseries_columns.h): from
+  // construction the plan's items and tanks and the controllers' own columns (refused); the
+  // scenario model sets them all (loads, wave, lifts and cranes, moorings and fenders). A
+  // signal that names no column is an error at the first sample (std::invalid_argument).
+  void setSignalSources(SignalSources names, ColumnReaders readers);
   // the lifts and cranes whose columns (wire tension, swing, tip) signals may name; may be null
-  void setLifts(std::shared_ptr<const LiftPlan> lifts) { lifts_ = std::move(lifts); }
+  void setLifts(std::shared_ptr<const LiftPlan> lifts);
+  // the parts of an output row the signals read (RowPart bits); every part while a signal
+  // names no column
+  unsigned getSignalParts() const;
   // the loads of the moment and force actuators, to add to the vessel's loads.
   std::vector<std::shared_ptr<const HullLoad>> makeActuatorLoads() const;
   // numbers of controller state in the Simbody State: ControllerState::kSize per controller.
@@ -92,7 +101,10 @@ class ControlSystem {
   std::vector<ControllerDefinition> controllers_;
   std::shared_ptr<CargoPlan> plan_;
   std::shared_ptr<PumpSchedule> schedule_;
-  std::shared_ptr<const LiftPlan> lifts_;
+  SignalSources signal_names_;
+  ColumnReaders signal_readers_;
+  std::vector<TimeSeriesColumn> signals_;  // controller k's signal column
+  std::string signal_problem_;             // why a signal names no column; empty when all do
   double gravity_;
   double fold_interval_;
   std::vector<int> pump_of_;
@@ -103,6 +115,7 @@ class ControlSystem {
   std::vector<ControlEvent> events_;
   double pending_stop_;  // s, next pump stop (inf: none)
 
+  void resolveSignals();
   double calcFeedForward(int k, double t) const;
   void limitsOfPump(int pump, double t, double* lower, double* upper) const;
   void limitsOfActuator(int k, double t, double* lower, double* upper) const;

@@ -1,8 +1,10 @@
 // ctest-labels: unit
-// Controller signals (src/simulation/control_signal.h): every column of timeseries.csv that
-// a row, the cargo plan and the lift plan give, the lift columns included: the wire's tension
-// of a load hanging at rest against m g, a crane's boom tip against the tip formula of
-// PHYSICS.md section 5, and an unknown name refused with the names allowed.
+// Controller signals (src/simulation/control_signal.h): every column of timeseries.csv
+// (src/simulation/timeseries_columns.h), the lift columns included: the wire's tension of a
+// load hanging at rest against m g, a crane's boom tip against the tip formula of PHYSICS.md
+// section 5, a load's value against its time function, a mooring line's tension against
+// k (|anchor - fairlead| - L0) at the row's pose; an unknown name refused with the names
+// allowed, a controller's column refused as an algebraic loop.
 #include "src/simulation/control_signal.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +41,30 @@ TEST(ControlSignal, NamesCoverTheRowTheTanksTheItemsTheLiftsAndTheCranes) {
     EXPECT_TRUE(has(names, name)) << name;
 }
 
+// the loads' values, the wave, the moorings and fenders, time_s and hanging_load_kg are
+// signals too; the controllers' own columns are not
+TEST(ControlSignal, NamesCoverEveryColumnButTheControllers) {
+  SignalSources sources;
+  sources.loads = {"heeling_moment_N_m", "tow_N"};
+  sources.waves = true;
+  sources.controllers = {"anti_heel"};
+  sources.lifts = {"module"};
+  sources.moorings = {"bow-line"};
+  sources.fenders = {"f1"};
+  const std::vector<std::string> names = controlSignalNames(sources);
+  for (const char* name : {"time_s", "heeling_moment_N_m", "tow_N", "wave_elevation_m",
+                           "hanging_load_kg", "bow_line_tension_N", "bow_line_slack", "f1_force_N"})
+    EXPECT_TRUE(has(names, name)) << name;
+  std::string why;
+  for (const char* name :
+       {"anti_heel_measured", "anti_heel_setpoint", "anti_heel_command", "anti_heel_saturated"}) {
+    EXPECT_FALSE(has(names, name)) << name;
+    EXPECT_TRUE(isControllerColumn(sources, name, &why)) << name;
+    EXPECT_NE(why.find("algebraic loop"), std::string::npos) << why;
+  }
+  EXPECT_FALSE(isControllerColumn(sources, "roll_deg", &why));
+}
+
 // a row and a lift plan made by hand: each column reads its own field, in its unit
 TEST(ControlSignal, ReadsTheRowsFieldsAndTheLiftPlan) {
   OutputRow row;
@@ -67,7 +93,13 @@ TEST(ControlSignal, ReadsTheRowsFieldsAndTheLiftPlan) {
   crane.luff = makeConstant(kPi / 4);
   crane.prepareMotion();
   lifts.cranes = {crane};
-  const auto read = [&](const char* name) { return readControlSignal(name, row, nullptr, &lifts); };
+  SignalSources names;
+  names.lifts = {"module"};
+  names.cranes = {"deck_crane"};
+  ColumnReaders readers;
+  readers.lifts = std::make_shared<LiftPlan>(lifts);
+  const std::vector<TimeSeriesColumn> columns = makeTimeSeriesColumns(names, &readers);
+  const auto read = [&](const char* name) { return findControlSignal(columns, name).value(row); };
   EXPECT_EQ(read("zg_m"), 6.5);
   EXPECT_EQ(read("iyy_kg_m2"), 2.0e9);
   EXPECT_EQ(read("free_surface_correction_m"), 0.125);
@@ -147,6 +179,89 @@ TEST(ControlSignal, AnUnknownSignalListsTheLiftColumns) {
     EXPECT_NE(message.find("controllers[0].signal"), std::string::npos) << message;
     EXPECT_NE(message.find("module_wire_tension_N"), std::string::npos) << message;
     EXPECT_NE(message.find("deck_crane_tip_z_m"), std::string::npos) << message;
+  }
+}
+
+// a step heeling moment of 3e5 N m at 2.25 s and a line (stiffness 1e5 N/m, L0 25 m) from the
+// starboard deck edge to an anchor 30 m off: one controller measures the load's value, one
+// the line's tension
+const char* kMoored = R"(name: moored
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+loads:
+  - {type: heeling_moment, value: {type: step, time: 2.25, value: 3.0e5}}
+moorings:
+  - {name: breast, fairlead: [0.0, -10.0, 8.0], anchor: [0.0, -40.0, 2.0], length: 25.0, stiffness: 1.0e5}
+controllers:
+  - name: moment
+    signal: heeling_moment_N_m
+    law: {type: pid, kp: 0.0}
+    actuator: {type: moment, axis: roll, max_moment: 1.0}
+    sample_period: 0.5
+  - name: line
+    signal: breast_tension_N
+    law: {type: pid, kp: 0.0}
+    actuator: {type: force, direction: [0.0, 1.0, 0.0], max_force: 1.0}
+    sample_period: 0.5
+simulation:
+  duration: 8.0
+  output_interval: 0.5
+)";
+
+TEST(ControlSignal, ControllersMeasureALoadsValueAndAMooringLinesTension) {
+  const Scenario scenario = readScenarioFromString(kMoored, "moored.yaml");
+  ScenarioModel model = buildScenarioModel(scenario);
+  ShipSystem ship(model.vessel);
+  const SimulationResult result = simulate(ship, model.options);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  const Vector3 p_B_fairlead(0.0, -10.0, 8.0), p_W_anchor(0.0, -40.0, 2.0);
+  double lowest = HUGE_VAL, highest = 0.0;
+  for (const OutputRow& row : result.rows) {
+    ASSERT_EQ(row.control.size(), 8u);
+    EXPECT_EQ(row.control[0], row.time < 2.25 ? 0.0 : 3.0e5) << "t = " << row.time;
+    // the line's tension from the row's pose: T = k (|anchor - fairlead| - L0), taut
+    const Matrix3 R_WB = toEigen(rotationFromRollPitchYaw(row.eta[3], row.eta[4], row.eta[5]));
+    const Vector3 p_W_fairlead = row.eta.head<3>() + R_WB * p_B_fairlead;
+    const double tension = 1.0e5 * ((p_W_anchor - p_W_fairlead).norm() - 25.0);
+    ASSERT_GT(tension, 0.0);
+    EXPECT_NEAR(row.control[4], tension, 1e-9 * tension) << "t = " << row.time;
+    lowest = std::min(lowest, tension);
+    highest = std::max(highest, tension);
+  }
+  EXPECT_GT(highest - lowest, 1e3);  // the barge moves: the tension is not a constant
+}
+
+TEST(ControlSignal, AnUnknownSignalListsTheLoadAndMooringColumns) {
+  std::string text = kMoored;
+  text.replace(text.find("signal: breast_tension_N"), 24, "signal: breast_tension");
+  try {
+    readScenarioFromString(text, "moored.yaml");
+    FAIL() << "accepted an unknown signal";
+  } catch (const ScenarioError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("moored.yaml:", 0), 0u) << message;
+    EXPECT_NE(message.find("controllers[1].signal"), std::string::npos) << message;
+    EXPECT_NE(message.find("breast_tension_N"), std::string::npos) << message;
+    EXPECT_NE(message.find("heeling_moment_N_m"), std::string::npos) << message;
+  }
+}
+
+// reading another controller's command (or its own) at the sample where it is set
+TEST(ControlSignal, AControllersColumnIsRefusedAsAnAlgebraicLoop) {
+  for (const char* column : {"moment_command", "line_measured"}) {
+    std::string text = kMoored;
+    text.replace(text.find("signal: breast_tension_N"), 24, std::string("signal: ") + column);
+    try {
+      readScenarioFromString(text, "moored.yaml");
+      FAIL() << "accepted " << column;
+    } catch (const ScenarioError& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(message.rfind("moored.yaml:", 0), 0u) << message;
+      EXPECT_NE(message.find("controllers[1].signal"), std::string::npos) << message;
+      EXPECT_NE(message.find("algebraic loop"), std::string::npos) << message;
+    }
   }
 }
 
