@@ -1,11 +1,15 @@
 // The cost of control in the loop (issue 11): 1 h of the box barge taking three containers
 // by crane (bench/bench_barge.h), uncontrolled and with a PID anti-heeling pump between the
 // wing tanks sampled at 10 Hz, both in one run of this program so that the ratio is of the
-// same machine state. Counters: rtf of each, and ratio = controlled / uncontrolled wall time
-// (the issue's goal: at most 1.5).
+// same machine state. Counters: rtf of each, ratio = controlled / uncontrolled wall time
+// (the issue's goal: at most 1.5), cpu_ratio the same in this process's CPU time (steadier on
+// a loaded machine), cpu_us_per_sample the controlled run's extra CPU time per sample, and
+// step_ratio = controlled / uncontrolled integrator steps: the ratio's lower bound while
+// every sample stops the integrator and a step costs the same in both runs.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 #include "bench/bench_barge.h"
@@ -41,6 +45,13 @@ VesselModel craneBarge(bool controlled) {
   return model;
 }
 
+// this process's CPU time (s)
+double cpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 SimulationOptions hourLong() {
   SimulationOptions options;
   options.duration = 3600;
@@ -53,11 +64,15 @@ void BM_CraneHourControlledVersusUncontrolled(benchmark::State& state) {
   ShipSystem free_ship(craneBarge(false));
   ShipSystem controlled_ship(craneBarge(true));
   const SimulationOptions options = hourLong();
-  double free_wall = 0.0, controlled_wall = 0.0;
+  double free_wall = 0.0, controlled_wall = 0.0, free_cpu = 0.0, controlled_cpu = 0.0;
   SimulationResult free_result, controlled_result;
   for (auto _ : state) {
+    const double t0 = cpuSeconds();
     free_result = simulate(free_ship, options);
+    const double t1 = cpuSeconds();
     controlled_result = simulate(controlled_ship, options);
+    free_cpu += t1 - t0;
+    controlled_cpu += cpuSeconds() - t1;
     free_wall += free_result.wall_time;
     controlled_wall += controlled_result.wall_time;
   }
@@ -65,6 +80,11 @@ void BM_CraneHourControlledVersusUncontrolled(benchmark::State& state) {
   state.counters["rtf_uncontrolled"] = options.duration * n / free_wall;
   state.counters["rtf_controlled"] = options.duration * n / controlled_wall;
   state.counters["ratio"] = controlled_wall / free_wall;
+  state.counters["cpu_ratio"] = controlled_cpu / free_cpu;
+  const double samples = static_cast<double>(controlled_result.control_samples);
+  state.counters["cpu_us_per_sample"] = 1e6 * (controlled_cpu - free_cpu) / (n * samples);
+  state.counters["step_ratio"] =
+      static_cast<double>(controlled_result.steps) / static_cast<double>(free_result.steps);
   state.counters["steps_uncontrolled"] = static_cast<double>(free_result.steps);
   state.counters["steps_controlled"] = static_cast<double>(controlled_result.steps);
   state.counters["samples"] = static_cast<double>(controlled_result.control_samples);

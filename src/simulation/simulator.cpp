@@ -50,12 +50,15 @@ double draftAt(const HullMotion& motion, double x) {
 }
 
 // a row from the hull's motion; `state` (may be null) is the exact state at that time,
-// needed only for the energy
+// needed only for the energy. parts (RowPart bits, timeseries_columns.h): the parts filled,
+// the others left at their defaults (a controller's sample fills what its signals read)
 OutputRow makeRow(const RowContext& context, const HullMotion& motion, const SimTK::State* state,
-                  const Eigen::VectorXd* q = nullptr, const Eigen::VectorXd* u = nullptr) {
+                  const Eigen::VectorXd* q = nullptr, const Eigen::VectorXd* u = nullptr,
+                  unsigned parts = kRowAll) {
   const ShipSystem& ship = context.ship;
+  const VesselModel& model = ship.getModel();
   OutputRow row;
-  if (const LiftSystem* lifts = ship.getLifts()) {
+  if (const LiftSystem* lifts = ship.getLifts(); lifts && (parts & kRowWires)) {
     row.wires =
         state != nullptr ? lifts->calcReadings(*state) : lifts->calcReadings(motion, *q, *u);
     row.hanging_mass = lifts->calcHangingMass(motion.time);
@@ -64,14 +67,23 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
   const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
   row.eta << motion.p_WBo, rpy;
   row.nu = motion.nu;
-  const SubmergedProperties submerged = context.hydrostatics.calcSubmerged(motion);
-  row.submerged_volume = submerged.volume;
+  if (model.control) row.control = model.control->getRowValues();
+  if (!(parts & (kRowLoading | kRowHydrostatics))) return row;
   if (context.record_energy && state != nullptr) row.energy = ship.calcTotalEnergy(*state);
 
-  const VesselModel& model = ship.getModel();
   row.mass =
       model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time) : model.lightship;
   if (model.lifts) row.mass = addCraneMasses(*model.lifts, row.mass, row.time);
+  if (model.cargo) {
+    row.free_surface_correction = model.cargo->calcFreeSurfaceMoment(row.time) / row.mass.mass;
+    row.hook_load = model.cargo->calcHookLoad(row.time, model.gravity);
+    for (const auto& item : model.cargo->getItems()) {
+      row.items_on_board += CargoPlan::isAttached(item, row.time) ? 1 : 0;
+    }
+  }
+  if (!(parts & kRowHydrostatics)) return row;
+  const SubmergedProperties submerged = context.hydrostatics.calcSubmerged(motion);
+  row.submerged_volume = submerged.volume;
   row.draft_mid = draftAt(motion, 0.0);
   row.draft_fwd = draftAt(motion, context.x_fwd);
   row.draft_aft = draftAt(motion, context.x_aft);
@@ -86,14 +98,6 @@ OutputRow makeRow(const RowContext& context, const HullMotion& motion, const Sim
     row.GM_T = submerged.p_WC.z() + I_T / submerged.volume - z_G;
     row.GM_L = submerged.p_WC.z() + I_L / submerged.volume - z_G;
   }
-  if (model.cargo) {
-    row.free_surface_correction = model.cargo->calcFreeSurfaceMoment(row.time) / row.mass.mass;
-    row.hook_load = model.cargo->calcHookLoad(row.time, model.gravity);
-    for (const auto& item : model.cargo->getItems()) {
-      row.items_on_board += CargoPlan::isAttached(item, row.time) ? 1 : 0;
-    }
-  }
-  if (model.control) row.control = model.control->getRowValues();
   return row;
 }
 
@@ -326,7 +330,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
     sampler.emplace(ship, *control, [&](const SimTK::State& s) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
       const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
-      return makeRow(context, ship.getMotion(s), nullptr, &q, &u);
+      return makeRow(context, ship.getMotion(s), nullptr, &q, &u, control->getSignalParts());
     });
     state = sampler->reset(state);
   }
