@@ -233,6 +233,24 @@ TEST(ControlSignal, ControllersMeasureALoadsValueAndAMooringLinesTension) {
   EXPECT_GT(highest - lowest, 1e3);  // the barge moves: the tension is not a constant
 }
 
+// a sample fills only the parts of the row its signals read (RowPart): signals that need the
+// hydrostatics and the loading see the values of the full output row at that time
+TEST(ControlSignal, SignalsOfTheHydrostaticsSeeTheFullRowsValues) {
+  std::string text = kMoored;
+  text.replace(text.find("signal: heeling_moment_N_m"), 26, "signal: draft_mid_m");
+  text.replace(text.find("signal: breast_tension_N"), 24, "signal: gm_t_m");
+  const Scenario scenario = readScenarioFromString(text, "moored.yaml");
+  ScenarioModel model = buildScenarioModel(scenario);
+  ShipSystem ship(model.vessel);
+  const SimulationResult result = simulate(ship, model.options);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  for (const OutputRow& row : result.rows) {
+    ASSERT_GT(row.draft_mid, 4.0);  // about 5 m: the barge's draft
+    EXPECT_EQ(row.control[0], row.draft_mid) << "t = " << row.time;
+    EXPECT_EQ(row.control[4], row.GM_T) << "t = " << row.time;
+  }
+}
+
 TEST(ControlSignal, AnUnknownSignalListsTheLoadAndMooringColumns) {
   std::string text = kMoored;
   text.replace(text.find("signal: breast_tension_N"), 24, "signal: breast_tension");
