@@ -233,22 +233,40 @@ TEST(ControlSignal, ControllersMeasureALoadsValueAndAMooringLinesTension) {
   EXPECT_GT(highest - lowest, 1e3);  // the barge moves: the tension is not a constant
 }
 
-// a sample fills only the parts of the row its signals read (RowPart): signals that need the
-// hydrostatics and the loading see the values of the full output row at that time
+// a sample fills only the parts of the row its signals read (RowPart): a signal of the
+// hydrostatics or the loading, beside one of the motions only (roll_deg), sees the value of
+// the full output row at that time
 TEST(ControlSignal, SignalsOfTheHydrostaticsSeeTheFullRowsValues) {
+  const struct {
+    const char* signal;
+    double OutputRow::*field;
+  } cases[] = {{"draft_mid_m", &OutputRow::draft_mid},
+               {"gm_t_m", &OutputRow::GM_T},
+               {"displacement_m3", &OutputRow::submerged_volume}};
+  for (const auto& c : cases) {
+    std::string text = kMoored;
+    text.replace(text.find("signal: heeling_moment_N_m"), 26, std::string("signal: ") + c.signal);
+    text.replace(text.find("signal: breast_tension_N"), 24, "signal: roll_deg");
+    const Scenario scenario = readScenarioFromString(text, "moored.yaml");
+    ScenarioModel model = buildScenarioModel(scenario);
+    ShipSystem ship(model.vessel);
+    const SimulationResult result = simulate(ship, model.options);
+    ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+    for (const OutputRow& row : result.rows) {
+      ASSERT_GT(row.*c.field, 1.0) << c.signal;  // a draft of 5 m, GM 3 m, 1e4 m^3
+      EXPECT_EQ(row.control[0], row.*c.field) << c.signal << " at t = " << row.time;
+      EXPECT_EQ(row.control[4], radToDeg(row.eta[kRoll])) << "t = " << row.time;
+    }
+  }
+  // and the mass of the loading, beside roll_deg
   std::string text = kMoored;
-  text.replace(text.find("signal: heeling_moment_N_m"), 26, "signal: draft_mid_m");
-  text.replace(text.find("signal: breast_tension_N"), 24, "signal: gm_t_m");
+  text.replace(text.find("signal: heeling_moment_N_m"), 26, "signal: mass_kg");
+  text.replace(text.find("signal: breast_tension_N"), 24, "signal: roll_deg");
   const Scenario scenario = readScenarioFromString(text, "moored.yaml");
   ScenarioModel model = buildScenarioModel(scenario);
   ShipSystem ship(model.vessel);
   const SimulationResult result = simulate(ship, model.options);
-  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
-  for (const OutputRow& row : result.rows) {
-    ASSERT_GT(row.draft_mid, 4.0);  // about 5 m: the barge's draft
-    EXPECT_EQ(row.control[0], row.draft_mid) << "t = " << row.time;
-    EXPECT_EQ(row.control[4], row.GM_T) << "t = " << row.time;
-  }
+  for (const OutputRow& row : result.rows) EXPECT_EQ(row.control[0], 1.025e7) << row.time;
 }
 
 TEST(ControlSignal, AnUnknownSignalListsTheLoadAndMooringColumns) {
