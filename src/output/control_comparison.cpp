@@ -10,6 +10,7 @@
 #include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/output/comparison.h"
+#include "src/scenario/timeseries_sources.h"
 #include "src/simulation/control_signal.h"
 #include "src/simulation/control_system.h"
 
@@ -86,8 +87,8 @@ ModelRun runClosedLoop(const ComparisonResult& comparison, const Scenario& scena
   run.validity =
       "Model B of the closed loop (linearised restoring, the pump as an integrator of the "
       "water's moment, the PI law sampled with a zero-order hold) holds for small heel and "
-      "trim while the command stays within its limits; its coefficients are those of the "
-      "loading at t = 0.";
+      "trim while the command stays within its limits; its coefficients are open-loop model "
+      "B's, rebuilt at each cargo event with the state carried across.";
   const FloatingEquilibrium& eq = controlled.initial_table.equilibrium;
   const bool pitch = !scenario.controllers.empty() &&
                      scenario.controllers.front().definition.signal == "pitch_deg";
@@ -113,6 +114,10 @@ ModelRun runClosedLoop(const ComparisonResult& comparison, const Scenario& scena
     p.inertia = start.inertia[dof];
     p.damping = start.damping[dof];
     p.stiffness = start.stiffness[dof];
+    for (size_t k = 1; k < input.segments.size(); ++k) {
+      const LinearSegment& s = input.segments[k];
+      p.changes.push_back({s.start, s.inertia[dof], s.damping[dof], s.stiffness[dof]});
+    }
     // a pair: half the flow through each pump
     p.water_moment = tanks.at(c.actuator.from).water_density * scenario.environment.gravity *
                      (pair ? 0.5 * (lever(c.actuator.from, c.actuator.to) +
@@ -172,15 +177,17 @@ Json controlComparisonToJson(const ControlComparison& control) {
 }
 
 ControlRunFigures calcControlRunFigures(const ControllerSpec& controller,
-                                        const std::vector<OutputRow>& rows, const CargoPlan* plan,
-                                        const LiftPlan* lifts, const PumpSchedule* schedule,
+                                        const std::vector<OutputRow>& rows,
+                                        const ScenarioModel& model, const PumpSchedule* schedule,
                                         int pump) {
   const ControllerDefinition& c = controller.definition;
+  const std::vector<TimeSeriesColumn> columns = makeTimeSeriesColumns(model);
+  const TimeSeriesColumn& signal = findControlSignal(columns, c.signal);
   ControlRunFigures figures;
   double previous_time = 0.0, previous_offset = 0.0;
   for (size_t i = 0; i < rows.size(); ++i) {
     const double t = rows[i].time;
-    const double value = readControlSignal(c.signal, rows[i], plan, lifts);
+    const double value = signal.value(rows[i]);
     const double offset = value - c.setpoint->value(t);
     figures.peak.update(value, t);
     figures.final_value = value;
@@ -223,8 +230,8 @@ void addControlComparison(ComparisonResult& comparison, const Scenario& scenario
         type == ActuatorDefinition::Type::kPump || type == ActuatorDefinition::Type::kPumpPair;
     const int pump = system ? system->getPump(static_cast<int>(k)) : -1;
     const PumpSchedule* schedule = system ? &system->getPumpSchedule() : nullptr;
-    figures.controlled = calcControlRunFigures(spec, controlled_run.rows, controlled.plan.get(),
-                                               controlled.vessel.lifts.get(), schedule, pump);
+    figures.controlled =
+        calcControlRunFigures(spec, controlled_run.rows, controlled, schedule, pump);
     const int second = system ? system->getSecondPump(static_cast<int>(k)) : -1;
     if (second >= 0 && !controlled_run.rows.empty()) {  // a pair: the flows of both pumps
       const double t_end = controlled_run.rows.back().time;
@@ -232,8 +239,7 @@ void addControlComparison(ComparisonResult& comparison, const Scenario& scenario
       figures.controlled.water_moved += schedule->getPumped(second, t_end);
     }
     figures.uncontrolled =
-        calcControlRunFigures(spec, uncontrolled_run.rows, uncontrolled.plan.get(),
-                              uncontrolled.vessel.lifts.get(), nullptr, -1);
+        calcControlRunFigures(spec, uncontrolled_run.rows, uncontrolled, nullptr, -1);
     control.figures.push_back(figures);
   }
   comparison.control = control;
