@@ -1,11 +1,13 @@
 // Real-time factor of the BEM sphere (issue 13): 1 h of the Capytaine sphere
 // (../shared/reference/bem/capytaine-sphere) in a 100-component JONSWAP sea (Hs 2 m, Tp 8 s,
 // head seas, water 50 m deep), linear excitation, with the radiation memory by direct
-// convolution and by the state space. Counters: rtf = simulated / wall time, steps, force
-// evaluations, us per evaluation, and the state-space order. Skips (with a message naming
-// the folder) when the reference data are absent.
+// convolution and by the state space. Counters: rtf_cpu = simulated / CPU time of the
+// process (the figure to quote on a shared machine), rtf = simulated / wall time, steps,
+// force evaluations, us (CPU) per evaluation, and the state-space order. Skips (with a message
+// naming the folder) when the reference data are absent.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <filesystem>
 #include <string>
 
@@ -42,11 +44,19 @@ void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiati
   ScenarioModel model = buildScenarioModel(scenario);
   ShipSystem ship(model.vessel);
   SimulationResult result;
-  for (auto _ : state) result = simulate(ship, model.options);
+  double cpu = 0.0;  // s of CPU time of the process (one thread)
+  for (auto _ : state) {
+    timespec start{}, end{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &start);
+    result = simulate(ship, model.options);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &end);
+    cpu = static_cast<double>(end.tv_sec - start.tv_sec) + 1e-9 * (end.tv_nsec - start.tv_nsec);
+  }
+  state.counters["rtf_cpu"] = model.options.duration / cpu;
   state.counters["rtf"] = model.options.duration / result.wall_time;
   state.counters["steps"] = static_cast<double>(result.steps);
   state.counters["evaluations"] = static_cast<double>(result.force_evaluations);
-  state.counters["us_per_evaluation"] = 1e6 * result.wall_time / result.force_evaluations;
+  state.counters["us_per_evaluation"] = 1e6 * cpu / result.force_evaluations;
   state.counters["states"] =
       model.vessel.radiation ? model.vessel.radiation->state_space.order() : 0.0;
 }

@@ -250,7 +250,8 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   // compare: the models, and with controllers the run with every controller off
   ComparisonResult comparison;
   const bool compare = options.compare && !result.rows.empty() &&
-                       (!scenario.compare.empty() || !scenario.controllers.empty());
+                       (!scenario.compare.empty() || !scenario.controllers.empty() ||
+                        hasFrequencyDomainModel(scenario));
   if (compare) {
     comparison = compareWithModels(scenario, model, result.rows);
     if (!scenario.controllers.empty() && !isInterrupted(options))

@@ -374,6 +374,8 @@ ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel
     addMetrics(result, run);
     result.models.push_back(run);
   }
+  if (hasFrequencyDomainModel(scenario))
+    addFrequencyDomainComparison(result, scenario, model, rows);
   return result;
 }
 
@@ -435,6 +437,7 @@ JsonValue comparisonToJson(const ComparisonResult& comparison) {
     JsonValue item = JsonValue::object();
     item.set("name", run.name).set("label", run.label).set("holds", run.validity);
     if (!run.error.empty()) item.set("error", run.error);
+    if (run.applies_from > 0.0) item.set("applies_from_s", run.applies_from);
     models.push(item);
   }
   out.set("models", models);

@@ -43,6 +43,8 @@ struct ModelRun {
   std::string error;     // why it could not be run on this scenario, empty when it ran
   // [roll, pitch, heave] relative to the equilibrium at t = 0, at ComparisonResult::time
   std::vector<Vector3> motion;
+  // s: the model applies from then on, its motion NaN before (the frequency-domain model)
+  double applies_from = 0.0;
 };
 
 struct ErrorMetric {
@@ -107,6 +109,19 @@ LinearModelInput makeLinearModelInput(const Scenario& scenario, const ScenarioMo
 // runs the scenario's compare models on the times of rows (the simulation's output).
 ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel& model,
                                    const std::vector<OutputRow>& rows);
+
+// a scenario with BEM data (vessel.hydrodynamics) and waves: `compare` adds the
+// frequency-domain model (frequency_domain_comparison.cpp)
+bool hasFrequencyDomainModel(const Scenario& scenario);
+
+// the model "frequency_domain": the steady response of the BEM data per wave component at
+// the loading condition of t = 0 (src/analytic/frequency_domain_model.h), motions of G, NaN
+// before the steady part (from the ramp-in + four periods of the longest component), with
+// its error metrics over that window ("steady_state"); error says why it is not drawn.
+// The incident wave's phase is taken at the rows' slowly drifting mean position (x, y of Bo
+// averaged over the longest component's period): linear theory has no drift.
+void addFrequencyDomainComparison(ComparisonResult& comparison, const Scenario& scenario,
+                                  const ScenarioModel& model, const std::vector<OutputRow>& rows);
 
 // the uncontrolled run and model B of the closed loop beside the controlled run
 // (control_comparison.cpp): controlled is the scenario's own model and run (comparison holds

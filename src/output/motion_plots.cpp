@@ -11,6 +11,8 @@ namespace shipmotion {
 
 namespace {
 
+constexpr int kColourFrequencyDomain = 5;  // sky blue (report.h's palette): the BEM data's RAO
+
 // one compared motion: its plot and its channel in the comparison (0 roll, 1 pitch,
 // 2 heave)
 struct Motion {
@@ -48,6 +50,7 @@ std::vector<MotionCurve> motionCurves(const RunRecord& run, int c) {
     for (const ModelRun& model : run.comparison->models) {
       if (!model.error.empty()) continue;
       MotionCurve curve{model.label, {}, model.name == "paper"};
+      if (model.name == "frequency_domain") curve.colour = kColourFrequencyDomain;
       for (const Vector3& m : model.motion) curve.y.push_back(toPlotUnit(m[c]));
       curves.push_back(curve);
     }
@@ -82,6 +85,20 @@ void addEarlyPlot(const RunRecord& run, const Motion& motion, const std::vector<
           "), where model A can hold: it has no restoring, so it "
           "follows the simulation only for times well below the natural period after a load "
           "change."));
+}
+
+// with BEM data and waves: from when the frequency-domain model is drawn
+std::string frequencyDomainCaption(const RunRecord& run) {
+  if (!run.comparison) return "";
+  for (const ModelRun& model : run.comparison->models) {
+    if (model.name != "frequency_domain" || !model.error.empty()) continue;
+    return "The frequency-domain model (the RAO of the BEM data, summed over the wave "
+           "components) is drawn from t = " +
+           formatShort(model.applies_from) +
+           " s, the steady part where it applies: after the ramp-in and four periods of the "
+           "longest wave component.";
+  }
+  return "";
 }
 
 }  // namespace
@@ -158,9 +175,10 @@ std::vector<ReportBlock> makeMotionPlots(const RunRecord& run) {
   for (const OutputRow& r : run.result.rows) time.push_back(r.time);
   const double t_last = time.empty() ? 0.0 : time.back();
   std::vector<ReportBlock> plots;
+  const std::string caption = frequencyDomainCaption(run);
   for (const Motion& motion : motions) {
     const std::vector<MotionCurve> curves = motionCurves(run, motion.channel);
-    plots.push_back(makeMotionPlot(motion.title, motion.y_label, time, curves, t_last, ""));
+    plots.push_back(makeMotionPlot(motion.title, motion.y_label, time, curves, t_last, caption));
     const bool has_model_a =
         std::any_of(curves.begin(), curves.end(), [](const MotionCurve& m) { return m.grows; });
     if (has_model_a) addEarlyPlot(run, motion, time, curves, plots);

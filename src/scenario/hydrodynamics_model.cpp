@@ -1,6 +1,8 @@
 #include "src/scenario/hydrodynamics_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -10,11 +12,14 @@
 #include "forces/wave_excitation.h"
 #include "src/hydrodynamics/radiation_kernel.h"
 #include "src/hydrodynamics/radiation_state_space.h"
+#include "src/hydrostatics/hydrostatic_table.h"
 #include "src/scenario/yaml_input.h"
 
 namespace shipmotion {
 
 namespace {
+
+constexpr double kDraftChangeLimit = 0.1;  // of the draft at t = 0 (README)
 
 [[noreturn]] void fail(const Scenario& scenario, const std::string& message) {
   throw ScenarioError((scenario.file.empty() ? "<scenario>" : scenario.file) +
@@ -98,6 +103,54 @@ void addExcitation(const Scenario& scenario, const HydrodynamicsSpec& spec,
   model.vessel.loads.push_back(load);
 }
 
+// the cargo and ballast events after which the loading condition stays until the next one:
+// an item fully on board or fully off, a transfer's end; each with what happened
+std::vector<std::pair<double, std::string>> listLoadingEvents(const CargoPlan& plan) {
+  std::vector<std::pair<double, std::string>> events;
+  for (const CargoItem& item : plan.getItems()) {
+    events.emplace_back(item.load.end(), "cargo '" + item.name + "' on board");
+    if (item.unload) events.emplace_back(item.unload->end(), "cargo '" + item.name + "' off");
+  }
+  for (const BallastTransfer& transfer : plan.getTransfers()) {
+    events.emplace_back(transfer.end(), "the transfer from tank '" +
+                                            plan.getTanks()[transfer.from].name + "' to '" +
+                                            plan.getTanks()[transfer.to].name + "' done");
+  }
+  std::sort(events.begin(), events.end());
+  return events;
+}
+
+// a warning for each cargo or ballast event after which the mean draft (at midship) differs
+// from that of t = 0, the draft the BEM data are taken to describe, by more than
+// kDraftChangeLimit of it: the data are not changed by cargo (README)
+void warnDraftChanges(const Scenario& scenario, ScenarioModel& model) {
+  const CargoPlan& plan = *model.plan;
+  const double T0 = model.initial_table.draft_mid;
+  if (!(T0 > 0.0)) return;
+  const double rho = scenario.environment.water_density, g = scenario.environment.gravity;
+  for (const auto& [time, what] : listLoadingEvents(plan)) {
+    if (time < 0.0 || time > scenario.simulation.duration) continue;
+    double T = 0.0;
+    try {
+      const MassProperties loading = calcSupportedLoading(plan, model.vessel.lightship, time, time);
+      T = computeHydrostaticTable(*model.vessel.mesh, loading, rho, g).draft_mid;
+    } catch (const std::exception&) {
+      continue;  // no equilibrium: the static conditions report it
+    }
+    const double change = (T - T0) / T0;
+    if (std::abs(change) <= kDraftChangeLimit) continue;
+    std::ostringstream out;
+    out << "vessel.hydrodynamics: at t = " << time << " s (" << what << ") the mean draft is "
+        << std::fixed << std::setprecision(3) << T << " m, a draft change of " << std::showpos
+        << T - T0 << " m (" << std::setprecision(1) << 100.0 * change << std::noshowpos
+        << " %) from the " << std::setprecision(3) << T0 << " m of t = 0: more than the "
+        << std::setprecision(0) << 100.0 * kDraftChangeLimit << " % within which "
+        << scenario.vessel.hydrodynamics->data->file
+        << " (A, B and excitation at the draft of t = 0) is taken to hold";
+    model.warnings.push_back(out.str());
+  }
+}
+
 }  // namespace
 
 void addHydrodynamics(const Scenario& scenario, ScenarioModel& model) {
@@ -139,6 +192,7 @@ void addHydrodynamics(const Scenario& scenario, ScenarioModel& model) {
   }
   model.vessel.radiation = radiation;
   if (model.waves) addExcitation(scenario, spec, data, model);
+  warnDraftChanges(scenario, model);
 }
 
 }  // namespace shipmotion
