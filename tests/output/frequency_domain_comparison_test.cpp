@@ -94,6 +94,28 @@ TEST(FrequencyDomainComparison, SphereHeaveFollowsTheSimulationOverTheSteadyPart
       std::abs(Zs), std::abs(Zf), radToDeg(std::arg(Zs)), radToDeg(std::arg(Zf)));
   EXPECT_NEAR(std::abs(Zs), std::abs(Zf), 0.01 * std::abs(Zf));
   EXPECT_NEAR(radToDeg(std::arg(Zs / Zf)), 0.0, 2.0);
+  // pitch (excited through the surge force, which acts 2 m above G) to the same bounds; its
+  // lightly damped natural mode keeps a little of the ramp-in's transient
+  std::vector<double> pitch_sim, pitch_model;
+  double roll_model = 0.0;
+  for (std::size_t i = 0; i < run.comparison.time.size(); ++i) {
+    pitch_sim.push_back(run.comparison.simulation[i][1]);
+    pitch_model.push_back(fd->motion[i][1]);
+    if (run.comparison.time[i] >= fd->applies_from)
+      roll_model = std::max(roll_model, std::abs(fd->motion[i][0]));
+  }
+  const std::complex<double> Ps = fitHarmonic(run.comparison.time, pitch_sim, w, fd->applies_from);
+  const std::complex<double> Pf =
+      fitHarmonic(run.comparison.time, pitch_model, w, fd->applies_from);
+  std::printf(
+      "pitch amplitude: simulation %.4f deg, frequency domain %.4f deg; phase %.2f / %.2f\n",
+      radToDeg(std::abs(Ps)), radToDeg(std::abs(Pf)), radToDeg(std::arg(Ps)),
+      radToDeg(std::arg(Pf)));
+  EXPECT_GT(radToDeg(std::abs(Pf)), 0.5);  // pitched by the wave, not a trivial zero
+  EXPECT_NEAR(std::abs(Ps), std::abs(Pf), 0.01 * std::abs(Pf));
+  EXPECT_NEAR(radToDeg(std::arg(Ps / Pf)), 0.0, 2.0);
+  // head seas on a sphere: no roll (round-off of the data's tiny asymmetry only)
+  EXPECT_LT(radToDeg(roll_model), 1e-6);
 
   // the 1-DOF heave RAO of the file at the wave's frequency (the sphere's heave is not
   // coupled): Zf against the elevation at the sphere's centre as it drifts,
