@@ -21,11 +21,14 @@ namespace {
 
 const std::string kSphereDir = SHIPMOTION_SOURCE_DIR "/../shared/reference/bem/capytaine-sphere";
 
-std::string scenarioText(const std::string& radiation) {
+// resolution: the sphere mesh's latitude bands (0: the default 32, 4096 triangles)
+std::string scenarioText(const std::string& radiation, int resolution) {
   return "name: sphere-jonswap\nenvironment:\n  water_density: 1000.0\n"
          "  waves: {type: jonswap, significant_height: 2.0, peak_period: 8.0, heading_deg: 0, "
          "components: 100, water_depth: 50.0, ramp_time: 20.0}\n"
-         "vessel:\n  hull: {type: sphere, radius: 5.0}\n  mass: 2.618e5\n"
+         "vessel:\n  hull: {type: sphere, radius: 5.0, resolution: " +
+         std::to_string(resolution) +
+         "}\n  mass: 2.618e5\n"
          "  centre_of_gravity: [0.0, 0.0, 3.0]\n  radii_of_gyration: [3.0, 3.0, 3.0]\n"
          "  surge_form_factor: -1\n"
          "  damping: {linear: {surge: 2.0e4, sway: 2.0e4, yaw: 1.0e5}}\n"
@@ -35,12 +38,14 @@ std::string scenarioText(const std::string& radiation) {
          "simulation:\n  duration: 3600.0\n  output_interval: 1.0\n";
 }
 
-void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiation) {
+void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiation,
+                             int resolution) {
   if (!std::filesystem::exists(kSphereDir)) {
     state.SkipWithError((kSphereDir + " is absent").c_str());
     return;
   }
-  const Scenario scenario = readScenarioFromString(scenarioText(radiation), kSphereDir + "/b.yaml");
+  const Scenario scenario =
+      readScenarioFromString(scenarioText(radiation, resolution), kSphereDir + "/b.yaml");
   ScenarioModel model = buildScenarioModel(scenario);
   ShipSystem ship(model.vessel);
   SimulationResult result;
@@ -61,10 +66,15 @@ void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiati
       model.vessel.radiation ? model.vessel.radiation->state_space.order() : 0.0;
 }
 
-BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, convolution, std::string("convolution"))
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, convolution, std::string("convolution"), 0)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space, std::string("state_space"))
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space, std::string("state_space"), 0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+// the exact hydrostatics of the mesh are ~74 % of the instructions (callgrind): a mesh of
+// 16 bands (1024 triangles) shows what a coarser hull costs
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space_16_bands, std::string("state_space"), 16)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

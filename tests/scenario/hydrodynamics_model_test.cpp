@@ -84,6 +84,23 @@ TEST(HydrodynamicsDraftChange, CargoBeyondTenPercentOfTheDraftWarnsNamingTheChan
   EXPECT_NEAR(numberAfter(w, "m ("), 100.0 * change / T0, 0.1);
 }
 
+// a lighter hull counts as well: on board from t = 0, off at 10 s, the draft falls by 10.7 %
+TEST(HydrodynamicsDraftChange, CargoOffThatRaisesTheHullBeyondTenPercentWarns) {
+  if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
+  const double cargo = 47.0e3;
+  Scenario scenario = sphereWithCargo(cargo);
+  scenario.cargo.front().load.time = 0.0;
+  scenario.cargo.front().unload = HandOverSpec{10.0, 0.0};
+  const ScenarioModel model = buildScenarioModel(scenario);
+  const std::vector<std::string> warnings = draftWarnings(model);
+  ASSERT_EQ(warnings.size(), 1u);
+  const std::string& w = warnings.front();
+  EXPECT_NE(w.find("at t = 10 s (cargo 'block' off)"), std::string::npos) << w;
+  const double expected_change = capDraft(kMass) - capDraft(kMass + cargo);
+  EXPECT_NEAR(numberAfter(w, "a draft change of "), expected_change,
+              0.05 * std::abs(expected_change));
+}
+
 TEST(HydrodynamicsDraftChange, CargoWithinTenPercentOfTheDraftGivesNoWarning) {
   if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
   const double cargo = 30.0e3;  // h = 5.38 m: 7.6 % deeper
