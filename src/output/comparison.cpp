@@ -374,6 +374,8 @@ ComparisonResult compareWithModels(const Scenario& scenario, const ScenarioModel
     addMetrics(result, run);
     result.models.push_back(run);
   }
+  if (hasFrequencyDomainModel(scenario))
+    addFrequencyDomainComparison(result, scenario, model, rows);
   return result;
 }
 
@@ -437,6 +439,7 @@ Json comparisonToJson(const ComparisonResult& comparison) {
     item["label"] = run.label;
     item["holds"] = run.validity;
     if (!run.error.empty()) item["error"] = run.error;
+    if (run.applies_from > 0.0) item["applies_from_s"] = run.applies_from;
     models.push_back(item);
   }
   out["models"] = models;
