@@ -107,6 +107,14 @@ TEST(Commands, HydrostaticsWritesTablesAndGzCurve) {
     EXPECT_TRUE(has(json, std::string("\"") + key + "\"")) << key;
   // the box of PHYSICS.md section 4: V = 10000 m^3, GM_T = 3.1667 m
   EXPECT_EQ(Json::parse(json)["displacement_m3"].get<double>(), 10000.0) << json;
+  // the documented key order: name, then each condition's time first
+  const Json parsed = Json::parse(json);
+  std::vector<std::string> keys;
+  for (const auto& item : parsed.items()) keys.push_back(item.key());
+  ASSERT_GE(keys.size(), 3u);
+  EXPECT_EQ(std::vector<std::string>(keys.begin(), keys.begin() + 3),
+            (std::vector<std::string>{"name", "time_s", "mass_kg"}));
+  EXPECT_EQ(parsed["after_loading"].begin().key(), "time_s");
   const CsvTable curve = CsvTable::parse(readFile(dir + "/gz_curve.csv"), "gz_curve.csv");
   EXPECT_EQ(curve.getColumns()[0], "heel_deg");
   EXPECT_EQ(curve.getColumns()[1], "gz_m");
