@@ -272,6 +272,17 @@ double ElevationTable::calcElevation(double x, double y) const {
   return zeta;
 }
 
+size_t countClosedComponents(const ClosedOrder& closed, const Vector3 q[3]) {
+  if (!closed.long_crested) return 0;
+  const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
+  const Complex X1(e1.z(), closed.dx * e1.x() + closed.dy * e1.y());
+  const Complex X2(e2.z(), closed.dx * e2.x() + closed.dy * e2.y());
+  const double lo = std::min({std::norm(X1), std::norm(X2), std::norm(X2 - X1)});
+  if (!(lo > 0.0)) return 0;
+  return size_t(std::upper_bound(closed.beta.begin(), closed.beta.end(), std::sqrt(lo)) -
+                closed.beta.begin());
+}
+
 DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3],
                                     const Complex* const E[3], const Complex* const E2[3],
                                     const PointSums* const sums[3]) {
@@ -282,16 +293,9 @@ DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3
   const SeaTerms& sea = closed.sea;
   const size_t N = closed.size();
   double s0 = 0.0, s[3] = {0.0, 0.0, 0.0};
-  size_t n_closed = 0;
+  const size_t n_closed = countClosedComponents(closed, q);
   const Complex X1(e1.z(), closed.dx * e1.x() + closed.dy * e1.y());
   const Complex X2(e2.z(), closed.dx * e2.x() + closed.dy * e2.y());
-  if (closed.long_crested) {
-    const double lo = std::min({std::norm(X1), std::norm(X2), std::norm(X2 - X1)});
-    if (lo > 0.0) {
-      n_closed = size_t(std::upper_bound(closed.beta.begin(), closed.beta.end(), std::sqrt(lo)) -
-                        closed.beta.begin());
-    }
-  }
   if (n_closed > 0) {
     for (int image = 0; image < (sea.deep ? 1 : 2); ++image) {
       Complex A[3], B[3];

@@ -165,6 +165,9 @@ inline double calcExpKernel(double x) {
 // as calcPointExp (froude_krylov_integrals.h), with calcSinCos.
 double calcPointExpFast(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2);
 
+// how many of closed.sea's components (a prefix) the triangle q (W) sums in closed form
+size_t countClosedComponents(const ClosedOrder& closed, const Vector3 q[3]);
+
 // as sumTriangle (froude_krylov_integrals.h) for closed.sea, the closed-form components from
 // the vertices' sums (sums[i], from calcPointFast) or, for a shorter prefix, from their
 // exponentials; the others per component.

@@ -12,6 +12,7 @@
 
 #include "forces/froude_krylov_closed_sum.h"
 #include "forces/froude_krylov_integrals.h"
+#include "forces/froude_krylov_point_table.h"
 #include "forces/hull_load_force.h"
 
 namespace shipmotion {
@@ -28,6 +29,7 @@ using froude_krylov::ElevationSource;
 using froude_krylov::ElevationTable;
 using froude_krylov::LoadSum;
 using froude_krylov::PointSums;
+using froude_krylov::PointSumTable;
 using froude_krylov::SeaTerms;
 using froude_krylov::sumTriangle;
 using froude_krylov::sumTriangleFast;
@@ -35,15 +37,18 @@ using Term = WaveSnapshot::Term;
 
 // per mesh vertex, for one evaluation: position in W, exponentials (if below z = 0) and zeta
 // (when needed), each computed once; and the exponentials at two cut points. With `closed`
-// (the fast path) also the sums over the components at each wet vertex and cut point.
+// (the fast path) also the sums over the components at each wet vertex and cut point, from
+// `table` when it is used (the exponentials then only where a triangle needs them).
 struct HullVertices {
   size_t N = 0;  // exponentials per point: the sea's terms (padded on the fast path)
   std::vector<Vector3> q_W;
   std::vector<Complex> E, E2;
   std::vector<double> zeta;
-  std::vector<char> state;             // 0 nothing, 1 zeta, 2 zeta and exponentials
+  std::vector<char> state;             // 0 nothing, 1 zeta, 2 zeta and sums (or exponentials)
+  std::vector<char> has_E;             // fast path: the exponentials are there
   std::vector<Complex> cut_E, cut_E2;  // exponentials at two cut points
   const ClosedOrder* closed = nullptr;
+  const PointSumTable* table = nullptr;        // fast path, long-crested, when it pays
   const ElevationSource* elevation = nullptr;  // for zeta alone, if given
   std::vector<PointSums> sums;                 // per vertex (fast path)
   PointSums cut_sums[2];
@@ -51,6 +56,7 @@ struct HullVertices {
   void reset(const SeaTerms& sea, const HullMesh& mesh, const HullMotion& motion,
              const ClosedOrder* closed_order) {
     closed = closed_order;
+    table = nullptr;
     N = closed ? closed->padded : sea.size();
     const size_t n_vertices = mesh.vertices.size();
     if (closed) sums.resize(n_vertices);
@@ -59,16 +65,34 @@ struct HullVertices {
     if (!sea.deep) E2.resize(n_vertices * N);
     zeta.assign(n_vertices, 0.0);
     state.assign(n_vertices, 0);
+    has_E.assign(n_vertices, 0);
     for (size_t v = 0; v < n_vertices; ++v) q_W[v] = motion.R_WB * mesh.vertices[v] + motion.p_WBo;
     cut_E.resize(2 * N);
     cut_E2.resize(2 * N);
   }
-  void ensureExp(const SeaTerms& sea, int v) {
+  // the sums (fast path) or the exponentials (reference path) at the wet vertex v, and zeta
+  void ensureWet(const SeaTerms& sea, int v) {
     if (state[v] == 2) return;
     Complex* E2v = sea.deep ? nullptr : &E2[v * N];
-    zeta[v] = closed ? froude_krylov::calcPointFast(*closed, q_W[v], &E[v * N], E2v, sums[v])
-                     : calcPointExp(sea, q_W[v], &E[v * N], E2v);
+    if (!closed) {
+      zeta[v] = calcPointExp(sea, q_W[v], &E[v * N], E2v);
+    } else if (table && table->calcSums(q_W[v], sums[v])) {
+      if (state[v] == 0) zeta[v] = elevation->calcElevation(q_W[v].x(), q_W[v].y());
+    } else {
+      zeta[v] = froude_krylov::calcPointFast(*closed, q_W[v], &E[v * N], E2v, sums[v]);
+      has_E[v] = 1;
+    }
     state[v] = 2;
+  }
+  // fast path: the exponentials at the wet vertex v too (for a triangle that sums some
+  // components one by one), without touching its sums
+  void ensureExp(const SeaTerms& sea, int v) {
+    ensureWet(sea, v);
+    if (has_E[v]) return;
+    PointSums unused;
+    froude_krylov::calcPointFast(*closed, q_W[v], &E[v * N], sea.deep ? nullptr : &E2[v * N],
+                                 unused);
+    has_E[v] = 1;
   }
   void ensureZeta(const SeaTerms& sea, int v) {
     if (state[v] != 0) return;
@@ -112,18 +136,50 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   const bool wet[3] = {q[0].z() < 0.0, q[1].z() < 0.0, q[2].z() < 0.0};
   const int n_wet = int(wet[0]) + int(wet[1]) + int(wet[2]);
   for (int i = 0; i < 3; ++i) {
-    if (wet[i]) hv.ensureExp(sea, t[i]);
+    if (wet[i]) hv.ensureWet(sea, t[i]);
   }
-  const Complex* Ev[3];
-  const Complex* E2v[3];
-  const PointSums* Pv[3];
+  // the points of the pieces: the vertices 0 .. 2, the cut points 3, 4 (on edges i0-i1, i0-i2)
+  struct Point {
+    Vector3 p;
+    const Complex* E;
+    const Complex* E2;
+    const PointSums* sums;
+    int vertex;  // mesh vertex, or -1 for a cut point
+  };
+  Point point[5];
   for (int i = 0; i < 3; ++i) {
-    Ev[i] = &hv.E[t[i] * N];
-    E2v[i] = sea.deep ? nullptr : &hv.E2[t[i] * N];
-    Pv[i] = hv.closed ? &hv.sums[t[i]] : nullptr;
+    point[i] = {q[i], &hv.E[t[i] * N], sea.deep ? nullptr : &hv.E2[t[i] * N],
+                hv.closed ? &hv.sums[t[i]] : nullptr, t[i]};
   }
+  bool cut_E_ready[2] = {false, false};
+  // the exponentials at the points of a piece that sums some components one by one (on the
+  // fast path they may be missing; the reference path has them)
+  auto ensurePieceExp = [&](const int* ids) {
+    for (int i = 0; i < 3; ++i) {
+      if (point[ids[i]].vertex >= 0) {
+        hv.ensureExp(sea, point[ids[i]].vertex);
+      } else if (!cut_E_ready[ids[i] - 3]) {
+        const int c = ids[i] - 3;
+        PointSums unused;
+        froude_krylov::calcPointFast(*hv.closed, point[ids[i]].p, &hv.cut_E[c * N],
+                                     &hv.cut_E2[c * N], unused);
+        cut_E_ready[c] = true;
+      }
+    }
+  };
+  auto piece = [&](int a, int b, int c) {
+    const int ids[3] = {a, b, c};
+    const Vector3 p[3] = {point[a].p, point[b].p, point[c].p};
+    if (hv.closed && froude_krylov::countClosedComponents(*hv.closed, p) < hv.closed->size()) {
+      ensurePieceExp(ids);
+    }
+    const Complex* Ep[3] = {point[a].E, point[b].E, point[c].E};
+    const Complex* E2p[3] = {point[a].E2, point[b].E2, point[c].E2};
+    const PointSums* Pp[3] = {point[a].sums, point[b].sums, point[c].sums};
+    addDynamicHead(sumPiece(ev, p, Ep, E2p, Pp), p, ev.rho_g, ev.p_WBo, ev.sum);
+  };
   if (n_wet == 3) {
-    addDynamicHead(sumPiece(ev, q, Ev, E2v, Pv), q, ev.rho_g, ev.p_WBo, ev.sum);
+    piece(0, 1, 2);
     return;
   }
   int i0 = 0;  // the odd one out
@@ -135,42 +191,26 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   const int i1 = (i0 + 1) % 3, i2 = (i0 + 2) % 3;
   const Vector3 ab = q[i0] + q[i0].z() / (q[i0].z() - q[i1].z()) * (q[i1] - q[i0]);
   const Vector3 ac = q[i0] + q[i0].z() / (q[i0].z() - q[i2].z()) * (q[i2] - q[i0]);
-  Complex* Eab = &hv.cut_E[0];
-  Complex* Eac = &hv.cut_E[N];
-  const Complex* E2ab = &hv.cut_E2[0];
-  const Complex* E2ac = &hv.cut_E2[N];
-  const PointSums* Pab = nullptr;
-  const PointSums* Pac = nullptr;
+  point[3] = {ab, &hv.cut_E[0], &hv.cut_E2[0], nullptr, -1};
+  point[4] = {ac, &hv.cut_E[N], &hv.cut_E2[N], nullptr, -1};
   if (hv.closed) {
-    froude_krylov::calcPointFast(*hv.closed, ab, Eab, &hv.cut_E2[0], hv.cut_sums[0]);
-    froude_krylov::calcPointFast(*hv.closed, ac, Eac, &hv.cut_E2[N], hv.cut_sums[1]);
-    Pab = &hv.cut_sums[0];
-    Pac = &hv.cut_sums[1];
+    for (int c = 0; c < 2; ++c) {
+      if (!(hv.table && hv.table->calcSums(point[3 + c].p, hv.cut_sums[c]))) {
+        froude_krylov::calcPointFast(*hv.closed, point[3 + c].p, &hv.cut_E[c * N],
+                                     &hv.cut_E2[c * N], hv.cut_sums[c]);
+        cut_E_ready[c] = true;
+      }
+      point[3 + c].sums = &hv.cut_sums[c];
+    }
   } else {
-    calcPointExp(sea, ab, Eab, &hv.cut_E2[0]);
-    calcPointExp(sea, ac, Eac, &hv.cut_E2[N]);
+    calcPointExp(sea, ab, &hv.cut_E[0], &hv.cut_E2[0]);
+    calcPointExp(sea, ac, &hv.cut_E[N], &hv.cut_E2[N]);
   }
-  struct Point {
-    const Vector3& p;
-    const Complex* E;
-    const Complex* E2;
-    const PointSums* sums;
-  };
-  auto piece = [&](const Point& a, const Point& b, const Point& c) {
-    const Vector3 p[3] = {a.p, b.p, c.p};
-    const Complex* Ep[3] = {a.E, b.E, c.E};
-    const Complex* E2p[3] = {a.E2, b.E2, c.E2};
-    const PointSums* Pp[3] = {a.sums, b.sums, c.sums};
-    addDynamicHead(sumPiece(ev, p, Ep, E2p, Pp), p, ev.rho_g, ev.p_WBo, ev.sum);
-  };
-  const Point cut_ab{ab, Eab, E2ab, Pab}, cut_ac{ac, Eac, E2ac, Pac};
-  const Point v0{q[i0], Ev[i0], E2v[i0], Pv[i0]}, v1{q[i1], Ev[i1], E2v[i1], Pv[i1]},
-      v2{q[i2], Ev[i2], E2v[i2], Pv[i2]};
   if (n_wet == 1) {  // i0 wet
-    piece(v0, cut_ab, cut_ac);
+    piece(i0, 3, 4);
   } else {  // i0 dry
-    piece(cut_ab, v1, v2);
-    piece(cut_ab, v2, cut_ac);
+    piece(3, i1, i2);
+    piece(3, i2, 4);
   }
 }
 
@@ -278,13 +318,19 @@ Vector6 FroudeKrylovLoad::calcLoadOnPath(const HullMotion& motion, bool fast) co
   thread_local ElevationTable elevation;
   if (fast && closed.long_crested) {
     // u = d . p over the hull, widened by the grid cells' reach beyond a triangle
-    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min;
+    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min, z_min = 0.0;
+    size_t wet = 0;
     for (const Vector3& p : vertices.q_W) {
       const double u = closed.dx * p.x() + closed.dy * p.y();
       u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+      z_min = std::min(z_min, p.z());
+      wet += p.z() < 0.0 ? 1 : 0;
     }
     elevation.reset(sea, closed, u_min - 2.0 * panel_size_, u_max + 2.0 * panel_size_);
     vertices.elevation = &elevation;
+    // the sums at the wet vertices and cut points from Taylor series, when that pays
+    thread_local PointSumTable table;
+    if (table.reset(closed, z_min, u_min, u_max, wet)) vertices.table = &table;
   }
   Evaluation ev{sea, vertices, rho_g_, motion.p_WBo, slope_bound, LoadSum()};
   for (const auto& t : mesh_->triangles) {

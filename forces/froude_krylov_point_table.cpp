@@ -1,0 +1,120 @@
+// The fast path's per-point sums from Taylor series (forces/froude_krylov_point_table.h).
+#include "forces/froude_krylov_point_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace shipmotion::froude_krylov {
+namespace {
+
+// instruction counts (callgrind, wave_load_bench, 2026-12-23): one cell per component and
+// plane, one table point per plane, one direct point per component (deep water)
+constexpr double kCellCost = 90.0;
+constexpr double kTablePointCost = 330.0;
+constexpr double kDirectPointCost = 80.0;
+// 1 / m
+constexpr double kInverse[PointSumTable::kDegree + 1] = {
+    0.0,      1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,
+    1.0 / 7,  1.0 / 8,  1.0 / 9,  1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13,
+    1.0 / 14, 1.0 / 15, 1.0 / 16, 1.0 / 17, 1.0 / 18, 1.0 / 19};
+// a component's direction of travel equals d to this many ulp of k_j
+constexpr double kSameDirectionUlp = 4.0;
+
+}  // namespace
+
+bool PointSumTable::reset(const ClosedOrder& closed, double z_min, double u_min, double u_max,
+                          size_t points) {
+  closed_ = nullptr;
+  const size_t N = closed.size();
+  if (!closed.long_crested || N == 0 || !(closed.k_max > 0.0)) return false;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (size_t n = 0; n < N; ++n) {
+    const double tolerance = kSameDirectionUlp * eps * closed.k[n];
+    if (std::fabs(closed.kx[n] - closed.k[n] * closed.dx) > tolerance ||
+        std::fabs(closed.ky[n] - closed.k[n] * closed.dy) > tolerance) {
+      return false;
+    }
+  }
+  r_ = 1.0 / closed.k_max;
+  side_ = std::sqrt(2.0) * r_;
+  u0_ = u_min;
+  const double span_u = std::max(0.0, u_max - u_min), span_z = std::max(0.0, -z_min);
+  // as doubles first: a hull far larger than the waves would overflow a size_t
+  const double columns = std::floor(span_u / side_) + 1.0, rows = std::floor(span_z / side_) + 1.0;
+  const double cost = rows * columns * double(N) * kCellCost + double(points) * kTablePointCost;
+  if (!(cost < double(points) * double(N) * kDirectPointCost)) return false;
+  closed_ = &closed;
+  planes_ = closed.sea.deep ? 1 : 2;
+  rows_ = size_t(rows), columns_ = size_t(columns);
+  const size_t slots = rows_ * columns_ * size_t(planes_);
+  coefficients_.resize(slots * (kDegree + 1));
+  ready_.assign(slots, 0);
+  return true;
+}
+
+const Complex* PointSumTable::cellCoefficients(size_t row, size_t column, int plane) const {
+  const size_t slot = (row * columns_ + column) * size_t(planes_) + size_t(plane);
+  Complex* beta = &coefficients_[slot * (kDegree + 1)];
+  if (ready_[slot]) return beta;
+  const ClosedOrder& c = *closed_;
+  const double z_c = -(double(row) + 0.5) * side_, u_c = u0_ + (double(column) + 0.5) * side_;
+  double re[kDegree + 1] = {}, im[kDegree + 1] = {}, power[kDegree + 1];
+  for (size_t n = 0; n < c.size(); ++n) {
+    double sn, cs;
+    calcSinCos(c.k[n] * u_c + c.phase[n], sn, cs);
+    // e^(k z_c) (w / k^3), or e^(-2 k h) e^(-k z_c) (w / k^3) for the image plane
+    const double scale = plane == 0 ? c.c3[n] * std::exp(c.k[n] * z_c)
+                                    : c.c3[n] * c.image[n] * std::exp(-c.k[n] * z_c);
+    const double er = scale * cs, ei = scale * sn, x = c.k[n] * r_;
+    power[0] = 1.0;
+    for (int m = 1; m <= kDegree; ++m) power[m] = power[m - 1] * (x * kInverse[m]);
+    for (int m = 0; m <= kDegree; ++m) {
+      re[m] += er * power[m];
+      im[m] += ei * power[m];
+    }
+  }
+  for (int m = 0; m <= kDegree; ++m) beta[m] = Complex(re[m], im[m]);
+  ready_[slot] = 1;
+  return beta;
+}
+
+bool PointSumTable::calcSums(const Vector3& q, PointSums& sums) const {
+  if (!closed_) return false;
+  const double u = closed_->dx * q.x() + closed_->dy * q.y();
+  // a point on the table's edge may be a rounding outside it (a cut point on z = 0, a vertex at
+  // the end of the hull): the edge cell
+  constexpr double kEdge = 1e-9;  // of a side
+  const double depth = -q.z() / side_, along = (u - u0_) / side_;
+  if (!(depth >= -kEdge && depth <= double(rows_) + kEdge && along >= -kEdge &&
+        along <= double(columns_) + kEdge)) {
+    return false;
+  }
+  const double row = std::min(std::floor(std::max(depth, 0.0)), double(rows_ - 1));
+  const double column = std::min(std::floor(std::max(along, 0.0)), double(columns_ - 1));
+  const double z_c = -(row + 0.5) * side_, u_c = u0_ + (column + 0.5) * side_;
+  const double tr = (q.z() - z_c) / r_, ti = (u - u_c) / r_;  // t = (Z - Z_c) / r, |t| <= 1
+  for (int plane = 0; plane < planes_; ++plane) {
+    const Complex* beta = cellCoefficients(size_t(row), size_t(column), plane);
+    // the image plane's variable is W - W_c = -conj(Z - Z_c)
+    const double sr = plane == 0 ? tr : -tr;
+    // Horner for p(t) and p'(t)
+    double pr = beta[kDegree].real(), pi = beta[kDegree].imag(), dr = 0.0, di = 0.0;
+    for (int m = kDegree - 1; m >= 0; --m) {
+      const double dr_next = dr * sr - di * ti + pr, di_next = dr * ti + di * sr + pi;
+      const double pr_next = pr * sr - pi * ti + beta[m].real();
+      const double pi_next = pr * ti + pi * sr + beta[m].imag();
+      dr = dr_next, di = di_next, pr = pr_next, pi = pi_next;
+    }
+    if (plane == 0) {
+      sums.B = Complex(pr, pi);
+      sums.A = Complex(dr / r_, di / r_);
+    } else {
+      sums.B2 = Complex(pr, pi);
+      sums.A2 = Complex(dr / r_, di / r_);
+    }
+  }
+  return true;
+}
+
+}  // namespace shipmotion::froude_krylov
