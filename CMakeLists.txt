@@ -91,8 +91,8 @@ target_compile_definitions(shipmotion_app PUBLIC SHIPMOTION_SOURCE_DIR="${CMAKE_
 # the Froude-Krylov point loop vectorises at -O2 with GCC's dynamic cost model (the default
 # very-cheap model refuses loops whose trip count it cannot prove a multiple of the vector)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(forces/froude_krylov_closed_sum.cpp PROPERTIES COMPILE_OPTIONS
-                              -fvect-cost-model=dynamic)
+  set_source_files_properties(forces/froude_krylov_closed_sum.cpp forces/froude_krylov_point_table.cpp
+                              PROPERTIES COMPILE_OPTIONS -fvect-cost-model=dynamic)
 endif()
 # the hydrodynamics layer reads Capytaine's netCDF files (Debian libnetcdf-dev)
 find_package(PkgConfig REQUIRED)

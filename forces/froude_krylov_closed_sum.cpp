@@ -247,29 +247,52 @@ double ElevationTable::calcElevation(double x, double y) const {
       zeta += c.amplitude * std::cos(c.kx * x + c.ky * y + c.phase);
     return zeta;
   }
-  const size_t segment = size_t(s);
   const double u_c = u0_ + (s + 0.5) * h_;
+  const double* c = segmentCoefficients(size_t(s));
+  const double d = u - u_c;
+  double zeta = c[kDegree];
+  for (int m = kDegree - 1; m >= 0; --m) zeta = zeta * d + c[m];
+  return zeta;
+}
+
+bool ElevationTable::calcRange(const double x[4], const double y[4], double& lo, double& hi) const {
+  double u_lo = dx_ * x[0] + dy_ * y[0], u_hi = u_lo;
+  for (int i = 1; i < 4; ++i) {
+    const double u = dx_ * x[i] + dy_ * y[i];
+    u_lo = std::min(u_lo, u), u_hi = std::max(u_hi, u);
+  }
+  const double s_lo = std::floor((u_lo - u0_) / h_), s_hi = std::floor((u_hi - u0_) / h_);
+  if (!(s_lo >= 0.0 && s_hi < double(ready_.size()))) return false;
+  lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t s = size_t(s_lo); s <= size_t(s_hi); ++s) {
+    const double* c = segmentCoefficients(s);
+    double spread = 0.0, power = 1.0;
+    for (int m = 1; m <= kDegree; ++m) spread += std::fabs(c[m]) * (power *= 0.5 * h_);
+    // the polynomial's rounding: a few ulp of its terms' sum
+    const double margin = 1e-12 * (std::fabs(c[0]) + spread);
+    lo = std::min(lo, c[0] - spread - margin), hi = std::max(hi, c[0] + spread + margin);
+  }
+  return true;
+}
+
+const double* ElevationTable::segmentCoefficients(size_t segment) const {
+  const double u_c = u0_ + (double(segment) + 0.5) * h_;
   double* c = &coefficients_[segment * (kDegree + 1)];
   if (!ready_[segment]) {
     std::fill(c, c + kDegree + 1, 0.0);
     for (const Term& t : *sea_->terms) {
-      const double theta = t.k * u_c + t.phase;
-      const double cs = std::cos(theta), sn = std::sin(theta);
+      double sn, cs;
+      calcSinCos(t.k * u_c + t.phase, sn, cs);
       // a k^m cos(theta + m pi / 2): cos, -sin, -cos, sin, ...
+      const double quadrant[4] = {cs, -sn, -cs, sn};
       double p = t.amplitude;
-      for (int m = 0; m <= kDegree; ++m, p *= t.k) {
-        const double r = (m % 4 == 0) ? cs : (m % 4 == 1) ? -sn : (m % 4 == 2) ? -cs : sn;
-        c[m] += p * r;
-      }
+      for (int m = 0; m <= kDegree; ++m, p *= t.k) c[m] += p * quadrant[m & 3];
     }
     double inv_factorial = 1.0;
     for (int m = 1; m <= kDegree; ++m) c[m] *= (inv_factorial /= m);
     ready_[segment] = 1;
   }
-  const double d = u - u_c;
-  double zeta = c[kDegree];
-  for (int m = kDegree - 1; m >= 0; --m) zeta = zeta * d + c[m];
-  return zeta;
+  return c;
 }
 
 size_t countClosedComponents(const ClosedOrder& closed, const Vector3 q[3]) {

@@ -81,9 +81,13 @@ class ElevationTable : public ElevationSource {
   // u_min, u_max (m): the range of d . p where points are expected (others: direct sum)
   void reset(const SeaTerms& sea, const ClosedOrder& closed, double u_min, double u_max);
   double calcElevation(double x, double y) const override;
+  // from the segments' series: |zeta - c_0| <= sum_(m >= 1) |c_m| (h / 2)^m on a segment
+  bool calcRange(const double x[4], const double y[4], double& lo, double& hi) const override;
 
  private:
   static constexpr int kDegree = 13;
+  // the coefficients of the segment, computed on first use
+  const double* segmentCoefficients(size_t segment) const;
   const SeaTerms* sea_ = nullptr;
   double dx_ = 0.0, dy_ = 0.0, u0_ = 0.0, h_ = 0.0;
   mutable std::vector<double> coefficients_;  // kDegree + 1 per segment

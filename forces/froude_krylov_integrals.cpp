@@ -371,6 +371,20 @@ void addBandGrid(const SeaTerms& sea, const Vector3 q[3], double cell_size, doub
   thread_local std::vector<double> node_zeta;
   const int row = g.n1 + 1;
   if (elevation) {
+    // every node's zeta~ within [lo, hi]: where the triangle is below both 0 and lo, or above
+    // both 0 and hi, every cell would be skipped below
+    const double a_hi = g.a_lo + g.n1 * g.d1, b_hi = g.b_lo + g.n2 * g.d2;
+    const double alpha[4] = {g.a_lo, a_hi, a_hi, g.a_lo}, beta[4] = {g.b_lo, g.b_lo, b_hi, b_hi};
+    double x[4], y[4], lo, hi;
+    for (int i = 0; i < 4; ++i) {
+      x[i] = alpha[i] * g.u1x + beta[i] * g.u2x, y[i] = alpha[i] * g.u1y + beta[i] * g.u2y;
+    }
+    if (elevation->calcRange(x, y, lo, hi)) {
+      const double z_min = std::min({q[0].z(), q[1].z(), q[2].z()});
+      const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
+      if (z_max < std::min(0.0, lo) || z_min >= std::max(0.0, hi)) return;
+    }
+
     node_zeta.resize(size_t(row) * size_t(g.n2 + 1));
     const double ox = g.a_lo * g.u1x + g.b_lo * g.u2x, oy = g.a_lo * g.u1y + g.b_lo * g.u2y;
     for (int b = 0; b <= g.n2; ++b) {

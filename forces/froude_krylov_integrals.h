@@ -79,6 +79,12 @@ class ElevationSource {
  public:
   virtual ~ElevationSource() = default;
   virtual double calcElevation(double x, double y) const = 0;
+  // bounds lo <= zeta <= hi (m) that hold for every value calcElevation returns inside the
+  // convex quadrilateral (x[i], y[i]); false when it has none to give
+  virtual bool calcRange(const double x[4], const double y[4], double& lo, double& hi) const {
+    (void)x, (void)y, (void)lo, (void)hi;
+    return false;
+  }
 };
 
 // the band term of a triangle wider than one cell: zeta~ linear on a horizontal grid of

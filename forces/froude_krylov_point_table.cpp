@@ -50,6 +50,13 @@ bool PointSumTable::reset(const ClosedOrder& closed, double z_min, double u_min,
   const size_t slots = rows_ * columns_ * size_t(planes_);
   coefficients_.resize(slots * (kDegree + 1));
   ready_.assign(slots, 0);
+  power_.resize(N * (kDegree + 1));
+  for (size_t n = 0; n < N; ++n) {
+    double* power = &power_[n * (kDegree + 1)];
+    const double x = closed.k[n] * r_;
+    power[0] = 1.0;
+    for (int m = 1; m <= kDegree; ++m) power[m] = power[m - 1] * (x * kInverse[m]);
+  }
   return true;
 }
 
@@ -59,16 +66,15 @@ const Complex* PointSumTable::cellCoefficients(size_t row, size_t column, int pl
   if (ready_[slot]) return beta;
   const ClosedOrder& c = *closed_;
   const double z_c = -(double(row) + 0.5) * side_, u_c = u0_ + (double(column) + 0.5) * side_;
-  double re[kDegree + 1] = {}, im[kDegree + 1] = {}, power[kDegree + 1];
+  double re[kDegree + 1] = {}, im[kDegree + 1] = {};
   for (size_t n = 0; n < c.size(); ++n) {
     double sn, cs;
     calcSinCos(c.k[n] * u_c + c.phase[n], sn, cs);
     // e^(k z_c) (w / k^3), or e^(-2 k h) e^(-k z_c) (w / k^3) for the image plane
     const double scale = plane == 0 ? c.c3[n] * std::exp(c.k[n] * z_c)
                                     : c.c3[n] * c.image[n] * std::exp(-c.k[n] * z_c);
-    const double er = scale * cs, ei = scale * sn, x = c.k[n] * r_;
-    power[0] = 1.0;
-    for (int m = 1; m <= kDegree; ++m) power[m] = power[m - 1] * (x * kInverse[m]);
+    const double er = scale * cs, ei = scale * sn;
+    const double* power = &power_[n * (kDegree + 1)];
     for (int m = 0; m <= kDegree; ++m) {
       re[m] += er * power[m];
       im[m] += ei * power[m];

@@ -54,6 +54,7 @@ class PointSumTable {
   size_t rows_ = 0, columns_ = 0;              // rows downward from z = 0
   mutable std::vector<Complex> coefficients_;  // (kDegree + 1) per cell and plane
   mutable std::vector<char> ready_;            // per cell and plane
+  std::vector<double> power_;                  // (k_j r)^m / m!, kDegree + 1 per component
 };
 
 }  // namespace shipmotion::froude_krylov
