@@ -6,7 +6,8 @@
 // (and A2, B2 with e^(-2 k_j h) e^(-k_j z) at finite depth), at points spread over the table's
 // cells, their corners included. The table's truncation is below 2.5e-17 of each component
 // and its rounding a few ulp, so both sums agree within 1e-14 of sum_j |c_j| e^(+-k_j z)
-// (the scale of their rounding: the direct sum's own is about 1e-16 of it).
+// (the scale of their rounding: the direct sum's own is about 1e-16 of it); a sea of short
+// waves alone (k_j r near 1 for all) puts the truncation at its largest.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,12 +47,13 @@ DirectSums sumDirectly(const ClosedOrder& closed, const Vector3& q) {
   return out;
 }
 
-std::shared_ptr<WaveField> jonswap(double heading, double depth) {
+std::shared_ptr<WaveField> jonswap(double heading, double depth, double omega_min_factor = 0.5) {
   IrregularSea sea;
   sea.Hs = 3.0;
   sea.Tp = 10.0;
   sea.components = 100;
   sea.heading = heading;
+  sea.omega_min_factor = omega_min_factor;
   return std::make_shared<WaveField>(makeIrregularWaveField(sea, depth));
 }
 
@@ -104,7 +106,10 @@ INSTANTIATE_TEST_SUITE_P(
     Seas, PointSumTableTest,
     ::testing::Values(Case{"HeadSeasDeep", jonswap(degToRad(150.0), kDeepWater)},
                       Case{"BeamSeasDepth30", jonswap(kPi / 2, 30.0)},
-                      Case{"FollowingSeasDepth12", jonswap(degToRad(-20.0), 12.0)}),
+                      Case{"FollowingSeasDepth12", jonswap(degToRad(-20.0), 12.0)},
+                      // every component near k_max (k r near 1): the truncation at its largest,
+                      // not hidden behind the long waves' large w / k^2
+                      Case{"NarrowBandShortWaves", jonswap(degToRad(150.0), kDeepWater, 2.8)}),
     [](const ::testing::TestParamInfo<Case>& instance) { return instance.param.name; });
 
 TEST(PointSumTable, RefusesPointsOutsideIt) {
