@@ -235,6 +235,7 @@ void ElevationTable::reset(const SeaTerms& sea, const ClosedOrder& closed, doubl
   u0_ = u_min;
   const size_t segments = size_t(std::ceil((u_max - u_min) / h_)) + 1;
   coefficients_.resize(segments * (kDegree + 1));
+  range_.resize(2 * segments);
   ready_.assign(segments, 0);
 }
 
@@ -265,12 +266,8 @@ bool ElevationTable::calcRange(const double x[4], const double y[4], double& lo,
   if (!(s_lo >= 0.0 && s_hi < double(ready_.size()))) return false;
   lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (size_t s = size_t(s_lo); s <= size_t(s_hi); ++s) {
-    const double* c = segmentCoefficients(s);
-    double spread = 0.0, power = 1.0;
-    for (int m = 1; m <= kDegree; ++m) spread += std::fabs(c[m]) * (power *= 0.5 * h_);
-    // the polynomial's rounding: a few ulp of its terms' sum
-    const double margin = 1e-12 * (std::fabs(c[0]) + spread);
-    lo = std::min(lo, c[0] - spread - margin), hi = std::max(hi, c[0] + spread + margin);
+    segmentCoefficients(s);
+    lo = std::min(lo, range_[2 * s]), hi = std::max(hi, range_[2 * s + 1]);
   }
   return true;
 }
@@ -290,6 +287,12 @@ const double* ElevationTable::segmentCoefficients(size_t segment) const {
     }
     double inv_factorial = 1.0;
     for (int m = 1; m <= kDegree; ++m) c[m] *= (inv_factorial /= m);
+    double spread = 0.0, power = 1.0;
+    for (int m = 1; m <= kDegree; ++m) spread += std::fabs(c[m]) * (power *= 0.5 * h_);
+    // the polynomial's rounding: a few ulp of its terms' sum
+    const double margin = 1e-12 * (std::fabs(c[0]) + spread);
+    range_[2 * segment] = c[0] - spread - margin;
+    range_[2 * segment + 1] = c[0] + spread + margin;
     ready_[segment] = 1;
   }
   return c;

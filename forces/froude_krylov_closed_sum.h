@@ -91,6 +91,7 @@ class ElevationTable : public ElevationSource {
   const SeaTerms* sea_ = nullptr;
   double dx_ = 0.0, dy_ = 0.0, u0_ = 0.0, h_ = 0.0;
   mutable std::vector<double> coefficients_;  // kDegree + 1 per segment
+  mutable std::vector<double> range_;         // per segment: c_0 -+ (sum |c_m| (h/2)^m + margin)
   mutable std::vector<char> ready_;
 };
 
