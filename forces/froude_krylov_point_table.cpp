@@ -8,11 +8,12 @@
 namespace shipmotion::froude_krylov {
 namespace {
 
-// instruction counts (callgrind, wave_load_bench, 2026-12-23): one cell per component and
-// plane, one table point per plane, one direct point per component (deep water)
-constexpr double kCellCost = 90.0;
-constexpr double kTablePointCost = 330.0;
-constexpr double kDirectPointCost = 80.0;
+// instruction counts (callgrind, wave_load_bench Wigley in the 100-component sea, 2026-12-23):
+// one cell per component and plane (its exp and sincos included), one table point per plane,
+// one direct point per component (calcPointFast, deep water)
+constexpr double kCellCost = 315.0;
+constexpr double kTablePointCost = 660.0;
+constexpr double kDirectPointCost = 82.0;
 // 1 / m
 constexpr double kInverse[PointSumTable::kDegree + 1] = {
     0.0,      1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,
