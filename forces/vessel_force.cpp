@@ -24,6 +24,34 @@ void VesselForce::setRigidMassProperties(const MassProperties& composite) {
   inverse_total_inertia_ = (M_RB_ + A_Bo_).inverse();
 }
 
+void VesselForce::setCranes(std::vector<ShipCrane> cranes) {
+  cranes_.clear();
+  for (ShipCrane& crane : cranes) {
+    if (crane.mass > 0.0) cranes_.push_back(std::move(crane));
+  }
+}
+
+Vector6 VesselForce::calcCorrectionWithCranes(const HullMotion& motion,
+                                              const Vector6& tau_loads) const {
+  Matrix6 M = M_RB_;
+  Vector6 tau = tau_loads + calcWeight(motion);
+  const Vector3 w = motion.nu.tail<3>();
+  for (const ShipCrane& crane : cranes_) {
+    const ShipCrane::BoomPoint boom = crane.calcBoomPoint(crane.cog_fraction, motion.time);
+    MassProperties point;  // no inertia of its own, as its Simbody body
+    point.mass = crane.mass;
+    point.p_BG = crane.p_B_pedestal + boom.p;
+    M += calcRigidBodyInertia(point);
+    // its weight, less the force its motion relative to the hull takes: m_c (a_r + 2 w x v_r)
+    const Vector3 f_B = motion.R_WB.transpose() * Vector3(0.0, 0.0, -crane.mass * gravity_) -
+                        crane.mass * (boom.a + 2.0 * w.cross(boom.v));
+    tau.head<3>() += f_B;
+    tau.tail<3>() += point.p_BG.cross(f_B);
+  }
+  const Matrix6 inverse_total = (M + A_Bo_).inverse();
+  return calcAddedMassCorrection(M, A_Bo_, inverse_total, tau, motion.nu);
+}
+
 Vector6 VesselForce::calcLoadSum(const HullMotion& motion) const {
   Vector6 tau = Vector6::Zero();
   for (const auto& load : loads_) tau += load->calcLoad(motion);
@@ -48,7 +76,9 @@ void VesselForce::calcForce(const SimTK::State& state,
                             SimTK::Vector& /*mobility_forces*/) const {
   const HullMotion motion = calcHullMotion(state, hull_);
   Vector6 tau_applied = calcLoadSum(motion);
-  if (has_added_mass_) {
+  if (has_added_mass_ && !cranes_.empty()) {
+    tau_applied += calcCorrectionWithCranes(motion, tau_applied);
+  } else if (has_added_mass_) {
     // the correction sees every load, the weight included
     tau_applied += calcAddedMassCorrection(M_RB_, A_Bo_, inverse_total_inertia_,
                                            tau_applied + calcWeight(motion), motion.nu);

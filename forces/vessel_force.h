@@ -5,6 +5,14 @@
 // welded to it, whose mass properties the model builder keeps current with
 // setRigidMassProperties). Simbody's own gravity element applies the weight; this
 // element applies the loads and f_A.
+//
+// A ship's crane's own mass rides on the hull on a body of its own whose position in B is
+// prescribed (src/simulation/crane_body.h): it is in neither the composite nor the loads, yet
+// the correction's tau must hold it (added_mass.h). With m_c at r(t) in B, r' = v_r and
+// r'' = a_r relative to the hull, the hull and the crane obey
+//   (M_RB + M_c(r)) nu' + C(nu) nu = tau + W_c - m_c [b; r x b],  b = a_r + 2 w x v_r,
+// M_c(r) the rigid-body inertia of the point at r now and W_c its weight there: the
+// correction uses that composite, so a crane's weight makes no spurious load at rest.
 #pragma once
 
 #include <memory>
@@ -15,6 +23,7 @@
 #include "forces/added_mass.h"
 #include "forces/hull_load.h"
 #include "src/core/mass_properties.h"
+#include "src/loading/lift_plan.h"
 
 namespace shipmotion {
 
@@ -30,6 +39,8 @@ class VesselForce : public SimTK::Force::Custom::Implementation {
   void setRigidMassProperties(const MassProperties& composite);
   const MassProperties& getRigidMassProperties() const { return composite_; }
   const Matrix6& getAddedMass() const { return A_Bo_; }
+  // the ship's cranes whose own mass moves on the hull (those of mass > 0 count; above)
+  void setCranes(std::vector<ShipCrane> cranes);
 
   // sum of the loads, without weight and added-mass terms, [F; M about Bo] in B.
   Vector6 calcLoadSum(const HullMotion& motion) const;
@@ -52,6 +63,10 @@ class VesselForce : public SimTK::Force::Custom::Implementation {
   MassProperties composite_;
   Matrix6 M_RB_ = Matrix6::Zero();
   Matrix6 inverse_total_inertia_ = Matrix6::Zero();  // (M_RB + A)^-1
+  std::vector<ShipCrane> cranes_;
+
+  // f_A with the cranes' masses at their G now added to the composite and to tau (above)
+  Vector6 calcCorrectionWithCranes(const HullMotion& motion, const Vector6& tau_loads) const;
 };
 
 }  // namespace shipmotion

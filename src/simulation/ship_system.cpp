@@ -138,7 +138,10 @@ ShipSystem::ShipSystem(const VesselModel& model)
     controller_states_ = new ControllerStateHolder(forces_, model.control->getStateSize());
     controller_states_handle_ = SimTK::Force::Custom(forces_, controller_states_);
   }
-  if (model.lifts) addCraneBodies(*model.lifts, matter_, hull_);
+  if (model.lifts) {
+    addCraneBodies(*model.lifts, matter_, hull_);
+    vessel_force_->setCranes(model.lifts->cranes);
+  }
   if (model.lifts && !model.lifts->lifts.empty()) {
     lifts_ = std::make_unique<LiftSystem>(*model.lifts, model.gravity, matter_, forces_, hull_,
                                           *vessel_force_);

@@ -54,9 +54,13 @@ SuspendedLoad craneLoad(double start, double duration) {
   return lift;
 }
 
+// the added mass of scenarios/heavy_lift.yaml, about G (surge, sway, heave, roll, pitch, yaw)
+const Vector6 kHeavyLiftAddedMass =
+    (Vector6() << 5.0e5, 1.0e7, 1.0e7, 1.6e8, 6.4e9, 6.4e9).finished();
+
 VesselModel craneBarge(const BoxBarge& box, const ShipCrane& crane, const SuspendedLoad& lift,
-                       bool damped) {
-  VesselModel model = box.model();
+                       bool damped, const Vector6& added_mass_G = Vector6::Zero()) {
+  VesselModel model = box.model(added_mass_G);
   if (damped) {  // near critical in heave, roll and pitch: the barge comes to rest
     model.damping.linear[kHeave] = std::sqrt(box.C33() * box.mass());
     model.damping.linear[kRoll] = 2.0 * std::sqrt(box.C44() * box.Ixx());
@@ -117,16 +121,16 @@ TEST(CraneLift, QuasiStaticHeelIsThatOfTheWeightAtTheBoomTip) {
   EXPECT_LT(expected.roll, degToRad(-5.0));  // the case is not trivial: port down
 }
 
-TEST(CraneLift, SlewingTheLoadedBoomThrough90DegMovesTheHeelAndTrimWithTheTip) {
-  // 150 t hanging from t = 0; the boom slews 0 -> 90 deg over [60, 120] s (its kinks blended
-  // over 5 s, lift_plan_blend.h). Before: tip (17.68, 7, 29.68), the barge trims bow down
-  // and heels to port; after: tip (0, 24.68, 29.68), no trim from the load and a larger heel.
-  // Each settled mean against the exact equilibrium with the load's weight at the tip and the
-  // crane's 40 t at its G; the windows span several swing periods (7 s), so the small swing
-  // left by the start and the slew averages out: 0.05 deg as the quasi-static test
+// 150 t hanging from t = 0; the boom slews 0 -> 90 deg over [60, 120] s (its kinks blended
+// over 5 s, lift_plan_blend.h). Before: tip (17.68, 7, 29.68), the barge trims bow down and
+// heels to port; after: tip (0, 24.68, 29.68), no trim from the load and a larger heel. Each
+// settled mean against the exact equilibrium with the load's weight at the tip and the
+// crane's 40 t at its G; the windows span several swing periods (7 s), so the small swing
+// left by the start and the slew averages out: 0.05 deg as the quasi-static test.
+void checkSlewThrough90Deg(const Vector6& added_mass_G) {
   const BoxBarge box;
   const ShipCrane crane = deckCrane(0.0, 90.0, 60.0, 60.0);
-  ShipSystem ship(craneBarge(box, crane, craneLoad(0.0, 0.0), true));
+  ShipSystem ship(craneBarge(box, crane, craneLoad(0.0, 0.0), true, added_mass_G));
   const auto expected = [&](double t) {
     return boxEquilibrium(
         box, {{crane.mass, crane.calcCentreOfGravity(t)}, {kLoadMass, crane.calcTip(t)}});
@@ -149,6 +153,17 @@ TEST(CraneLift, SlewingTheLoadedBoomThrough90DegMovesTheHeelAndTrimWithTheTip) {
   // the case is not trivial: the slew changes heel by degrees and trim by a clear margin
   EXPECT_LT(after.roll - before.roll, degToRad(-3.0));
   EXPECT_GT(before.pitch - after.pitch, degToRad(0.08));
+}
+
+TEST(CraneLift, SlewingTheLoadedBoomThrough90DegMovesTheHeelAndTrimWithTheTip) {
+  checkSlewThrough90Deg(Vector6::Zero());
+}
+
+TEST(CraneLift, SlewingWithAddedMassSettlesAtTheSameEquilibria) {
+  // the added mass changes no static equilibrium: the correction's composite holds the
+  // crane's 40 t at its G now (forces/vessel_force.h), so its weight makes no spurious load
+  // (it tilted the barge by about 0.1 deg and turned it slowly before)
+  checkSlewThrough90Deg(kHeavyLiftAddedMass);
 }
 
 // the linearised roll-pendulum system: the hull of mass M rolls about its G (inertia I,
