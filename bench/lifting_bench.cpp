@@ -9,8 +9,9 @@
 // at t = 270 s, mid-slew with the module hanging, repeated with the time nudged so that
 // nothing is cached; us_per_eval with and without the lift, and their difference
 // (extra_us_per_eval), what the extra bodies and forces cost per evaluation. (The run's
-// force_evaluations counter sums the integrator's realization counts across its restarts at
-// events, so it is not used here.) A benchmark only: no timing in unit tests.
+// force_evaluations counter counts each evaluation once since 2026-12-23; before, it summed
+// the integrator's running realization count at every restart.) A benchmark only: no timing
+// in unit tests.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

@@ -557,8 +557,11 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
           if (pausing && !pauseAt(integrator->updAdvancedState())) break;
           if (sampling) sampler->sampleInPlace(*integrator);
         } else {
-          result.steps += integrator->getNumStepsTaken();  // initialize() restarts the counts
+          // initialize() restarts the step count but not the realization count: reset both
+          // after taking them, so that each restart adds only its own segment's
+          result.steps += integrator->getNumStepsTaken();
           result.force_evaluations += integrator->getNumRealizations();
+          integrator->resetAllStatistics();
           SimTK::State at_event = integrator->getState();
           at_event = refold ? ship.applyCargoPlan(at_event) : ship.carryState(at_event);
           if (pausing && !pauseAt(at_event)) break;

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "tests/support/box_barge.h"
 #include "tests/support/constant_load.h"
@@ -242,6 +244,56 @@ TEST(Simulator, StopsCleanlyOnSinking) {
   const SimulationResult result = simulate(ship, options);
   EXPECT_EQ(result.stop_reason, StopReason::kSinking);
   EXPECT_NE(result.stop_message.find("sank"), std::string::npos);
+}
+
+// counts its own evaluations: the vessel force sums every load once per realization of the
+// state derivatives (forces/vessel_force.cpp), so this is the number of force evaluations
+class CountingLoad : public HullLoad {
+ public:
+  Vector6 calcLoad(const HullMotion&) const override {
+    ++count_;
+    return Vector6::Zero();
+  }
+  std::string name() const override { return "counting"; }
+  long getCount() const { return count_; }
+
+ private:
+  mutable long count_ = 0;
+};
+
+TEST(Simulator, ForceEvaluationsCountEachEvaluationOnceOverTheRestarts) {
+  // 20 items placed one by one: 20 events, each a restart of the integrator, whose
+  // realization count runs on over restarts (Simbody resets only its step count). The run's
+  // counter against an independent count of the force element's evaluations.
+  const testing::BoxBarge box;
+  VesselModel model = box.model();
+  std::vector<CargoItem> items;
+  for (int i = 0; i < 20; ++i) {
+    CargoItem item;
+    item.name = "c" + std::to_string(i);
+    item.properties.mass = 1.0e4;
+    item.properties.p_BG = Vector3(-40.0 + 4.0 * i, 2.0, 11.0);
+    item.properties.I_G_B = blockInertia(1.0e4, Vector3(4.0, 2.0, 2.0));
+    item.load = {1.0 + i, 0.0};
+    items.push_back(item);
+  }
+  model.cargo = std::make_shared<CargoPlan>(items, std::vector<BallastTank>{},
+                                            std::vector<BallastTransfer>{});
+  const auto counter = std::make_shared<CountingLoad>();
+  model.loads.push_back(counter);
+  ShipSystem ship(model);
+  SimulationOptions options;
+  options.initial_pose = box.equilibrium();
+  options.duration = 30.0;
+  options.output_interval = 0.5;
+  const SimulationResult result = simulate(ship, options);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  ASSERT_EQ(result.event_times.size(), 20u);
+  // the driver realizes each step's end state once more (its knot for the output rows and
+  // the stop checks), which the integrator's next step then finds cached: one evaluation per
+  // step besides the integrator's own. Before, every restart added the running total again.
+  EXPECT_EQ(result.force_evaluations + result.steps, counter->getCount());
+  EXPECT_GT(result.force_evaluations, 3 * result.steps);  // RK-Merson: 4 to 5 per step
 }
 
 TEST(Simulator, RejectsBadOptions) {
