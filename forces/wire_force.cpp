@@ -87,8 +87,7 @@ Vector3 WireLink::calcPickUpPoint(const HullMotion& hull) const {
   const HookPoint hook = calcHook(lift_, crane_, hull);
   // the static hanging length: with the stretch m g / k still to be taken in (lift_plan.h)
   // the wire is just taut and unloaded; after an instant hand-over it carries the weight
-  const double length =
-      lift_.wire_length->value(0.0) + lift_.mass * gravity_ / lift_.wire_stiffness;
+  const double length = lift_.calcWireLength(0.0) + lift_.mass * gravity_ / lift_.wire_stiffness;
   const double dx = lift_.pick_offset.x(), dy = lift_.pick_offset.y();
   const double below = std::sqrt(std::max(0.0, length * length - dx * dx - dy * dy));
   return hook.p_W + Vector3(dx, dy, -below);

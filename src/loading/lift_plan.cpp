@@ -52,6 +52,15 @@ Vector3 ShipCrane::calcCentreOfGravity(double t) const {
   return p_B_pedestal + cog_fraction * boom_length * calcBoomDirection(t);
 }
 
+void SuspendedLoad::prepareMotion() {
+  wire_motion.reset();
+  if (blend_time > 0.0) wire_motion = BlendedAngle(*wire_length, blend_time);
+}
+
+double SuspendedLoad::calcWireLength(double t) const {
+  return wire_motion ? wire_motion->value(t) : wire_length->value(t);
+}
+
 double SuspendedLoad::calcHoistShare(double t) const {
   if (t >= end()) return 1.0;  // first: an instant hand-over at start has taken it all
   if (t <= start) return 0.0;
@@ -59,14 +68,16 @@ double SuspendedLoad::calcHoistShare(double t) const {
 }
 
 double SuspendedLoad::calcUnstretchedLength(double t, double gravity) const {
-  return wire_length->value(t) + (1.0 - calcHoistShare(t)) * mass * gravity / wire_stiffness;
+  return calcWireLength(t) + (1.0 - calcHoistShare(t)) * mass * gravity / wire_stiffness;
 }
 
 double SuspendedLoad::calcUnstretchedLengthRate(double t, double gravity) const {
   // the share's rate exactly (right derivative at the kinks, as the run goes forward)
   const double share_rate = (t >= start && t < end() && duration > 0.0) ? 1.0 / duration : 0.0;
   const double hoisting =
-      (wire_length->value(t + kRateStep) - wire_length->value(t - kRateStep)) / (2 * kRateStep);
+      wire_motion ? wire_motion->calc(t).rate
+                  : (wire_length->value(t + kRateStep) - wire_length->value(t - kRateStep)) /
+                        (2 * kRateStep);
   return hoisting - share_rate * mass * gravity / wire_stiffness;
 }
 

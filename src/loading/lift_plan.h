@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@
 #include "src/loading/lift_plan_blend.h"
 
 namespace shipmotion {
+
+// s, the default blend time of a crane's angles and of a lift's wire length (README)
+constexpr double kDefaultBlendTime = 5.0;
 
 struct ShipCrane {
   std::string name;
@@ -69,6 +73,7 @@ struct SuspendedLoad {
   int crane = -1;                         // index into LiftPlan::cranes; -1 = a fixed hook ashore
   Vector3 p_W_hook = Vector3::Zero();     // m in W, the hook ashore (crane == -1)
   TimeFunctionPtr wire_length;            // m, unstretched length over time (hoisting), > 0
+  double blend_time = 0.0;                // s, >= 0: kinks of wire_length blended over it
   double wire_stiffness = 0.0;            // N/m, axial, > 0
   double wire_damping = 0.0;              // N s/m, axial, >= 0
   double start = 0.0;                     // s, the hand-over starts
@@ -77,13 +82,20 @@ struct SuspendedLoad {
   double load_drop = HUGE_VAL;            // s, the wire breaks; HUGE_VAL = never
   Vector3 pick_offset = Vector3::Zero();  // m in W, horizontal offset of the load from below
                                           // the hook when picked up (side lead); z unused
+  // the length the hoist follows (prepareMotion)
+  std::optional<BlendedAngle> wire_motion;
   double end() const { return start + duration; }
+  // builds wire_motion from wire_length and blend_time (lift_plan_blend.h: C2, with exact
+  // rates); without it (blend_time 0, or never called) the hoist follows wire_length as given
+  void prepareMotion();
+  // the hoist's wire length at t (m): wire_motion, else wire_length
+  double calcWireLength(double t) const;
   // share of the weight the hoist has taken in at t: 0 -> 1 over the hand-over
   double calcHoistShare(double t) const;
   // the wire's unstretched length at t including the stretch not yet taken in:
-  // wire_length(t) + (1 - share(t)) m g / k (m)
+  // calcWireLength(t) + (1 - share(t)) m g / k (m)
   double calcUnstretchedLength(double t, double gravity) const;
-  // its rate (m/s), by central difference
+  // its rate (m/s): exact when blended, else by central difference
   double calcUnstretchedLengthRate(double t, double gravity) const;
   bool isHeld(double t) const { return t < end(); }
   bool isDropped(double t) const { return t >= load_drop && load_drop < release; }

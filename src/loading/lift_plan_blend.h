@@ -8,6 +8,8 @@
 // hanging load needs: the integrator sees no impulse at the kinks. Outside the blends the
 // angle is the given one exactly; a ramp reaches its end value w / 2 after its end time.
 // Harmonic terms are smooth and kept as they are. w = 0 keeps the function unblended.
+// The hoist's wire length is blended the same way (SuspendedLoad::wire_motion, in m): a
+// hanging load follows the wire's length, so a kink there is an acceleration step too.
 #pragma once
 
 #include <optional>
@@ -24,7 +26,7 @@ class BlendedAngle {
   BlendedAngle(const TimeFunction& f, double blend_time);
 
   struct Sample {
-    double value = 0.0, rate = 0.0, acceleration = 0.0;  // rad, rad/s, rad/s^2
+    double value = 0.0, rate = 0.0, acceleration = 0.0;  // rad, rad/s, rad/s^2 (or m, m/s...)
   };
   // aborts when default-constructed (an internal invariant: ShipCrane::prepareMotion first)
   Sample calc(double t) const;

@@ -46,6 +46,12 @@ std::shared_ptr<const LiftPlan> buildLiftPlan(const Scenario& scenario) {
     lift.release = spec.release;
     lift.pick_offset = spec.pick_offset;
     if (spec.load_drop) lift.load_drop = *spec.load_drop;
+    // the wire's kinks blended as its crane's angles; on the quay as a crane's default
+    lift.blend_time = spec.blend_time ? *spec.blend_time
+                      : lift.crane >= 0
+                          ? scenario.cranes[static_cast<size_t>(lift.crane)].blend_time
+                          : kDefaultBlendTime;
+    lift.prepareMotion();
     plan->lifts.push_back(lift);
   }
   if (plan->empty()) return nullptr;

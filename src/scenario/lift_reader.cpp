@@ -4,6 +4,7 @@
 #include <string>
 
 #include "src/core/output_files.h"
+#include "src/loading/lift_plan.h"
 #include "src/scenario/input_checks.h"
 #include "src/scenario/section_readers.h"
 #include "src/scenario/time_function_input.h"
@@ -70,7 +71,7 @@ CraneSpec readCrane(const InputNode& node, const HullSpec& hull) {
   fraction.hi = 1.0;
   c.cog_fraction = rangedNumberOr(node, "cog_fraction", fraction, 0.5);
   c.capacity = rangedNumberOr(node, "capacity", nonNegative("kg; 0 = not stated"), 0.0);
-  c.blend_time = rangedNumberOr(node, "blend_time", positive("s"), 5.0);
+  c.blend_time = rangedNumberOr(node, "blend_time", positive("s"), kDefaultBlendTime);
   return c;
 }
 
@@ -79,7 +80,8 @@ CraneSpec readCrane(const InputNode& node, const HullSpec& hull) {
 LiftSpec readLift(const InputNode& node) {
   node.requireMap("{crane, wire_length, wire_stiffness, start, duration, release, ...}");
   node.checkKeys({"crane", "hook", "wire_length", "wire_stiffness", "wire_damping", "start",
-                  "duration", "release", "pick_offset", "allow_overload", "load_drop"});
+                  "duration", "release", "pick_offset", "allow_overload", "load_drop",
+                  "blend_time"});
   LiftSpec l;
   const InputNode crane = node.child("crane", "'quay' or the name of a crane in cranes");
   l.crane = crane.asString();
@@ -109,6 +111,12 @@ LiftSpec readLift(const InputNode& node) {
   if (!(shortest > 0.0))
     length.fail("the wire must be longer than 0 m until release, but its length falls to " +
                 formatNumber(shortest) + " m");
+  if (node.has("blend_time"))
+    l.blend_time = rangedNumber(node, "blend_time", nonNegative("s; 0 = as given"));
+  if (!(l.blend_time && *l.blend_time == 0.0) && !decompose(*l.wire_length))
+    length.fail(
+        "a blended wire length must be a constant, ramp, table, sine or their sum; set "
+        "lift.blend_time: 0 to use it as given");
   if (const auto offset = node.optionalChild("pick_offset")) {
     const std::vector<double> d = offset->asDoubles(2, "[dx, dy] m in W");
     l.pick_offset = Vector3(d[0], d[1], 0.0);

@@ -106,6 +106,7 @@ struct LiftSpec {
   Vector3 pick_offset = Vector3::Zero();  // m in W, [dx, dy, 0] from below the hook
   bool allow_overload = false;            // a load above the crane's capacity
   std::optional<double> load_drop;        // s, the wire breaks (the load falls away)
+  std::optional<double> blend_time;       // s, wire_length's kinks blended; none: the crane's
 };
 
 // cranes[i]: a ship's crane (issue 12; README "cranes[i]")

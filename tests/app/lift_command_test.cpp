@@ -209,6 +209,8 @@ const BadCommandLift kBadCommandLifts[] = {
     {"NegativeStiffness", "wire_stiffness: 5.0e7, start: 1.0", "wire_stiffness: -1.0, start: 1.0",
      "cargo[1].lift.wire_stiffness = -1.0"},
     {"DropAfterRelease", "load_drop: 4.0", "load_drop: 120.0", "cargo[0].lift.load_drop = 120.0"},
+    {"NegativeWireBlendTime", "load_drop: 4.0", "load_drop: 4.0, blend_time: -2",
+     "cargo[0].lift.blend_time = -2"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, LiftCommandBadInput, ::testing::ValuesIn(kBadCommandLifts),

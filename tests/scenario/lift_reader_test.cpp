@@ -102,6 +102,32 @@ TEST(LiftReader, QuayHookAndHoistingTimeFunction) {
   EXPECT_EQ(buildLiftPlan(s)->lifts.at(0).crane, -1);
 }
 
+TEST(LiftReader, WireLengthIsBlendedOverTheCranesBlendTimeUnlessGiven) {
+  // the issue's example has no blend_time: the crane's default 5 s blends the wire too; a
+  // hoist 12 -> 8 m over [40, 50] s then starts 2.5 s early and is as given between and
+  // after the blends (each kink's blend spans +-2.5 s)
+  const std::string hoist =
+      "{crane: deck_crane, wire_length: {type: ramp, start: 40, duration: 10, from: 12, to: 8}";
+  const Scenario s = readScenarioFromString(
+      replaced(kIssueExample, "{crane: deck_crane, wire_length: 12.0", hoist), "case.yaml");
+  EXPECT_FALSE(s.cargo[0].lift->blend_time);
+  const SuspendedLoad lift = buildLiftPlan(s)->lifts.at(0);
+  EXPECT_EQ(lift.blend_time, kDefaultBlendTime);
+  EXPECT_EQ(lift.calcWireLength(37.5), 12.0);
+  EXPECT_GT(lift.calcWireLength(40.0), 12.0 - 0.4 * 2.5 / 2);  // blended: above the kink
+  EXPECT_LT(lift.calcWireLength(40.0), 12.0);
+  EXPECT_NEAR(lift.calcWireLength(45.0), 10.0, 1e-12);  // between the blends: as given
+  EXPECT_NEAR(lift.calcWireLength(52.5), 8.0, 1e-12);
+  // an explicit 0 keeps the given length, kink and all
+  const Scenario plain = readScenarioFromString(
+      replaced(kIssueExample, "{crane: deck_crane, wire_length: 12.0", hoist + ", blend_time: 0"),
+      "case.yaml");
+  const SuspendedLoad given = buildLiftPlan(plain)->lifts.at(0);
+  EXPECT_EQ(given.blend_time, 0.0);
+  EXPECT_EQ(given.calcWireLength(40.0), 12.0);
+  EXPECT_NEAR(given.calcWireLength(41.0), 11.6, 1e-12);
+}
+
 struct BadLift {
   const char* name;
   const char* from;
@@ -136,6 +162,10 @@ const BadLift kBadLifts[] = {
      "wire_stiffness: 5.0e7",
      "wire_stiffness: -5.0e7",
      {"cargo[0].lift.wire_stiffness = -5.0e7", "> 0"}},
+    {"NegativeWireBlendTime",
+     "wire_length: 12.0",
+     "wire_length: 12.0, blend_time: -1",
+     {"case.yaml:", "cargo[0].lift.blend_time = -1", ">= 0"}},
     {"UnknownCrane",
      "crane: deck_crane",
      "crane: jib",

@@ -4,6 +4,7 @@
 // the landing, against closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -127,6 +128,39 @@ TEST(LiftSystem, TensionAtRestIsTheWeightAfterHoisting) {
       EXPECT_NEAR(row.wires[0].tension, 0.0, 1e-6);  // rounding of d - L, d ~ 12 m
     }
   }
+}
+
+TEST(LiftSystem, BlendedHoistTensionPeaksAtTheClosedFormOfItsAcceleration) {
+  // hoisted 12 -> 10 m over [20, 30] s (dv = 0.2 m/s at each kink), the kinks blended over
+  // w = 5 s: the load follows the wire with the acceleration dv K(t - t_k), whose peak is
+  // a_max = 2 dv / w = 0.08 m/s^2 at the kink (lift_plan_blend.h), up at 20 s and down at
+  // 30 s, so the tension peaks at m (g + a_max) and dips to m (g - a_max). The wire's own
+  // dynamics add, at most, its damping of the strain rate, c (m / k) |a'|_max =
+  // m a'_max sqrt(m / k) (413 N, c = sqrt(k m), a'_max = 2 pi dv / w^2), and the axial
+  // inertia m a''_max / omega^2 (28 N): 0.05 m a_max = 600 N covers both. Unblended, the
+  // kink is a velocity step that rings the axial mode at k dv / omega = 548 kN.
+  QuayLift quay;
+  quay.lift.wire_length = makeRamp(20.0, 10.0, 12.0, 10.0);
+  quay.lift.wire_damping = std::sqrt(kStiffness * kLoadMass);
+  quay.lift.blend_time = 5.0;
+  quay.lift.prepareMotion();
+  const SimulationResult result = quay.run(55.0, 0.01);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  const double g = quay.box.g, weight = kLoadMass * g;
+  const double a_max = 2.0 * 0.2 / 5.0;
+  double peak = 0.0, dip = HUGE_VAL;
+  for (const OutputRow& row : result.rows) {
+    if (row.time < 17.0) continue;  // after the hand-over's own small bounce (ends at 15 s)
+    peak = std::max(peak, row.wires[0].tension);
+    dip = std::min(dip, row.wires[0].tension);
+  }
+  const double tolerance = 0.05 * kLoadMass * a_max;
+  EXPECT_NEAR(peak, kLoadMass * (g + a_max), tolerance);
+  EXPECT_NEAR(dip, kLoadMass * (g - a_max), tolerance);
+  // at rest after the hoist: the static tension, the load m g / k below the 10 m wire
+  const OutputRow& last = result.rows.back();
+  EXPECT_NEAR(last.wires[0].tension, weight, 1e-6 * weight);
+  EXPECT_NEAR(last.wires[0].p_W_load.z(), 30.0 - 10.0 - weight / kStiffness, 1e-8);
 }
 
 TEST(LiftSystem, SlackWireCarriesNoForceAndTheLoadFallsFreely) {
