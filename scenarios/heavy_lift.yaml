@@ -25,11 +25,35 @@ vessel:
   radii_of_gyration: [7.0, 25.0, 25.0]
   added_mass: {surge: 5.0e5, sway: 1.0e7, heave: 1.0e7, roll: 1.6e8, pitch: 6.4e9, yaw: 6.4e9}
   damping:
-    # the linear surge, sway and yaw damping stands in for the moorings until they come
-    linear: {surge: 2.0e5, sway: 2.0e6, heave: 2.0e6, pitch: 1.0e9, yaw: 1.0e9}
+    linear: {heave: 2.0e6, pitch: 1.0e9, yaw: 1.0e8}
     roll_damping_ratio: 0.1
-# moorings: lines from fairleads to the quay's bollards and fenders go here (the mooring
-# engineer's keys, added by the lead after that work is merged)
+# Moored port side to the quay as in quay_loading.yaml (README "moorings[i]", "fenders[i]"):
+# the quay's face 10 m from the centreline (the hull's side), six lines from fairleads on the
+# deck edge to bollards 5.2 m above the water (level with the deck edge at the start, draft
+# 4.79 m; the module sinks the barge 0.1 m), each pretensioned to 50 kN, which pulls the
+# barge against the two fenders with 188 kN (2 x 50 kN x (15/25 + 7/25 + 1)); the fender
+# faces are set 0.094 m into the hull's side, where each takes half of that, so the barge
+# starts at rest in surge, sway and yaw. Lines and fenders act at the deck edge, one height:
+# their pull and push make no heeling couple. The lines hold the barge where the linear
+# surge, sway and yaw damping held it before.
+moorings:
+  - {name: bow_line, fairlead: [48.0, 10.0, 10.0], anchor: [68.0, 25.0, 5.2], pretension: 5.0e4,
+     table: [[0.5, 1.0e5], [1.0, 3.0e5], [1.5, 6.0e5]], damping: 5.0e4}
+  - {name: stern_line, fairlead: [-48.0, 10.0, 10.0], anchor: [-68.0, 25.0, 5.2], pretension: 5.0e4,
+     table: [[0.5, 1.0e5], [1.0, 3.0e5], [1.5, 6.0e5]], damping: 5.0e4}
+  - {name: fwd_spring, fairlead: [10.0, 10.0, 10.0], anchor: [-14.0, 17.0, 5.2], pretension: 5.0e4,
+     stiffness: 4.0e5, damping: 5.0e4}
+  - {name: aft_spring, fairlead: [-10.0, 10.0, 10.0], anchor: [14.0, 17.0, 5.2], pretension: 5.0e4,
+     stiffness: 4.0e5, damping: 5.0e4}
+  - {name: fwd_breast, fairlead: [30.0, 10.0, 10.0], anchor: [30.0, 25.0, 5.2], pretension: 5.0e4,
+     stiffness: 3.0e5, damping: 5.0e4}
+  - {name: aft_breast, fairlead: [-30.0, 10.0, 10.0], anchor: [-30.0, 25.0, 5.2], pretension: 5.0e4,
+     stiffness: 3.0e5, damping: 5.0e4}
+fenders:
+  - {name: fwd_fender, position: [25.0, 9.906, 5.2], normal: [0.0, -1.0, 0.0],
+     hull_point: [25.0, 10.0, 10.0], table: [[0.1, 1.0e5], [0.3, 5.0e5], [0.5, 1.5e6]], friction: 0.1}
+  - {name: aft_fender, position: [-25.0, 9.906, 5.2], normal: [0.0, -1.0, 0.0],
+     hull_point: [-25.0, 10.0, 10.0], table: [[0.1, 1.0e5], [0.3, 5.0e5], [0.5, 1.5e6]], friction: 0.1}
 cranes:
   - name: deck_crane
     pedestal: [0.0, 6.0, 10.0]         # m in B: on deck, 4 m inboard of the port side

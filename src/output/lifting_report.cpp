@@ -6,6 +6,7 @@
 #include <string>
 
 #include "src/output/report_format.h"
+#include "src/output/row_motion.h"
 #include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
 
@@ -89,11 +90,12 @@ std::optional<ReportSection> makeLiftingSection(const RunRecord& run) {
   const auto& lifts = run.model.vessel.lifts;
   if (!lifts || lifts->lifts.empty()) return std::nullopt;
   const std::vector<OutputRow>& rows = run.result.rows;
-  ReportPlot heel{"Heel and trim during the lift",
-                  "time (s)",
-                  "angle (deg)",
-                  {series(rows, "heel", [](const OutputRow& r) { return radToDeg(r.eta[3]); }),
-                   series(rows, "trim", [](const OutputRow& r) { return radToDeg(r.eta[4]); })}};
+  ReportPlot heel{
+      "Heel and trim during the lift",
+      "time (s)",
+      "angle (deg)",
+      {series(rows, "heel", [](const OutputRow& r) { return radToDeg(r.eta[kRoll]); }),
+       series(rows, "trim", [](const OutputRow& r) { return radToDeg(r.eta[kPitch]); })}};
   ReportPlot swing{"Swing of the loads (wire from the vertical)", "time (s)", "swing (deg)", {}};
   ReportPlot tension{"Wire tension", "time (s)", "tension (kN)", {}};
   for (size_t i = 0; i < lifts->lifts.size(); ++i) {
@@ -107,6 +109,24 @@ std::optional<ReportSection> makeLiftingSection(const RunRecord& run) {
         series(rows, name, [&](const OutputRow& r) { return wire(r).tension / 1000.0; }));
   }
   std::vector<ReportBlock> blocks = {heel, swing, tension};
+  const auto& lines = run.model.vessel.mooring_lines;
+  if (!lines.empty()) {  // the lines that hold the vessel at the quay while it lifts
+    ReportPlot moorings{"Mooring line tensions", "time (s)", "tension (kN)", {}};
+    for (const auto& line : lines) {
+      moorings.series.push_back(series(rows, line->name(), [&](const OutputRow& r) {
+        return line->calcReading(rowMotion(r)).tension / 1000.0;
+      }));
+    }
+    ReportPlot offset{
+        "Surge, sway and yaw at the quay",
+        "time (s)",
+        "offset (m), yaw (deg)",
+        {series(rows, "surge (m)", [](const OutputRow& r) { return r.eta[kSurge]; }),
+         series(rows, "sway (m)", [](const OutputRow& r) { return r.eta[kSway]; }),
+         series(rows, "yaw (deg)", [](const OutputRow& r) { return radToDeg(r.eta[kYaw]); })}};
+    blocks.push_back(moorings);
+    blocks.push_back(offset);
+  }
   std::vector<LiftingCriteria> criteria;
   try {
     criteria = evaluateScenarioLifts(run.scenario, *run.model.vessel.mesh, *run.model.plan,

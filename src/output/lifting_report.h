@@ -27,7 +27,8 @@ std::vector<LiftingCriteria> evaluateScenarioLifts(const Scenario& scenario, con
 //   criteria: [{name, value, required, pass}]}]
 JsonValue makeLiftingJson(const std::vector<LiftingCriteria>& lifts);
 
-// plots of heel, swing and wire tension against time and the criteria table; nullopt for a
+// plots of heel, swing, wire tension (and, when moored, line tensions and the surge, sway and
+// yaw at the quay) against time and the criteria table; nullopt for a
 // run without lifts
 std::optional<ReportSection> makeLiftingSection(const RunRecord& run);
 

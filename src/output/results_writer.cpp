@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "src/output/row_motion.h"
+
 namespace shipmotion {
 
 namespace {
@@ -14,16 +16,6 @@ std::string columnWord(const std::string& name) {
     word += plain ? c : '_';
   }
   return word;
-}
-
-// the hull's motion of a row, for the loads read back from it (mooring lines, fenders)
-HullMotion rowMotion(const OutputRow& row) {
-  HullMotion motion;
-  motion.time = row.time;
-  motion.R_WB = toEigen(rotationFromRollPitchYaw(row.eta[3], row.eta[4], row.eta[5]));
-  motion.p_WBo = row.eta.head<3>();
-  motion.nu = row.nu;
-  return motion;
 }
 
 }  // namespace
