@@ -3,6 +3,7 @@
 #include <cctype>
 #include <utility>
 
+#include "src/simulation/row_motion.h"
 #include "src/simulation/simulator.h"
 
 namespace shipmotion {
@@ -10,16 +11,6 @@ namespace shipmotion {
 namespace {
 
 using Value = std::function<double(const OutputRow&)>;
-
-// the hull's motion of a row, for the loads read back from it (mooring lines, fenders)
-HullMotion rowMotion(const OutputRow& row) {
-  HullMotion motion;
-  motion.time = row.time;
-  motion.R_WB = toEigen(rotationFromRollPitchYaw(row.eta[3], row.eta[4], row.eta[5]));
-  motion.p_WBo = row.eta.head<3>();
-  motion.nu = row.nu;
-  return motion;
-}
 
 WireReading wireOf(const OutputRow& row, size_t i) {
   return i < row.wires.size() ? row.wires[i] : WireReading();
