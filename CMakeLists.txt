@@ -30,6 +30,7 @@ option(SHIPMOTION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(SHIPMOTION_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(SHIPMOTION_FUZZ "Build the libFuzzer target for the scenario reader (needs clang)" OFF)
 option(SHIPMOTION_TSAN "Build with ThreadSanitizer (scripts/test.sh runs parallel sweeps with it)" OFF)
+option(SHIPMOTION_PCH "Precompile the Simbody, Eigen and GoogleTest headers (faster clean builds; CI and the sanitizer passes of scripts/test.sh turn it on)" OFF)
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -83,6 +84,18 @@ foreach(layer IN LISTS SHIPMOTION_LAYERS)
   endif()
   set(previous_layer ${layer})
 endforeach()
+# SHIPMOTION_PCH: one precompiled header for the library's layers (compiled with -fPIC) and
+# one for the tests (-fPIE: GCC refuses a header precompiled with the other setting). The
+# default build does without, so that it still catches a file that misses an include.
+if(SHIPMOTION_PCH)
+  set(SHIPMOTION_PCH_HEADERS <Simbody.h> <Eigen/Dense>)
+  target_precompile_headers(shipmotion_core PRIVATE ${SHIPMOTION_PCH_HEADERS})
+  foreach(layer IN LISTS SHIPMOTION_LAYERS)
+    if(NOT layer STREQUAL "core")
+      target_precompile_headers(shipmotion_${layer} REUSE_FROM shipmotion_core)
+    endif()
+  endforeach()
+endif()
 # the report's JavaScript and CSS (third_party/, src/output/*.js), compiled into the output layer
 include(cmake/report_assets.cmake)
 # the source tree (where the demo finds its scenario) for the command alone, so that no other

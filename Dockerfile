@@ -9,7 +9,7 @@ ARG DEBIAN_FRONTEND=noninteractive
 # the same list as scripts/setup.sh's `packages` (keep the two in step)
 RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends \
-      build-essential cmake libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
+      build-essential cmake ninja-build libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
       libbenchmark-dev chromium libnetcdf-dev pkg-config \
       nlohmann-json3-dev libcli11-dev libboost-dev pybind11-dev python3-dev python3-numpy \
       python3-pytest python3-matplotlib ccache \

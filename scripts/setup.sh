@@ -9,7 +9,7 @@ set -euo pipefail
 SHIPMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$SHIPMOTION_ROOT/build}"
 
-packages=(build-essential cmake libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
+packages=(build-essential cmake ninja-build libsimbody-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
           libbenchmark-dev chromium libnetcdf-dev pkg-config
           nlohmann-json3-dev libcli11-dev libboost-dev pybind11-dev python3-dev python3-numpy
           python3-pytest python3-matplotlib)
@@ -28,6 +28,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
+# a new build directory uses Ninja: it compiles a layer's files while the layers below it
+# are still compiling (the Makefile generator waits for each library), so both cores stay
+# busy; an existing build directory keeps the generator it was made with
+generator=()
+[ -f "$BUILD_DIR/CMakeCache.txt" ] || generator=(-G Ninja)
 # shellcheck disable=SC2086
-cmake -S "$SHIPMOTION_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} >/dev/null
+cmake -S "$SHIPMOTION_ROOT" -B "$BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j "$jobs" ${BUILD_TARGET:+--target "$BUILD_TARGET"}

@@ -25,6 +25,15 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
   target_link_libraries(${test_name} PRIVATE shipmotion GTest::gtest GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
       SHIPMOTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  # SHIPMOTION_PCH: the first test precompiles the headers, the others reuse them
+  if(SHIPMOTION_PCH)
+    if(NOT SHIPMOTION_TEST_PCH_TARGET)
+      set(SHIPMOTION_TEST_PCH_TARGET ${test_name})
+      target_precompile_headers(${test_name} PRIVATE <gtest/gtest.h> ${SHIPMOTION_PCH_HEADERS})
+    else()
+      target_precompile_headers(${test_name} REUSE_FROM ${SHIPMOTION_TEST_PCH_TARGET})
+    endif()
+  endif()
   gtest_discover_tests(${test_name}
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
       PROPERTIES LABELS "${label}" SKIP_REGULAR_EXPRESSION "${SHIPMOTION_SKIP_REGEX}"
