@@ -6,9 +6,9 @@
 #include <string>
 
 #include "src/output/report_format.h"
-#include "src/simulation/row_motion.h"
 #include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
+#include "src/simulation/row_motion.h"
 
 namespace shipmotion {
 
