@@ -15,7 +15,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -26,12 +25,8 @@
 namespace shipmotion {
 namespace {
 
-// the scenario next to this source's folder
-std::string scenarioPath() {
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "scenarios" /
-          "heavy_lift.yaml")
-      .string();
-}
+// the scenario in the source tree (__FILE__ would depend on where the build compiles it from)
+std::string scenarioPath() { return SHIPMOTION_SOURCE_DIR "/scenarios/heavy_lift.yaml"; }
 
 struct Case {
   ScenarioModel model;
