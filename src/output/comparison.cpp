@@ -134,31 +134,35 @@ void addMetrics(ComparisonResult& result, const ModelRun& run) {
                  {"last_50_percent", 0.5 * t_end, t_end},
                  {"whole_run", 0.0, t_end}};
   for (int c = 0; c < kComparedChannels; ++c) {
-    for (const auto& window : windows) {
-      ErrorMetric metric;
-      metric.model = run.name;
-      metric.channel = std::string(kChannelNames[c]) + "_" + kChannelUnits[c];
-      metric.window = window.name;
-      metric.t_start = window.from;
-      metric.t_end = window.to;
-      double sum = 0.0;
-      int count = 0;
-      for (size_t i = 0; i < result.time.size(); ++i) {
-        if (result.time[i] < window.from - 1e-9 || result.time[i] > window.to + 1e-9) continue;
-        const double sim = toOutputUnit(c, result.simulation[i][c]);
-        const double diff = toOutputUnit(c, run.motion[i][c]) - sim;
-        metric.max_abs = std::max(metric.max_abs, std::abs(diff));
-        metric.sim_max_abs = std::max(metric.sim_max_abs, std::abs(sim));
-        sum += diff * diff;
-        ++count;
-      }
-      metric.rms = count > 0 ? std::sqrt(sum / count) : 0.0;
-      result.metrics.push_back(metric);
-    }
+    for (const auto& window : windows)
+      result.metrics.push_back(measureError(result, run, c, window.name, window.from, window.to));
   }
 }
 
 }  // namespace
+
+ErrorMetric measureError(const ComparisonResult& result, const ModelRun& run, int channel,
+                         const std::string& window, double from, double to) {
+  ErrorMetric metric;
+  metric.model = run.name;
+  metric.channel = std::string(kChannelNames[channel]) + "_" + kChannelUnits[channel];
+  metric.window = window;
+  metric.t_start = from;
+  metric.t_end = to;
+  double sum = 0.0;
+  int count = 0;
+  for (size_t i = 0; i < result.time.size(); ++i) {
+    if (result.time[i] < from - 1e-9 || result.time[i] > to + 1e-9) continue;
+    const double sim = toOutputUnit(channel, result.simulation[i][channel]);
+    const double diff = toOutputUnit(channel, run.motion[i][channel]) - sim;
+    metric.max_abs = std::max(metric.max_abs, std::abs(diff));
+    metric.sim_max_abs = std::max(metric.sim_max_abs, std::abs(sim));
+    sum += diff * diff;
+    ++count;
+  }
+  metric.rms = count > 0 ? std::sqrt(sum / count) : 0.0;
+  return metric;
+}
 
 PaperModelInput makePaperModelInput(const Scenario& scenario, const ScenarioModel& model) {
   const VesselSpec& vessel = scenario.vessel;

@@ -102,6 +102,11 @@ struct ComparisonResult {
   std::optional<ControlComparison> control;  // with controllers (addControlComparison)
 };
 
+// the error of one model run against the simulation in one channel (0 roll, 1 pitch, 2 heave)
+// over the rows with from <= t <= to (1e-9 s of slack), in the output units (deg, m)
+ErrorMetric measureError(const ComparisonResult& result, const ModelRun& run, int channel,
+                         const std::string& window, double from, double to);
+
 // inputs of model A and B for the scenario (throw std::invalid_argument when a model does
 // not apply, e.g. a loading condition with GM_T <= 0 for model B).
 PaperModelInput makePaperModelInput(const Scenario& scenario, const ScenarioModel& model);

@@ -99,29 +99,9 @@ std::vector<Vector3> calcDrift(const std::vector<OutputRow>& rows, double window
 
 // max |model - sim|, RMS and max |sim| per channel over [from, end]
 void addSteadyMetrics(ComparisonResult& result, const ModelRun& run, double from) {
-  const char* const names[kComparedChannels] = {"roll_deg", "pitch_deg", "heave_m"};
-  for (int c = 0; c < kComparedChannels; ++c) {
-    ErrorMetric metric;
-    metric.model = run.name;
-    metric.channel = names[c];
-    metric.window = "steady_state";
-    metric.t_start = from;
-    metric.t_end = result.time.back();
-    const auto unit = [c](double v) { return c < 2 ? radToDeg(v) : v; };
-    double sum = 0.0;
-    int count = 0;
-    for (std::size_t i = 0; i < result.time.size(); ++i) {
-      if (result.time[i] < from - 1e-9) continue;
-      const double sim = unit(result.simulation[i][c]);
-      const double diff = unit(run.motion[i][c]) - sim;
-      metric.max_abs = std::max(metric.max_abs, std::abs(diff));
-      metric.sim_max_abs = std::max(metric.sim_max_abs, std::abs(sim));
-      sum += diff * diff;
-      ++count;
-    }
-    metric.rms = count > 0 ? std::sqrt(sum / count) : 0.0;
-    result.metrics.push_back(metric);
-  }
+  for (int c = 0; c < kComparedChannels; ++c)
+    result.metrics.push_back(
+        measureError(result, run, c, "steady_state", from, result.time.back()));
 }
 
 }  // namespace
