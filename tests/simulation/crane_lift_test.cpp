@@ -166,6 +166,52 @@ TEST(CraneLift, SlewingWithAddedMassSettlesAtTheSameEquilibria) {
   checkSlewThrough90Deg(kHeavyLiftAddedMass);
 }
 
+// Slewing moves the crane's 40 t across the deck; nothing outside pushes the barge sideways
+// (gravity and buoyancy are vertical, no damping, no lines), so the horizontal momentum of the
+// hull, its added mass and the crane is conserved from rest:
+//   (M + A_ii) x_G,hull + m_c x_G,crane = const   (i = surge, sway; positions in W)
+// The added-mass force needs the hull's acceleration, which the correction estimates from the
+// loads and the crane's force m_c (g - a_r - 2 w x v_r) (forces/vessel_force.h): a wrong
+// relative-motion term moves the hull by the wrong amount. Neglected: the heel's tilt of the
+// body-frame added mass (cos of a roll below 2 deg: 6e-4) and the yaw the slew gives
+// (0.05 deg), so 1 % of the crane's own shift is a wide bound.
+TEST(CraneLift, SlewingConservesTheHorizontalMomentumWithTheAddedMass) {
+  const BoxBarge box;
+  const ShipCrane crane = deckCrane(0.0, 90.0, 10.0, 20.0);
+  auto plan = std::make_shared<LiftPlan>();
+  plan->cranes.push_back(crane);
+  const Vector6 added_mass_G = (Vector6() << 5.0e6, 1.0e7, 0.0, 0.0, 0.0, 0.0).finished();
+  VesselModel model = box.model(added_mass_G);
+  model.lifts = plan;
+  ShipSystem ship(model);
+  SimulationOptions options;
+  options.initial_pose.p_WBo =
+      Vector3(0.0, 0.0, -(box.mass() + crane.mass) / (box.rho * box.L * box.B));
+  options.duration = 60.0;
+  options.output_interval = 0.5;
+  const SimulationResult result = simulate(ship, options);
+  ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
+  const auto momentumPosition = [&](const OutputRow& row) {
+    const Matrix3 R_WB =
+        toEigen(rotationFromRollPitchYaw(row.eta[kRoll], row.eta[kPitch], row.eta[kYaw]));
+    const Vector3 hull_G = row.eta.head<3>() + R_WB * Vector3(0.0, 0.0, box.KG);
+    const Vector3 crane_G = row.eta.head<3>() + R_WB * crane.calcCentreOfGravity(row.time);
+    return Vector3((box.mass() + added_mass_G[kSurge]) * hull_G.x() + crane.mass * crane_G.x(),
+                   (box.mass() + added_mass_G[kSway]) * hull_G.y() + crane.mass * crane_G.y(), 0.0);
+  };
+  // the crane's G moves 25 * 0.5 * cos 45 deg = 8.84 m aft and as far to port, in B
+  const Vector3 shift = crane.calcCentreOfGravity(60.0) - crane.calcCentreOfGravity(0.0);
+  ASSERT_GT(shift.y(), 8.0);
+  ASSERT_LT(shift.x(), -8.0);
+  // a hull that did not move would drift by the crane's whole m_c * shift: the bound is 1 % of it
+  const Vector3 start = momentumPosition(result.rows.front());
+  for (const OutputRow& row : result.rows) {
+    const Vector3 drift = momentumPosition(row) - start;
+    EXPECT_LT(std::abs(drift.x()), 0.01 * crane.mass * std::abs(shift.x())) << "t = " << row.time;
+    EXPECT_LT(std::abs(drift.y()), 0.01 * crane.mass * shift.y()) << "t = " << row.time;
+  }
+}
+
 // the linearised roll-pendulum system: the hull of mass M rolls about its G (inertia I,
 // hydrostatic stiffness C = rho g V GM with V = (M + m) / rho and GM of the hull's own G),
 // sways freely, and carries at the tip, h above G on the centreline, a load m on a wire of
