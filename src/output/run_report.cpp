@@ -1,8 +1,11 @@
 #include "src/output/run_report.h"
 
+#include <cmath>
 #include <string>
 
 #include "src/core/conventions.h"
+#include "src/core/json.h"
+#include "src/core/output_files.h"
 #include "src/output/lifting_report.h"
 #include "src/output/motion_plots.h"
 #include "src/output/report_format.h"
@@ -11,6 +14,27 @@
 namespace shipmotion {
 
 namespace {
+
+// a time function echoed as written (its one-line JSON) as a reader writes it: ", " and ": "
+// between items, whole numbers without a fraction ({"type": "ramp", "start": 20, ...})
+std::string readableInput(const Json& value) {
+  if (value.is_object() || value.is_array()) {
+    std::string out = value.is_object() ? "{" : "[";
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      if (it != value.begin()) out += ", ";
+      if (value.is_object()) out += dumpJsonLine(it.key()) + ": ";
+      out += readableInput(*it);
+    }
+    return out + (value.is_object() ? "}" : "]");
+  }
+  if (value.is_number_float()) {
+    const double x = value.get<double>();
+    if (std::isfinite(x) && x == std::floor(x) && std::abs(x) < 1e15)
+      return std::to_string(static_cast<long long>(x));
+    return formatCsvNumber(x);
+  }
+  return dumpJsonLine(value);
+}
 
 ReportSection resultSection(const RunRecord& run) {
   const SimulationResult& result = run.result;
@@ -57,7 +81,8 @@ ReportSection scenarioSection(const RunRecord& run) {
   if (!cargo.rows.empty()) blocks.push_back(cargo);
   if (!scenario.loads.empty()) {
     ReportTable loads{{"load", "value (as written)"}, {}};
-    for (const LoadSpec& l : scenario.loads) loads.rows.push_back({l.name, l.value_input});
+    for (const LoadSpec& l : scenario.loads)
+      loads.rows.push_back({l.name, readableInput(Json::parse(l.value_input))});
     blocks.push_back(loads);
   }
   return {"Scenario", blocks};

@@ -99,6 +99,10 @@ TEST(RunSentence, TheReportOfARunStatesItsFacts) {
   const double heel = std::stod(sentence.substr(at));
   EXPECT_GE(heel, max_heel - 0.0005) << sentence;
   EXPECT_LE(heel, max_heel + 0.05) << sentence;
+  // the load's time function echoed as the scenario writes it
+  EXPECT_NE(report.find("{&quot;type&quot;: &quot;ramp&quot;, &quot;start&quot;: 20, "
+                        "&quot;duration&quot;: 5, &quot;to&quot;: 1000000}"),
+            std::string::npos);
   // every table of the report: numbers as report_format.h prints them, units in the headings
   for (const std::string& bad : ::shipmotion::testing::checkReportNumbers(report))
     ADD_FAILURE() << "report.html: " << bad;
