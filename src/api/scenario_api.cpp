@@ -4,6 +4,7 @@
 
 #include "include/shipmotion/shipmotion.h"
 #include "src/api/built_run.h"
+#include "src/app/commands.h"
 #include "src/output/results_writer.h"
 #include "src/output/run_summary.h"
 #include "src/scenario/scenario_reader.h"
@@ -36,8 +37,8 @@ std::unique_ptr<BuiltRun> buildRun(const shipmotion::Scenario& scenario) {
 namespace {
 
 int exitCodeOf(StopReason reason) {
-  if (reason == StopReason::kCompleted) return 0;
-  return reason == StopReason::kStoppedByCaller ? 130 : 3;
+  if (reason == StopReason::kCompleted) return kExitOk;
+  return reason == StopReason::kStoppedByCaller ? kExitInterrupted : kExitPhysicalStop;
 }
 
 }  // namespace
