@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "forces/hydrostatic_force.h"
 #include "src/simulation/control_sampling.h"
-#include "src/simulation/crane_body.h"
+#include "src/simulation/row_maker.h"
+#include "src/simulation/step_knots.h"
 
 namespace shipmotion {
 
@@ -24,145 +24,6 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
   if (name == "rk3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
   if (name == "verlet") return std::make_unique<SimTK::VerletIntegrator>(system);
   return nullptr;
-}
-
-const HydrostaticLoad& findHydrostatics(const ShipSystem& ship) {
-  for (const auto& load : ship.getVesselForce().getLoads()) {
-    if (const auto* hydrostatics = dynamic_cast<const HydrostaticLoad*>(load.get())) {
-      return *hydrostatics;
-    }
-  }
-  throw std::logic_error("ship system without hydrostatics");
-}
-
-// the loading-condition part of a row, from the submerged geometry and the plan
-struct RowContext {
-  const ShipSystem& ship;
-  const HydrostaticLoad& hydrostatics;
-  double x_fwd, x_aft;  // m, ends of the hull in B
-  bool record_energy;
-};
-
-// draft at x: from the keel point (x, 0, 0) along z_B up to the water plane, the way draft
-// marks read (and as in the hydrostatic table)
-double draftAt(const HullMotion& motion, double x) {
-  return -(motion.p_WBo + motion.R_WB * Vector3(x, 0, 0)).z() / motion.R_WB(2, 2);
-}
-
-// a row from the hull's motion; `state` (may be null) is the exact state at that time,
-// needed only for the energy. parts (RowPart bits, timeseries_columns.h): the parts filled,
-// the others left at their defaults (a controller's sample fills what its signals read)
-OutputRow makeRow(const RowContext& context, const HullMotion& motion, const SimTK::State* state,
-                  const Eigen::VectorXd* q = nullptr, const Eigen::VectorXd* u = nullptr,
-                  unsigned parts = kRowAll) {
-  const ShipSystem& ship = context.ship;
-  const VesselModel& model = ship.getModel();
-  OutputRow row;
-  if (const LiftSystem* lifts = ship.getLifts(); lifts && (parts & kRowWires)) {
-    row.wires =
-        state != nullptr ? lifts->calcReadings(*state) : lifts->calcReadings(motion, *q, *u);
-    row.hanging_mass = lifts->calcHangingMass(motion.time);
-  }
-  row.time = motion.time;
-  const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
-  row.eta << motion.p_WBo, rpy;
-  row.nu = motion.nu;
-  if (model.control) row.control = model.control->getRowValues();
-  if (!(parts & (kRowLoading | kRowHydrostatics))) return row;
-  if (context.record_energy && state != nullptr) row.energy = ship.calcTotalEnergy(*state);
-
-  row.mass =
-      model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time) : model.lightship;
-  if (model.lifts) row.mass = addCraneMasses(*model.lifts, row.mass, row.time);
-  if (model.cargo) {
-    row.free_surface_correction = model.cargo->calcFreeSurfaceMoment(row.time) / row.mass.mass;
-    row.hook_load = model.cargo->calcHookLoad(row.time, model.gravity);
-    for (const auto& item : model.cargo->getItems()) {
-      row.items_on_board += CargoPlan::isAttached(item, row.time) ? 1 : 0;
-    }
-  }
-  if (!(parts & kRowHydrostatics)) return row;
-  const SubmergedProperties submerged = context.hydrostatics.calcSubmerged(motion);
-  row.submerged_volume = submerged.volume;
-  row.draft_mid = draftAt(motion, 0.0);
-  row.draft_fwd = draftAt(motion, context.x_fwd);
-  row.draft_aft = draftAt(motion, context.x_aft);
-  if (submerged.volume > 0.0) {
-    // second moments of the waterplane about the ship's own horizontal axes (yaw psi)
-    const double psi = rpy[2], c = std::cos(psi), s = std::sin(psi);
-    const double I_T = c * c * submerged.waterplane_Ixx + s * s * submerged.waterplane_Iyy -
-                       2 * s * c * submerged.waterplane_Ixy;
-    const double I_L = s * s * submerged.waterplane_Ixx + c * c * submerged.waterplane_Iyy +
-                       2 * s * c * submerged.waterplane_Ixy;
-    const double z_G = (motion.p_WBo + motion.R_WB * row.mass.p_BG).z();
-    row.GM_T = submerged.p_WC.z() + I_T / submerged.volume - z_G;
-    row.GM_L = submerged.p_WC.z() + I_L / submerged.volume - z_G;
-  }
-  return row;
-}
-
-// the system's generalized coordinates and their rates at the end of an integrator step.
-// The hull comes first: q = [quaternion of R_WB; p_WBo], u = [w_WB; v_WBo] in W (the Free
-// mobilizer's own); cargo slots are welds; suspended loads (lift_system.h) follow.
-struct Knot {
-  double t = 0.0;
-  Eigen::VectorXd q, qdot;
-  Eigen::VectorXd u, udot;
-};
-
-Knot makeKnot(const SimTK::MultibodySystem& system, const SimTK::State& state) {
-  system.realize(state, SimTK::Stage::Acceleration);
-  Knot knot;
-  knot.t = state.getTime();
-  const auto copy = [](const SimTK::Vector& from) {
-    Eigen::VectorXd to(from.size());
-    for (int i = 0; i < from.size(); ++i) to[i] = from[i];
-    return to;
-  };
-  knot.q = copy(state.getQ());
-  knot.qdot = copy(state.getQDot());
-  knot.u = copy(state.getU());
-  knot.udot = copy(state.getUDot());
-  return knot;
-}
-
-// every q and u at t in [a.t, b.t], cubic Hermite as below
-void interpolateCoordinates(const Knot& a, const Knot& b, double t, Eigen::VectorXd* q,
-                            Eigen::VectorXd* u) {
-  const double h = b.t - a.t;
-  const double s = h > 0.0 ? std::clamp((t - a.t) / h, 0.0, 1.0) : 1.0;
-  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-  *q = h00 * a.q + h10 * h * a.qdot + h01 * b.q + h11 * h * b.qdot;
-  *u = h00 * a.u + h10 * h * a.udot + h01 * b.u + h11 * h * b.udot;
-}
-
-// the motion at t in [a.t, b.t] by cubic Hermite interpolation of q and u with their
-// rates (fourth-order accurate, like the integrators' own dense output, but without
-// copying Simbody States); the quaternion is normalized afterwards
-HullMotion interpolateMotion(const Knot& a, const Knot& b, double t) {
-  const double h = b.t - a.t;
-  const double s = h > 0.0 ? std::clamp((t - a.t) / h, 0.0, 1.0) : 1.0;
-  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-  const Eigen::Matrix<double, 7, 1> q = h00 * a.q.head<7>() + h10 * h * a.qdot.head<7>() +
-                                        h01 * b.q.head<7>() + h11 * h * b.qdot.head<7>();
-  const Vector6 u = h00 * a.u.head<6>() + h10 * h * a.udot.head<6>() + h01 * b.u.head<6>() +
-                    h11 * h * b.udot.head<6>();
-  const SimTK::Rotation R_WB(SimTK::Quaternion(SimTK::Vec4(q[0], q[1], q[2], q[3])));
-  HullMotion motion;
-  motion.time = t;
-  motion.R_WB = toEigen(R_WB);
-  motion.p_WBo = q.tail<3>();
-  motion.nu = nuFromFreeSpeeds(SimTK::Vec3(u[0], u[1], u[2]), SimTK::Vec3(u[3], u[4], u[5]), R_WB);
-  return motion;
-}
-
-// the motion at a knot itself
-HullMotion knotMotion(const Knot& knot) { return interpolateMotion(knot, knot, knot.t); }
-
-double heelOf(const HullMotion& motion) {
-  return rollPitchYawFromRotation(toSimTKRotation(motion.R_WB))[0];
 }
 
 // whether every vertex of the hull is below the calm water plane (z_W < 0), i.e. the whole
@@ -186,19 +47,6 @@ class SubmergenceCheck {
  private:
   std::vector<Vector3> vertices_;
 };
-
-// the first time in [a.t, b.t] at which |heel| exceeds `limit`, by bisection on the
-// interpolated motion (|heel(a)| <= limit < |heel(b)|): the capsize time then does not
-// depend on where the steps or the output rows fall
-double findHeelCrossing(const Knot& a, const Knot& b, double limit) {
-  double low = a.t, high = b.t;
-  if (std::abs(heelOf(interpolateMotion(a, b, low))) > limit) return low;
-  for (int i = 0; i < 60; ++i) {  // 2^-60 of the step
-    const double middle = 0.5 * (low + high);
-    (std::abs(heelOf(interpolateMotion(a, b, middle))) > limit ? high : low) = middle;
-  }
-  return high;
-}
 
 // one line from a (multi-line) Simbody message
 std::string oneLine(const std::string& text) {
@@ -302,15 +150,11 @@ struct StepStop {
 
 SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const HydrostaticLoad& hydrostatics = findHydrostatics(ship);
+  const RowMaker row_maker(ship, options.record_energy);
+  const HydrostaticLoad& hydrostatics = row_maker.getHydrostatics();
   const HullMesh& mesh = hydrostatics.getMesh();
   const double hull_volume = enclosedVolume(mesh);
   const SubmergenceCheck submergence(mesh);
-  RowContext context{ship, hydrostatics, -1e300, 1e300, options.record_energy};
-  for (const auto& vertex : mesh.vertices) {
-    context.x_fwd = std::max(context.x_fwd, vertex.x());
-    context.x_aft = std::min(context.x_aft, vertex.x());
-  }
   const VesselModel& model = ship.getModel();
 
   SimulationResult result;
@@ -330,7 +174,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
     sampler.emplace(ship, *control, [&](const SimTK::State& s) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
       const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
-      return makeRow(context, ship.getMotion(s), nullptr, &q, &u, control->getSignalParts());
+      return row_maker.make(ship.getMotion(s), nullptr, &q, &u, control->getSignalParts());
     });
     state = sampler->reset(state);
   }
@@ -339,7 +183,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   double next_pause = options.pause ? 0.0 : SimTK::Infinity;
   const auto pauseAt = [&](SimTK::State& s) {
     ship.getSystem().realize(s, SimTK::Stage::Velocity);
-    next_pause = options.pause(makeRow(context, ship.getMotion(s), &s));
+    next_pause = options.pause(row_maker.make(ship.getMotion(s), &s));
     if (!std::isnan(next_pause)) return true;
     std::ostringstream out;
     out << "stopped by the caller at t = " << s.getTime() << " s";
@@ -379,7 +223,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   const auto recordAndCheck = [&](const HullMotion& motion, const SimTK::State* exact,
                                   const Eigen::VectorXd* q = nullptr,
                                   const Eigen::VectorXd* u = nullptr) {
-    const OutputRow row = makeRow(context, motion, exact, q, u);
+    const OutputRow row = row_maker.make(motion, exact, q, u);
     pushRow(row);
     std::ostringstream out;
     if (!row.eta.allFinite() || !row.nu.allFinite()) {
@@ -438,9 +282,7 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
     if (!capsized) {  // a capsize's extremes end at its crossing, with the stop row
       extremes.heel.update(rpy[0], current.t);
       extremes.trim.update(rpy[1], current.t);
-      extremes.draft.update(std::max({draftAt(motion, 0.0), draftAt(motion, context.x_fwd),
-                                      draftAt(motion, context.x_aft)}),
-                            current.t);
+      extremes.draft.update(row_maker.deepestDraft(motion), current.t);
       if (model.cargo) {
         extremes.hook_load.update(model.cargo->calcHookLoad(current.t, model.gravity), current.t);
       }
@@ -540,8 +382,8 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
           if (step_stop.record_row) {
             Eigen::VectorXd q, u;
             if (!step_stop.exact) interpolateCoordinates(previous, current, step_stop.time, &q, &u);
-            pushRow(makeRow(context, step_stop.motion,
-                            step_stop.exact ? &integrator->getState() : nullptr, &q, &u));
+            pushRow(row_maker.make(step_stop.motion,
+                                   step_stop.exact ? &integrator->getState() : nullptr, &q, &u));
           }
           stop(step_stop.reason, step_stop.message);
           running = false;
