@@ -6,6 +6,7 @@
 #include <string>
 
 #include "src/output/report_format.h"
+#include "src/output/results_writer.h"
 #include "src/scenario/lift_model.h"
 #include "src/scenario/yaml_input.h"
 #include "src/simulation/row_motion.h"
@@ -34,15 +35,6 @@ std::vector<LiftingCriteria> evaluateScenarioLifts(const Scenario& scenario, con
 Json makeLiftingJson(const std::vector<LiftingCriteria>& lifts) {
   Json out = Json::array();
   for (const LiftingCriteria& c : lifts) {
-    Json criteria = Json::array();
-    for (const StabilityCriterion& s : c.criteria) {
-      Json one = Json::object();
-      one["name"] = s.name;
-      one["value"] = s.value;
-      one["required"] = s.required;
-      one["pass"] = s.pass;
-      criteria.push_back(one);
-    }
     Json item = Json::object();
     item["item"] = c.name;
     item["time_s"] = c.time;
@@ -55,7 +47,7 @@ Json makeLiftingJson(const std::vector<LiftingCriteria>& lifts) {
     item["area_A1_m_rad"] = c.area_A1;
     item["area_A2_m_rad"] = c.area_A2;
     item["pass"] = c.pass();
-    item["criteria"] = criteria;
+    item["criteria"] = stabilityCriteriaToJson(c.criteria);
     out.push_back(item);
   }
   return out;

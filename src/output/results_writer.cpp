@@ -101,16 +101,21 @@ Json hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties&
     }
     out["gz_max_m"] = max_gz;
     out["gz_max_heel_deg"] = radToDeg(max_heel);
-    Json criteria = Json::array();
-    for (const StabilityCriterion& c : evaluateImoIntactStability(curve, table.GM_T_fluid)) {
-      Json item = Json::object();
-      item["name"] = c.name;
-      item["value"] = c.value;
-      item["required"] = c.required;
-      item["pass"] = c.pass;
-      criteria.push_back(item);
-    }
-    out["imo_criteria"] = criteria;
+    out["imo_criteria"] =
+        stabilityCriteriaToJson(evaluateImoIntactStability(curve, table.GM_T_fluid));
+  }
+  return out;
+}
+
+Json stabilityCriteriaToJson(const std::vector<StabilityCriterion>& criteria) {
+  Json out = Json::array();
+  for (const StabilityCriterion& c : criteria) {
+    Json item = Json::object();
+    item["name"] = c.name;
+    item["value"] = c.value;
+    item["required"] = c.required;
+    item["pass"] = c.pass;
+    out.push_back(item);
   }
   return out;
 }

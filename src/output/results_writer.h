@@ -63,4 +63,8 @@ std::vector<GzPoint> calcGzCurve(const HullMesh& mesh, const MassProperties& loa
 Json hydrostaticTableToJson(const HydrostaticTable& table, const MassProperties& loading,
                             const std::vector<GzPoint>& curve);
 
+// criteria as a JSON array of {name, value, required, pass}, in their order (the IMO
+// criteria of a loading condition, the lifting criteria of a lift)
+Json stabilityCriteriaToJson(const std::vector<StabilityCriterion>& criteria);
+
 }  // namespace shipmotion
