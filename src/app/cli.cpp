@@ -56,7 +56,18 @@ int runCommand(const std::string& command, const CommandLine& args, std::ostream
                std::ostream& err) {
   const std::string path = command == "demo" ? getDemoScenarioPath() : args.positionals.at(0);
   if (command == "sweep") {
-    const SweepSpec spec = readSweep(path);
+    SweepOptions options;
+    options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (args.options.count("--jobs")) {
+      const std::string& text = args.options.at("--jobs");
+      char* end = nullptr;
+      const long jobs = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end || jobs < 1 || jobs > 1024)
+        throw ScenarioError("--jobs " + text + ": expected a whole number from 1 to 1024");
+      options.jobs = static_cast<int>(jobs);
+    }
+    // the cases are checked on as many threads as they will run on
+    const SweepSpec spec = readSweep(path, options.jobs);
     const std::string dir =
         args.options.count("--out") ? args.options.at("--out") : defaultOutDir(spec.name);
     if (args.flags.count("--merge")) {
@@ -67,17 +78,7 @@ int runCommand(const std::string& command, const CommandLine& args, std::ostream
           << " cases)\n";
       return kExitOk;
     }
-    SweepOptions options;
     options.out_dir = dir;
-    options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    if (args.options.count("--jobs")) {
-      const std::string& text = args.options.at("--jobs");
-      char* end = nullptr;
-      const long jobs = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end || jobs < 1 || jobs > 1024)
-        throw ScenarioError("--jobs " + text + ": expected a whole number from 1 to 1024");
-      options.jobs = static_cast<int>(jobs);
-    }
     if (args.options.count("--shard")) {
       const std::string& text = args.options.at("--shard");
       int k = -1, n = -1;

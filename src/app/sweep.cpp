@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -77,9 +78,49 @@ std::string readSweepName(const InputNode& root, const std::string& path) {
   return stem;
 }
 
+// work(builder, k) for k = 0 .. count - 1 on up to jobs threads (this one among them), each
+// thread with a case builder of its own, taking the next k until none is left or work
+// returns false; work does not throw
+template <typename Work>
+void forEachCase(const SweepSpec& spec, size_t count, int jobs, Work work) {
+  std::atomic<size_t> next{0};
+  const auto worker = [&] {
+    const SweepCaseBuilder builder(spec);
+    for (size_t k = next++; k < count; k = next++)
+      if (!work(builder, k)) return;
+  };
+  const size_t threads_wanted = std::min(count, static_cast<size_t>(std::max(1, jobs)));
+  std::vector<std::thread> threads;
+  for (size_t j = 1; j < threads_wanted; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+}
+
+// every case a valid scenario, checked on jobs threads; throws the error of the first
+// invalid case by index, as one thread checking them in order would
+void checkCases(const SweepSpec& spec, size_t count, int jobs) {
+  std::atomic<size_t> first_bad{SIZE_MAX};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  forEachCase(spec, count, jobs, [&](const SweepCaseBuilder& builder, size_t k) {
+    if (k > first_bad) return false;  // only later cases are left to this thread
+    try {
+      builder.build(k, nullptr);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (k < first_bad) {
+        first_bad = k;
+        error = std::current_exception();
+      }
+    }
+    return true;
+  });
+  if (error) std::rethrow_exception(error);
+}
+
 }  // namespace
 
-SweepSpec readSweep(const std::string& path) {
+SweepSpec readSweep(const std::string& path, int jobs) {
   const std::string sweep_text = readInputText(path);
   const InputNode root = InputNode::parseString(sweep_text, path);
   root.requireMap("sweep file {name, base, parameters}");
@@ -125,7 +166,7 @@ SweepSpec readSweep(const std::string& path) {
                                       : "gives " + std::to_string(count)) +
                        " cases (the product of the list lengths); allowed: at most " +
                        std::to_string(kMaxSweepCases));
-  for (size_t i = 0; i < count; ++i) buildSweepCase(spec, i, nullptr);
+  checkCases(spec, count, jobs);
   return spec;
 }
 
@@ -142,46 +183,37 @@ int runSweep(const SweepSpec& spec, const SweepOptions& options) {
   const bool sharded = options.shards > 1;
   std::vector<std::vector<std::string>> rows(cases.size());
   std::vector<char> done(cases.size(), 0);  // not vector<bool>: threads set neighbours
-  std::atomic<size_t> next{0};
   std::atomic<size_t> finished{0};
   std::atomic<bool> failed{false};
   std::mutex error_mutex;
   std::string first_error;
   ProgressBar progress("sweep", static_cast<double>(cases.size()), options.progress);
 
-  auto worker = [&] {
-    while (true) {
-      if (options.interrupted && options.interrupted->load()) return;
-      const size_t k = next.fetch_add(1);
-      if (k >= cases.size()) return;
-      const size_t index = cases[k];
-      std::vector<std::string> cells;
-      char case_dir[32];
-      std::snprintf(case_dir, sizeof case_dir, "case_%04zu", index);
-      RunOptions run;
-      run.out_dir = (std::filesystem::path(options.out_dir) / "cases" / case_dir).string();
-      run.report = spec.reports;
-      run.interrupted = options.interrupted;
-      RunOutcome outcome;
-      try {
-        outcome = runScenario(buildSweepCase(spec, index, &cells), run);
-      } catch (const std::exception& e) {
-        outcome.exit_code = kExitFailure;
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (first_error.empty()) first_error = std::string(case_dir) + ": " + e.what();
-      }
-      if (outcome.exit_code == kExitFailure) failed = true;
-      rows[k] =
-          makeSweepRow(spec, index, std::move(cells), outcome.exit_code, outcome.summary, sharded);
-      done[k] = outcome.exit_code != kExitInterrupted;
-      progress.update(static_cast<double>(++finished));
+  forEachCase(spec, cases.size(), options.jobs, [&](const SweepCaseBuilder& builder, size_t k) {
+    if (options.interrupted && options.interrupted->load()) return false;
+    const size_t index = cases[k];
+    std::vector<std::string> cells;
+    char case_dir[32];
+    std::snprintf(case_dir, sizeof case_dir, "case_%04zu", index);
+    RunOptions run;
+    run.out_dir = (std::filesystem::path(options.out_dir) / "cases" / case_dir).string();
+    run.report = spec.reports;
+    run.interrupted = options.interrupted;
+    RunOutcome outcome;
+    try {
+      outcome = runScenario(builder.build(index, &cells), run);
+    } catch (const std::exception& e) {
+      outcome.exit_code = kExitFailure;
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (first_error.empty()) first_error = std::string(case_dir) + ": " + e.what();
     }
-  };
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(cases.size())));
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+    if (outcome.exit_code == kExitFailure) failed = true;
+    rows[k] =
+        makeSweepRow(spec, index, std::move(cells), outcome.exit_code, outcome.summary, sharded);
+    done[k] = outcome.exit_code != kExitInterrupted;
+    progress.update(static_cast<double>(++finished));
+    return true;
+  });
   progress.finish();
 
   if (options.interrupted && options.interrupted->load()) return kExitInterrupted;

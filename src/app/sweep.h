@@ -68,9 +68,10 @@ struct SweepSpec {
 // the largest sweep
 constexpr size_t kMaxSweepCases = 100000;
 
-// reads the sweep file and checks that every case is a valid scenario; throws
-// ScenarioError (naming the sweep file, the parameter and the case) otherwise.
-SweepSpec readSweep(const std::string& path);
+// reads the sweep file and checks that every case is a valid scenario, on jobs threads;
+// throws ScenarioError (naming the sweep file, the parameter and the case; of several invalid
+// cases the first by index) otherwise.
+SweepSpec readSweep(const std::string& path, int jobs = 1);
 
 // the number of cases (the product of the list lengths), saturated at SIZE_MAX.
 size_t getCaseCount(const SweepSpec& spec);

@@ -171,10 +171,11 @@ size_t getCaseCount(const SweepSpec& spec) {
   return n;
 }
 
-Scenario buildSweepCase(const SweepSpec& spec, size_t index, std::vector<std::string>* cells) {
-  // everything below is this call's own: the base parsed afresh, the values built from
-  // plain data; nothing is shared with another case or thread
-  YAML::Node doc = InputNode::parseString(spec.base_text, spec.base_file).getYaml();
+namespace {
+
+// the case of index from doc, a document of the base of its own (its nodes are changed)
+Scenario readCase(const SweepSpec& spec, YAML::Node doc, size_t index,
+                  std::vector<std::string>* cells) {
   const std::vector<size_t> choice = caseChoice(spec, index);
   std::string label;
   if (cells) cells->clear();
@@ -189,6 +190,27 @@ Scenario buildSweepCase(const SweepSpec& spec, size_t index, std::vector<std::st
   } catch (const ScenarioError& e) {
     throw ScenarioError(spec.file + ": case " + std::to_string(index) + " (" + label +
                         ") is not a valid scenario: " + e.what());
+  }
+}
+
+}  // namespace
+
+Scenario buildSweepCase(const SweepSpec& spec, size_t index, std::vector<std::string>* cells) {
+  // everything below is this call's own: the base parsed afresh, the values built from
+  // plain data; nothing is shared with another case or thread
+  return readCase(spec, InputNode::parseString(spec.base_text, spec.base_file).getYaml(), index,
+                  cells);
+}
+
+SweepCaseBuilder::SweepCaseBuilder(const SweepSpec& spec)
+    : spec_(spec), base_(InputNode::parseString(spec.base_text, spec.base_file).getYaml()) {}
+
+Scenario SweepCaseBuilder::build(size_t index, std::vector<std::string>* cells) const {
+  try {
+    return readCase(spec_, YAML::Clone(base_), index, cells);
+  } catch (const std::exception&) {
+    // a copy has no line numbers: the message comes from the base's text, as written
+    return buildSweepCase(spec_, index, cells);
   }
 }
 

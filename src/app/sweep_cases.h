@@ -26,4 +26,19 @@ std::string cellText(const SweepValue& value);
 // the value index of each parameter in case index (the first parameter varies slowest)
 std::vector<size_t> caseChoice(const SweepSpec& spec, size_t index);
 
+// builds the cases of one sweep on one thread (one builder per thread: not shared): the
+// base scenario parsed once, each case from a copy of it (a document of its own), which costs
+// a fraction of parsing the base's text again. A case that is not valid is built again by
+// buildSweepCase, whose message names the base's lines (a copy has none). The scenario is
+// buildSweepCase's.
+class SweepCaseBuilder {
+ public:
+  explicit SweepCaseBuilder(const SweepSpec& spec);
+  Scenario build(size_t index, std::vector<std::string>* cells) const;
+
+ private:
+  const SweepSpec& spec_;
+  YAML::Node base_;
+};
+
 }  // namespace shipmotion

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "src/app/cli.h"
+#include "src/app/sweep_cases.h"
 #include "src/core/output_files.h"
 #include "src/scenario/scenario_reader.h"
 #include "src/scenario/yaml_input.h"
@@ -215,6 +216,49 @@ TEST(SweepCases, ThreadsBuildTheCasesOneThreadBuilds) {
   for (auto& t : threads) t.join();
   EXPECT_EQ(wrong, 0);
   EXPECT_EQ(failed, 0);
+}
+
+TEST(SweepCases, ABuilderBuildsTheCasesOfBuildSweepCase) {
+  // runs and checks take each case from a copy of the base parsed once: the same scenario as
+  // parsing the base's text again, and for an invalid case the same message, with the base's
+  // line and column (a copy has none)
+  const std::string dir = freshDir("builder");
+  const SweepSpec spec = readSweep(writeSweep(dir, 3, 2, 2));
+  const SweepCaseBuilder builder(spec);
+  for (size_t i = 0; i < getCaseCount(spec); ++i) {
+    std::vector<std::string> cells, built_cells;
+    const std::string expected = scenarioToJson(buildSweepCase(spec, i, &cells)).dump();
+    EXPECT_EQ(scenarioToJson(builder.build(i, &built_cells)).dump(), expected) << "case " << i;
+    EXPECT_EQ(built_cells, cells) << "case " << i;
+  }
+  // an output interval of 0.5 s is longer than a run of 0.25 s: named at its line in the base
+  SweepSpec bad = spec;
+  bad.parameters[2].values[1].scalar = "0.25";
+  bad.parameters[2].cells[1] = "0.25";
+  const std::string message = scenarioErrorOf([&] { buildSweepCase(bad, 1, nullptr); });
+  expectMentions(message, {"case 1 (", "simulation.duration = 0.25",
+                           "base.yaml:12:", "simulation.output_interval = 0.5"});
+  EXPECT_EQ(scenarioErrorOf([&] { SweepCaseBuilder(bad).build(1, nullptr); }), message);
+}
+
+TEST(SweepInput, CheckedOnSeveralThreadsTheFirstInvalidCaseIsReported) {
+  // cases 5, 7 and 10 run shorter than the output interval (0.5 s); on any number of threads
+  // the message is that of case 5, as one thread checking them in order gives
+  const std::string dir = freshDir("first_bad");
+  writeText(dir + "/base.yaml", kBase);
+  const std::string path = dir + "/sweep.yaml";
+  writeText(path,
+            "base: base.yaml\nparameters:\n  simulation.duration: "
+            "[1.0, 1.25, 1.5, 1.75, 2.0, 0.25, 1.0, 0.3, 1.5, 2.0, 0.4, 1.0]\n");
+  const std::string one = scenarioErrorOf([&] { readSweep(path, 1); });
+  expectMentions(one, {"case 5 (simulation.duration = 0.25)", "base.yaml:12:"});
+  for (int jobs : {2, 3, 4, 16})
+    for (int round = 0; round < 5; ++round)
+      EXPECT_EQ(scenarioErrorOf([&] { readSweep(path, jobs); }), one) << jobs << " jobs";
+  const CliResult r = cli({"sweep", path, "--jobs", "2", "--out", dir + "/out"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("case 5 ("), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
 TEST(SweepRun, TwoJobsWriteTheTableOfOneJob) {
