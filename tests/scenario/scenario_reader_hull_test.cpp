@@ -19,6 +19,16 @@ using testing::kReaderBase;
 using testing::readerErrorOf;
 using testing::replaced;
 
+// the base on a Wigley hull, L = 100 m, B = 10 m, T = 4 m, D = 6 m, its second item moved
+// inside it
+std::string wigleyBase() {
+  return replaced(
+      replaced(replaced(kReaderBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
+                        "{type: wigley, length: 100.0, beam: 10.0, draft: 4.0, depth: 6.0}"),
+               "  mass: 1.025e7", "  mass: 1.0e6"),
+      "[-10.0, 5.0, 11.3]", "[-10.0, 2.0, 8.0]");
+}
+
 TEST(ScenarioReader, CargoOutsideTheFootprintNeedsTheOverride) {
   // on the 100 x 20 box: y = 12 overhangs the side by 2 m, x = 51 the bow by 1 m
   for (const char* cog : {"[10.0, 12.0, 11.3]", "[51.0, 0.0, 11.3]", "[-10.0, -10.5, 11.3]"}) {
@@ -38,11 +48,7 @@ TEST(ScenarioReader, CargoOutsideTheFootprintNeedsTheOverride) {
 
 TEST(ScenarioReader, CargoOverAWigleyHullIsCheckedAgainstTheHalfBreadthAtItsX) {
   // L = 100, B = 10: at x = 25 the deck half-breadth is 5 (1 - 0.5^2) = 3.75 m
-  const std::string wigley = replaced(
-      replaced(replaced(kReaderBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
-                        "{type: wigley, length: 100.0, beam: 10.0, draft: 4.0, depth: 6.0}"),
-               "  mass: 1.025e7", "  mass: 1.0e6"),
-      "[-10.0, 5.0, 11.3]", "[-10.0, 2.0, 8.0]");
+  const std::string wigley = wigleyBase();
   const std::string outside = replaced(wigley, "[10.0, 5.0, 11.3]", "[25.0, 3.8, 8.0]");
   const std::string message = readerErrorOf(outside);
   EXPECT_NE(message.find("case.yaml:10:24: cargo[0].centre_of_gravity = [25.0, 3.8, 8.0]: "),
@@ -63,11 +69,7 @@ TEST(ScenarioReader, CargoOverAWigleyHullIsCheckedAgainstTheHalfBreadthAtItsX) {
 TEST(ScenarioReader, TanksInAWigleyHullAreCheckedAgainstItsForm) {
   // L = 100, B = 10, T = 4, D = 6: half-breadth (B/2)(1 - (2x/L)^2)(1 - ((T - z)/T)^2) below
   // the draft, wall-sided above it
-  const std::string wigley = replaced(
-      replaced(replaced(kReaderBase, "{type: box, length: 100.0, beam: 20.0, depth: 10.0}",
-                        "{type: wigley, length: 100.0, beam: 10.0, draft: 4.0, depth: 6.0}"),
-               "  mass: 1.025e7", "  mass: 1.0e6"),
-      "[-10.0, 5.0, 11.3]", "[-10.0, 2.0, 8.0]");
+  const std::string wigley = wigleyBase();
   const auto withTank = [&](const std::string& centre, const std::string& size) {
     return replaced(
         replaced(wigley, "[10.0, 5.0, 11.3]", "[10.0, 2.0, 8.0]"), "simulation:",
