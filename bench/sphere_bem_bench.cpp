@@ -1,7 +1,8 @@
 // Real-time factor of the BEM sphere (issue 13): 1 h of the Capytaine sphere
 // (../shared/reference/bem/capytaine-sphere) in a 100-component JONSWAP sea (Hs 2 m, Tp 8 s,
 // head seas, water 50 m deep), linear excitation, with the radiation memory by direct
-// convolution and by the state space. Counters: rtf_cpu = simulated / CPU time of the
+// convolution and by the state space, each with the mesh's exact hydrostatics and with the
+// linear ones (vessel.hydrodynamics.hydrostatics). Counters: rtf_cpu = simulated / CPU time of the
 // process (the figure to quote on a shared machine), rtf = simulated / wall time, steps,
 // force evaluations, us (CPU) per evaluation, and the state-space order. Skips (with a message
 // naming the folder) when the reference data are absent.
@@ -22,7 +23,8 @@ namespace {
 const std::string kSphereDir = SHIPMOTION_SOURCE_DIR "/../shared/reference/bem/capytaine-sphere";
 
 // resolution: the sphere mesh's latitude bands (0: the default 32, 4096 triangles)
-std::string scenarioText(const std::string& radiation, int resolution) {
+std::string scenarioText(const std::string& radiation, int resolution,
+                         const std::string& hydrostatics) {
   return "name: sphere-jonswap\nenvironment:\n  water_density: 1000.0\n"
          "  waves: {type: jonswap, significant_height: 2.0, peak_period: 8.0, heading_deg: 0, "
          "components: 100, water_depth: 50.0, ramp_time: 20.0}\n"
@@ -34,18 +36,19 @@ std::string scenarioText(const std::string& radiation, int resolution) {
          "  damping: {linear: {surge: 2.0e4, sway: 2.0e4, yaw: 1.0e5}}\n"
          "  hydrodynamics: {file: " +
          kSphereDir + "/sphere_hydrodynamics.nc, format: capytaine, radiation: " + radiation +
+         ", hydrostatics: " + hydrostatics +
          ", origin: [0, 0, 5], rotation_centre: [0, 0, -2]}\n"
          "simulation:\n  duration: 3600.0\n  output_interval: 1.0\n";
 }
 
-void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiation,
-                             int resolution) {
+void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiation, int resolution,
+                             const std::string& hydrostatics) {
   if (!std::filesystem::exists(kSphereDir)) {
     state.SkipWithError((kSphereDir + " is absent").c_str());
     return;
   }
-  const Scenario scenario =
-      readScenarioFromString(scenarioText(radiation, resolution), kSphereDir + "/b.yaml");
+  const Scenario scenario = readScenarioFromString(
+      scenarioText(radiation, resolution, hydrostatics), kSphereDir + "/b.yaml");
   ScenarioModel model = buildScenarioModel(scenario);
   ShipSystem ship(model.vessel);
   SimulationResult result;
@@ -66,15 +69,27 @@ void BM_SphereJonswapOneHour(benchmark::State& state, const std::string& radiati
       model.vessel.radiation ? model.vessel.radiation->state_space.order() : 0.0;
 }
 
-BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, convolution, std::string("convolution"), 0)
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, convolution, std::string("convolution"), 0,
+                  std::string("nonlinear"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space, std::string("state_space"), 0)
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space, std::string("state_space"), 0,
+                  std::string("nonlinear"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-// the exact hydrostatics of the mesh are ~74 % of the instructions (callgrind): a mesh of
-// 16 bands (1024 triangles) shows what a coarser hull costs
-BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space_16_bands, std::string("state_space"), 16)
+// the exact hydrostatics of the mesh were ~74 % of the instructions (callgrind): a mesh of
+// 16 bands (1024 triangles) shows what a coarser hull costs, linear hydrostatics what the
+// Cummins equation with C x costs
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space_16_bands, std::string("state_space"), 16,
+                  std::string("nonlinear"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, convolution_linear_hydrostatics,
+                  std::string("convolution"), 0, std::string("linear"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_SphereJonswapOneHour, state_space_linear_hydrostatics,
+                  std::string("state_space"), 0, std::string("linear"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

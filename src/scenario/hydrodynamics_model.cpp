@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "forces/added_mass.h"
+#include "forces/linear_hydrostatic_force.h"
 #include "forces/radiation_force.h"
 #include "forces/wave_excitation.h"
 #include "src/hydrodynamics/radiation_kernel.h"
@@ -69,6 +70,31 @@ void dropNegligibleCoupling(RadiationKernel& kernel) {
     for (int j = 0; j < 6; ++j) {
       if (i == j || peak(i, j) > 1e-3 * std::sqrt(peak(i, i) * peak(j, j))) continue;
       for (Matrix6& k : kernel.K) k(i, j) = 0.0;
+    }
+  }
+}
+
+// a degree of freedom whose memory is negligible against its inertia is left out of K:
+// max |K_ii| T^2 < 1e-6 (M_ii + A_inf,ii), T the kernel's duration (the memory load
+// int K nu over T against the inertial load M nu / T at that time scale), e.g. the
+// sphere's yaw, whose K66 is the solver's noise (3e-5 N m s against 2.4e6 kg m^2): no
+// state is spent fitting it
+void dropNegligibleMemory(RadiationKernel& kernel, const MassProperties& rigid,
+                          const Matrix6& A_inf) {
+  const Vector3& r = rigid.p_BG;
+  const Matrix3 I_Bo =
+      rigid.I_G_B + rigid.mass * (r.squaredNorm() * Matrix3::Identity() - r * r.transpose());
+  Vector6 inertia;
+  inertia << Vector3::Constant(rigid.mass), I_Bo.diagonal();
+  inertia += A_inf.diagonal();
+  const double T = kernel.duration();
+  for (int i = 0; i < 6; ++i) {
+    double peak = 0.0;
+    for (const Matrix6& k : kernel.K) peak = std::max(peak, std::abs(k(i, i)));
+    if (peak * T * T >= 1e-6 * inertia(i)) continue;
+    for (Matrix6& k : kernel.K) {
+      k.row(i).setZero();
+      k.col(i).setZero();
     }
   }
 }
@@ -179,6 +205,7 @@ void addHydrodynamics(const Scenario& scenario, ScenarioModel& model) {
   }
   model.vessel.added_mass_Bo = calcInfiniteFrequencyAddedMass(scenario, *data, radiation->kernel);
   dropNegligibleCoupling(radiation->kernel);
+  dropNegligibleMemory(radiation->kernel, model.initial_loading, model.vessel.added_mass_Bo);
   if (spec.radiation == HydrodynamicsSpec::Radiation::kStateSpace) {
     radiation->method = RadiationModel::Method::kStateSpace;
     StateSpaceFitOptions options;
@@ -191,6 +218,22 @@ void addHydrodynamics(const Scenario& scenario, ScenarioModel& model) {
     }
   }
   model.vessel.radiation = radiation;
+  if (spec.hydrostatics == HydrodynamicsSpec::Hydrostatics::kLinear) {
+    // about the floating equilibrium of t = 0, which cargo events do not move (README)
+    const auto linear = std::make_shared<LinearHydrostaticLoad>(
+        model.vessel.mesh, scenario.environment.water_density, scenario.environment.gravity,
+        model.initial_table.equilibrium);
+    model.vessel.loads.push_back(linear);  // in place of the mesh's (ShipSystem)
+    const double C33 = linear->getStiffness()(0, 0);
+    if (data->hydrostatic_stiffness &&
+        std::abs(C33 - (*data->hydrostatic_stiffness)(kHeave, kHeave)) > 0.01 * C33) {
+      std::ostringstream out;
+      out << "vessel.hydrodynamics: hydrostatics = linear: the hull mesh's C33 = " << C33
+          << " N/m differs from the " << (*data->hydrostatic_stiffness)(kHeave, kHeave)
+          << " N/m of " << data->file << " by more than 1 %; the mesh's is used";
+      model.warnings.push_back(out.str());
+    }
+  }
   if (model.waves) addExcitation(scenario, spec, data, model);
   warnDraftChanges(scenario, model);
 }

@@ -8,7 +8,12 @@
 //   2 % to 70 % of the table's span (where B is resolved);
 // - the file's rho and g must be the scenario's water (within 0.5 %): coefficients scale
 //   with rho, and the mesh's hydrostatics use the scenario's;
-// - the data's hydrostatic stiffness is not used: the hull mesh gives the exact hydrostatics.
+// - hydrostatics: nonlinear (default), the hull mesh's exact integral; linear, the mesh's
+//   load linearised about the equilibrium of t = 0 (forces/linear_hydrostatic_force.h), the
+//   stiffness the frequency-domain model of `compare` uses too. The data's hydrostatic
+//   stiffness is not used (its roll and pitch terms may hold gravity's -m g z_G, which
+//   Simbody applies exactly); where it gives C33, a linear C33 more than 1 % from it is
+//   warned about.
 #pragma once
 
 #include "src/scenario/scenario.h"
@@ -16,7 +21,8 @@
 
 namespace shipmotion {
 
-// fills model.vessel.added_mass_Bo, .radiation and (with waves) the excitation load;
+// fills model.vessel.added_mass_Bo, .radiation, (with waves) the excitation load and (linear
+// hydrostatics) the linear hydrostatic load among .loads, in place of the mesh's;
 // throws ScenarioError naming the scenario file, the key and the value.
 void addHydrodynamics(const Scenario& scenario, ScenarioModel& model);
 

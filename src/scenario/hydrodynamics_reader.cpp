@@ -32,8 +32,9 @@ BemBodySelector readBody(const InputNode& node, HydrodynamicsSpec& spec) {
 
 HydrodynamicsSpec readHydrodynamics(const InputNode& node) {
   node.requireMap("hydrodynamics: {file, format: capytaine|wamit, origin, ...}");
-  node.checkKeys({"file", "format", "body", "radiation", "excitation", "origin", "rotation_centre",
-                  "ulen", "memory_duration", "memory_time_step", "fit_tolerance"});
+  node.checkKeys({"file", "format", "body", "radiation", "excitation", "hydrostatics", "origin",
+                  "rotation_centre", "ulen", "memory_duration", "memory_time_step",
+                  "fit_tolerance"});
   HydrodynamicsSpec spec;
   spec.format = node.child("format", "capytaine or wamit").asChoice({"capytaine", "wamit"});
   const InputNode file = node.child("file", "BEM results, relative to the scenario file");
@@ -47,6 +48,19 @@ HydrodynamicsSpec readHydrodynamics(const InputNode& node) {
     spec.excitation = e->asChoice({"linear", "nonlinear_froude_krylov"}) == "linear"
                           ? HydrodynamicsSpec::Excitation::kLinear
                           : HydrodynamicsSpec::Excitation::kNonlinearFroudeKrylov;
+  }
+  if (const auto h = node.optionalChild("hydrostatics")) {
+    if (h->asChoice({"nonlinear", "linear"}) == "linear") {
+      // the exact Froude-Krylov integral counts the incident wave's hydrostatic pressure
+      // over the instantaneous wetted hull, the linear restoring the calm-water part about
+      // the equilibrium: together the pressure would be taken once exactly and once linearly
+      if (spec.excitation == HydrodynamicsSpec::Excitation::kNonlinearFroudeKrylov) {
+        h->fail(
+            "linear hydrostatics need excitation: linear (the data's Froude-Krylov + "
+            "diffraction); with excitation: nonlinear_froude_krylov use hydrostatics: nonlinear");
+      }
+      spec.hydrostatics = HydrodynamicsSpec::Hydrostatics::kLinear;
+    }
   }
   spec.origin = node.child("origin", "[x, y, z] m in B: the BEM frame's origin, on the waterline")
                     .asVector3("[x, y, z] m in B");

@@ -61,12 +61,15 @@ struct DampingSpec {
 struct HydrodynamicsSpec {
   enum class Radiation { kConvolution, kStateSpace };
   enum class Excitation { kLinear, kNonlinearFroudeKrylov };
+  enum class Hydrostatics { kNonlinear, kLinear };
   std::string file;       // resolved relative to the scenario file
   std::string format;     // "capytaine" or "wamit"
   std::string body_name;  // empty: body_index
   int body_index = 1;     // >= 1
   Radiation radiation = Radiation::kConvolution;
   Excitation excitation = Excitation::kLinear;
+  // kLinear: tau_0 + J dq about the equilibrium of t = 0 (forces/linear_hydrostatic_force.h)
+  Hydrostatics hydrostatics = Hydrostatics::kNonlinear;
   Vector3 origin = Vector3::Zero();        // m in B: the BEM frame's origin (on the waterline)
   std::optional<Vector3> rotation_centre;  // m in the BEM frame (Capytaine without one)
   double ulen = 1.0;                       // m, WAMIT's ULEN

@@ -130,6 +130,8 @@ Json vesselToJson(const VesselSpec& v) {
     hydro["excitation"] = h.excitation == HydrodynamicsSpec::Excitation::kLinear
                               ? "linear"
                               : "nonlinear_froude_krylov";
+    hydro["hydrostatics"] =
+        h.hydrostatics == HydrodynamicsSpec::Hydrostatics::kLinear ? "linear" : "nonlinear";
     hydro["origin"] = vec(h.origin);
     hydro["memory_duration"] = h.memory_duration;
     hydro["memory_time_step"] = h.memory_time_step;

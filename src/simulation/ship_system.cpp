@@ -1,5 +1,6 @@
 #include "src/simulation/ship_system.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "forces/hull_load_force.h"
@@ -109,8 +110,15 @@ ShipSystem::ShipSystem(const VesselModel& model)
       force_guard_(new ForceGuard(vessel_force_)),
       vessel_force_handle_(forces_, force_guard_) {
   vessel_force_->setRigidMassProperties(model.lightship);
-  vessel_force_->addLoad(
-      std::make_shared<HydrostaticLoad>(model.mesh, model.water_density, model.gravity));
+  // the mesh's exact hydrostatics, unless the loads bring their own (linear hydrostatics,
+  // forces/linear_hydrostatic_force.h, is a HydrostaticLoad among model.loads)
+  const bool own_hydrostatics = std::any_of(
+      model.loads.begin(), model.loads.end(),
+      [](const auto& load) { return dynamic_cast<const HydrostaticLoad*>(load.get()) != nullptr; });
+  if (!own_hydrostatics) {
+    vessel_force_->addLoad(
+        std::make_shared<HydrostaticLoad>(model.mesh, model.water_density, model.gravity));
+  }
   if (!model.damping.linear.isZero(0.0) || !model.damping.quadratic.isZero(0.0)) {
     vessel_force_->addLoad(std::make_shared<DampingLoad>(model.damping));
   }

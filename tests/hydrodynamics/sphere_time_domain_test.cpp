@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
+#include "forces/linear_hydrostatic_force.h"
 #include "src/hydrodynamics/capytaine_reader.h"
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
@@ -29,14 +31,16 @@ const std::string kSphereFile = kSphereDir + "/sphere_hydrodynamics.nc";
 constexpr double kMass = 2.618e5;  // kg, rho (2/3) pi R^3 with rho = 1000
 
 std::string sphereScenario(const std::string& radiation, const std::string& waves,
-                           const std::string& simulation) {
+                           const std::string& simulation,
+                           const std::string& hydrostatics = "nonlinear") {
   return "name: sphere\nenvironment:\n  water_density: 1000.0\n" + waves +
          "vessel:\n  hull: {type: sphere, radius: 5.0}\n  mass: 2.618e5\n"
          "  centre_of_gravity: [0.0, 0.0, 3.0]\n  radii_of_gyration: [3.0, 3.0, 3.0]\n"
          "  surge_form_factor: -1\n"
          "  hydrodynamics: {file: " +
          kSphereFile + ", format: capytaine, radiation: " + radiation +
-         ", excitation: linear, origin: [0, 0, 5], rotation_centre: [0, 0, -2]}\n"
+         ", excitation: linear, hydrostatics: " + hydrostatics +
+         ", origin: [0, 0, 5], rotation_centre: [0, 0, -2]}\n"
          "simulation:\n" +
          simulation;
 }
@@ -61,18 +65,98 @@ SimulationResult run(const std::string& text, bool record_energy = false) {
   return simulate(ship, options);
 }
 
+// the sphere's state space about Bo: every element of K but yaw's (the solver's noise,
+// 3e-5 N m s, left out as negligible against the yaw inertia) realised, so fewer than the
+// 80 states of fitting K66 too; stable; every element within the fit tolerance (0.5 % of
+// its peak) of the kernel; and the heave response C (i w - A)^-1 B = B33 + i w (A33 -
+// A33_inf) gives back the file's B33 at resonance (4.5 s) within 0.5 % (the file's value
+// is the reference; the fit saw only K)
+TEST(SphereStateSpace, FitsEveryElementButYawAndHoldsHeaveDampingAtResonance) {
+  if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
+  const Scenario scenario = readScenarioFromString(
+      sphereScenario("state_space", "", "  duration: 1.0\n"), SHIPMOTION_SOURCE_DIR "/s.yaml");
+  const ScenarioModel model = buildScenarioModel(scenario);
+  const RadiationModel& radiation = *model.vessel.radiation;
+  std::printf("state space: %d states in %zu elements\n", radiation.state_space.order(),
+              radiation.state_space.elements.size());
+  EXPECT_LT(radiation.state_space.order(), 80);
+  bool heave = false;
+  for (const auto& element : radiation.state_space.elements) {
+    EXPECT_NE(element.i, kYaw);
+    EXPECT_NE(element.j, kYaw);
+    const ScalarStateSpace& fit = element.fit;
+    const Eigen::EigenSolver<Eigen::MatrixXd> eig(fit.A, false);
+    for (Eigen::Index k = 0; k < fit.A.rows(); ++k) EXPECT_LT(eig.eigenvalues()(k).real(), 0.0);
+    double peak = 0.0;
+    for (const Matrix6& k : radiation.kernel.K)
+      peak = std::max(peak, std::abs(k(element.i, element.j)));
+    for (std::size_t s = 0; s < radiation.kernel.K.size(); s += 7) {
+      EXPECT_NEAR(fit.evaluate(radiation.kernel.dt * s),
+                  radiation.kernel.K[s](element.i, element.j), 0.005 * peak * (1.0 + 1e-9))
+          << element.i << ", " << element.j << " at sample " << s;
+    }
+    if (element.i != kHeave || element.j != kHeave) continue;
+    heave = true;
+    const double w = 2.0 * kPi / 4.5;
+    const auto r = fit.order();
+    const std::complex<double> response =
+        (fit.C.cast<std::complex<double>>() *
+         (std::complex<double>(0.0, w) * Eigen::MatrixXcd::Identity(r, r) -
+          fit.A.cast<std::complex<double>>())
+             .inverse() *
+         fit.B.cast<std::complex<double>>())(0);
+    const double B33 = interpolateRadiationDamping(readSphere(), w)(kHeave, kHeave);
+    EXPECT_NEAR(response.real(), B33, 0.005 * B33);
+  }
+  EXPECT_TRUE(heave);
+}
+
+// hydrostatics: linear puts the linear load in the system in place of the mesh's (one
+// hydrostatic load, the linear one); lifted 1 m its heave force falls by C33 x 1 m with
+// C33 = rho g pi R^2 (the inscribed 64-gon's waterplane, 0.16 % less: 0.5 %), where the
+// mesh's exact buoyancy falls by the volume of the 1 m slice, rho g pi (R^2 - 1/3) (1 m)
+TEST(SphereLinearHydrostatics, ReplaceTheMeshLoadInTheSystem) {
+  if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
+  for (const char* mode : {"nonlinear", "linear"}) {
+    const Scenario scenario =
+        readScenarioFromString(sphereScenario("convolution", "", "  duration: 1.0\n", mode),
+                               SHIPMOTION_SOURCE_DIR "/s.yaml");
+    const ScenarioModel model = buildScenarioModel(scenario);
+    const ShipSystem ship(model.vessel);
+    std::vector<const HydrostaticLoad*> found;
+    for (const auto& load : ship.getVesselForce().getLoads()) {
+      if (const auto* h = dynamic_cast<const HydrostaticLoad*>(load.get())) found.push_back(h);
+    }
+    ASSERT_EQ(found.size(), 1u) << mode;
+    const bool linear = std::string(mode) == "linear";
+    EXPECT_EQ(dynamic_cast<const LinearHydrostaticLoad*>(found[0]) != nullptr, linear) << mode;
+    HullMotion at_rest, lifted;
+    at_rest.p_WBo = model.options.initial_pose.p_WBo;
+    lifted.p_WBo = at_rest.p_WBo + Vector3(0.0, 0.0, 1.0);
+    const double drop = found[0]->calcLoad(at_rest)[kHeave] - found[0]->calcLoad(lifted)[kHeave];
+    const double rho_g = 1000.0 * 9.81;
+    const double expected = linear ? rho_g * kPi * 25.0 : rho_g * kPi * (25.0 - 1.0 / 3.0);
+    EXPECT_NEAR(drop, expected, 0.005 * expected) << mode;
+  }
+}
+
 struct RaoCase {
   double period;
   const char* radiation;
   const char* name;
+  const char* hydrostatics = "nonlinear";
 };
 
 class SphereRao : public ::testing::TestWithParam<RaoCase> {};
 
 // steady heave amplitude within 1 % and phase within 2 deg of the RAO. The run: a ramp of
-// two periods, then 8 periods; the last 4 are fitted by least squares to
+// two periods, then 10 periods; the last 4 are fitted by least squares to
 // z0 + Re(Z e^(-i w t)), and the incident elevation at the sphere's centre (it surges a
-// little) likewise, so Z / zeta is the transfer function of the run.
+// little) likewise, so Z / zeta is the transfer function of the run. The free transient the
+// ramp leaves decays as e^(-zeta w t), slowest at resonance (zeta = 0.084 at 4.5 s): fitted
+// from 6 periods on it still took 0.8 % off the amplitude (both memories alike, in a 1-DOF
+// Cummins model of the same K33 integrated with SciPy outside this suite), from 8 periods
+// on under 0.1 %.
 TEST_P(SphereRao, SteadyHeaveMatchesTheFrequencyDomain) {
   if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
   const RaoCase c = GetParam();
@@ -82,15 +166,15 @@ TEST_P(SphereRao, SteadyHeaveMatchesTheFrequencyDomain) {
                 "  waves: {type: regular, amplitude: %g, period: %g, heading_deg: 0, "
                 "water_depth: 50.0, ramp_time: %g}\n",
                 a, T, 2.0 * T);
-  std::snprintf(sim, sizeof sim, "  duration: %g\n  output_interval: %g\n", 10.0 * T, T / 40.0);
-  const SimulationResult result = run(sphereScenario(c.radiation, waves, sim));
+  std::snprintf(sim, sizeof sim, "  duration: %g\n  output_interval: %g\n", 12.0 * T, T / 40.0);
+  const SimulationResult result = run(sphereScenario(c.radiation, waves, sim, c.hydrostatics));
   ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
 
   Eigen::MatrixXd basis(0, 3);
   Eigen::VectorXd heave, elevation;
   std::vector<double> rows_t;
   for (const OutputRow& row : result.rows) {
-    if (row.time < 6.0 * T - 1e-9) continue;
+    if (row.time < 8.0 * T - 1e-9) continue;
     rows_t.push_back(row.time);
   }
   basis.resize(static_cast<Eigen::Index>(rows_t.size()), 3);
@@ -104,7 +188,7 @@ TEST_P(SphereRao, SteadyHeaveMatchesTheFrequencyDomain) {
   }();
   Eigen::Index r = 0;
   for (const OutputRow& row : result.rows) {
-    if (row.time < 6.0 * T - 1e-9) continue;
+    if (row.time < 8.0 * T - 1e-9) continue;
     basis(r, 0) = 1.0;
     basis(r, 1) = std::cos(w * row.time);
     basis(r, 2) = std::sin(w * row.time);
@@ -123,31 +207,32 @@ TEST_P(SphereRao, SteadyHeaveMatchesTheFrequencyDomain) {
   const double B = interpolateRadiationDamping(data, w)(kHeave, kHeave);
   const std::complex<double> rao =
       F / (heaveStiffness(data) - w * w * (kMass + A) - std::complex<double>(0.0, w * B));
-  std::printf("T = %.1f s %s: |X/a| %.5f (RAO %.5f), phase %.2f deg (RAO %.2f)\n", T, c.radiation,
-              std::abs(simulated), std::abs(rao), radToDeg(std::arg(simulated)),
-              radToDeg(std::arg(rao)));
-  // 1 % (the bound); the state space 1.5 % at resonance (T = 4.5 s): its realisation
-  // is fitted to K(t) within 0.5 % of K's peak, which leaves its B33(w) up to ~3 % of B's
-  // peak off (radiation_state_space_test), and at resonance the amplitude goes as 1 / B33:
-  // measured 1.01 % low (1.1 % with a 0.2 % fit), a known gap, not met
-  const bool resonant_state_space = std::string(c.radiation) == "state_space" && T == 4.5;
-  EXPECT_NEAR(std::abs(simulated), std::abs(rao),
-              (resonant_state_space ? 0.015 : 0.01) * std::abs(rao));
+  std::printf("T = %.1f s %s, %s hydrostatics: |X/a| %.5f (RAO %.5f), phase %.2f deg (RAO %.2f)\n",
+              T, c.radiation, c.hydrostatics, std::abs(simulated), std::abs(rao),
+              radToDeg(std::arg(simulated)), radToDeg(std::arg(rao)));
+  // 1 % and 2 deg, the bounds, for both memories and both hydrostatics
+  EXPECT_NEAR(std::abs(simulated), std::abs(rao), 0.01 * std::abs(rao));
   EXPECT_NEAR(radToDeg(std::arg(simulated / rao)), 0.0, 2.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Periods, SphereRao,
-                         ::testing::Values(RaoCase{3.0, "convolution", "T3sConvolution"},
-                                           RaoCase{4.5, "convolution", "T4p5sConvolution"},
-                                           RaoCase{6.0, "convolution", "T6sConvolution"},
-                                           RaoCase{8.0, "convolution", "T8sConvolution"},
-                                           RaoCase{12.0, "convolution", "T12sConvolution"},
-                                           RaoCase{3.0, "state_space", "T3sStateSpace"},
-                                           RaoCase{4.5, "state_space", "T4p5sStateSpace"},
-                                           RaoCase{6.0, "state_space", "T6sStateSpace"},
-                                           RaoCase{8.0, "state_space", "T8sStateSpace"},
-                                           RaoCase{12.0, "state_space", "T12sStateSpace"}),
-                         [](const auto& param_info) { return std::string(param_info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Periods, SphereRao,
+    ::testing::Values(RaoCase{3.0, "convolution", "T3sConvolution"},
+                      RaoCase{4.5, "convolution", "T4p5sConvolution"},
+                      RaoCase{6.0, "convolution", "T6sConvolution"},
+                      RaoCase{8.0, "convolution", "T8sConvolution"},
+                      RaoCase{12.0, "convolution", "T12sConvolution"},
+                      RaoCase{3.0, "state_space", "T3sStateSpace"},
+                      RaoCase{4.5, "state_space", "T4p5sStateSpace"},
+                      RaoCase{6.0, "state_space", "T6sStateSpace"},
+                      RaoCase{8.0, "state_space", "T8sStateSpace"},
+                      RaoCase{12.0, "state_space", "T12sStateSpace"},
+                      RaoCase{3.0, "state_space", "T3sLinearHydrostatics", "linear"},
+                      RaoCase{4.5, "state_space", "T4p5sLinearHydrostatics", "linear"},
+                      RaoCase{6.0, "state_space", "T6sLinearHydrostatics", "linear"},
+                      RaoCase{8.0, "state_space", "T8sLinearHydrostatics", "linear"},
+                      RaoCase{12.0, "state_space", "T12sLinearHydrostatics", "linear"}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // the undamped natural frequency of the frequency domain, C33 = w^2 (M + A33(w)), by
 // fixed-point iteration, and the damped period 2 pi / (w_n sqrt(1 - zeta^2)) with
@@ -162,7 +247,13 @@ double predictedDecayPeriod(const BemData& data, double* zeta_out) {
   return 2.0 * kPi / (w * std::sqrt(1.0 - zeta * zeta));
 }
 
-class SphereDecay : public ::testing::TestWithParam<const char*> {};
+struct DecayCase {
+  const char* radiation;
+  const char* hydrostatics;
+  const char* name;
+};
+
+class SphereDecay : public ::testing::TestWithParam<DecayCase> {};
 
 // from 0.3 m above equilibrium: the period between the second and third downward zero
 // crossings within 1 % of the prediction; the energy (rigid + A_inf kinetic, gravity + hydrostatic
@@ -171,9 +262,11 @@ class SphereDecay : public ::testing::TestWithParam<const char*> {};
 TEST_P(SphereDecay, PeriodAndEnergyAgreeWithTheFrequencyDomain) {
   if (!std::filesystem::exists(kSphereDir)) SHIPMOTION_SKIP() << kSphereDir << " is absent";
   const double x0 = 0.3;
-  const SimulationResult result = run(sphereScenario(GetParam(), "",
+  const DecayCase c = GetParam();
+  const SimulationResult result = run(sphereScenario(c.radiation, "",
                                                      "  duration: 14.0\n  output_interval: 0.02\n"
-                                                     "  initial_offset: {heave_m: 0.3}\n"),
+                                                     "  initial_offset: {heave_m: 0.3}\n",
+                                                     c.hydrostatics),
                                       true);
   ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
   const double z_eq = result.rows.front().eta[kHeave] - x0;
@@ -194,7 +287,7 @@ TEST_P(SphereDecay, PeriodAndEnergyAgreeWithTheFrequencyDomain) {
   // building up (it comes out 1.5 % long)
   ASSERT_GE(crossings.size(), 3u);
   const double measured = crossings[2] - crossings[1];
-  std::printf("%s: decay period %.4f s, predicted %.4f s (zeta %.3f)\n", GetParam(), measured,
+  std::printf("%s: decay period %.4f s, predicted %.4f s (zeta %.3f)\n", c.name, measured,
               predicted, zeta);
   EXPECT_NEAR(measured, predicted, 0.01 * predicted);
   // energy: E(t) <= E(0) at all times (the radiated energy int F_rad nu dt is never
@@ -221,12 +314,12 @@ TEST_P(SphereDecay, PeriodAndEnergyAgreeWithTheFrequencyDomain) {
   EXPECT_LT(result.rows.back().energy - E0, -0.5 * scale);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, SphereDecay, ::testing::Values("convolution", "state_space"),
-                         [](const auto& param_info) {
-                           return std::string(param_info.param) == "convolution"
-                                      ? std::string("Convolution")
-                                      : std::string("StateSpace");
-                         });
+INSTANTIATE_TEST_SUITE_P(Methods, SphereDecay,
+                         ::testing::Values(DecayCase{"convolution", "nonlinear", "Convolution"},
+                                           DecayCase{"state_space", "nonlinear", "StateSpace"},
+                                           DecayCase{"state_space", "linear",
+                                                     "StateSpaceLinearHydrostatics"}),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace shipmotion

@@ -82,6 +82,31 @@ TEST(HydrodynamicsInput, UnknownRadiationMethodListsTheAllowedOnes) {
   EXPECT_FALSE(o.wrote);
 }
 
+TEST(HydrodynamicsInput, UnknownHydrostaticsWordListsTheAllowedOnes) {
+  const Outcome o =
+      runScenario("bem_hydrostatics", sphere(kSphereFile, "", ", hydrostatics: quadratic"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("bem_hydrostatics.yaml:9:"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("vessel.hydrodynamics.hydrostatics = quadratic"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("nonlinear"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("linear"), std::string::npos) << o.err;
+  EXPECT_FALSE(o.wrote);
+}
+
+// the exact Froude-Krylov integral takes the incident wave's hydrostatic pressure on the
+// instantaneous hull, which linear restoring would count a second time, linearly
+TEST(HydrodynamicsInput, LinearHydrostaticsWithNonlinearFroudeKrylovIsAnError) {
+  const Outcome o = runScenario(
+      "bem_linear_fk",
+      sphere(kSphereFile, "", ", excitation: nonlinear_froude_krylov, hydrostatics: linear"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("bem_linear_fk.yaml:9:"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("vessel.hydrodynamics.hydrostatics = linear"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("excitation: linear"), std::string::npos) << o.err;
+  EXPECT_FALSE(o.wrote);
+}
+
 TEST(HydrodynamicsInput, WaterOfAnotherDensityThanTheDataIsAnError) {
   if (!std::filesystem::exists(kSphereFile)) SHIPMOTION_SKIP() << kSphereFile << " is absent";
   const Outcome o = runScenario("bem_rho", sphere(kSphereFile, "", "", "1025.0"));
