@@ -28,8 +28,8 @@ class LinearHydrostaticLoad : public HydrostaticLoad {
  public:
   // equilibrium: the loading condition's floating equilibrium in calm water (its pose);
   // water_density in kg/m^3 and gravity in m/s^2, > 0.
-  LinearHydrostaticLoad(std::shared_ptr<const HullMesh> mesh, double water_density,
-                        double gravity, const FloatingEquilibrium& equilibrium);
+  LinearHydrostaticLoad(std::shared_ptr<const HullMesh> mesh, double water_density, double gravity,
+                        const FloatingEquilibrium& equilibrium);
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   double calcPotentialEnergy(const HullMotion& motion) const override;

@@ -64,8 +64,8 @@ TEST_F(LinearHydrostaticsSphere, IsTheExactLoadToFirstOrder) {
   const double r1 = remainder(0.02), r2 = remainder(0.01);
   EXPECT_GT(r1 / r2, 3.0);
   EXPECT_LT(r1 / r2, 5.0);
-  const Vector6 moved = linear.calcLoad(motionAt(eq.heave + 0.1, 0.01, 0.0, 1.3,
-                                                 Vector3(40.0, -7.0, 0.0)));
+  const Vector6 moved =
+      linear.calcLoad(motionAt(eq.heave + 0.1, 0.01, 0.0, 1.3, Vector3(40.0, -7.0, 0.0)));
   const Vector6 still = linear.calcLoad(motionAt(eq.heave + 0.1, 0.01, 0.0));
   EXPECT_LE((moved - still).norm(), 1e-9 * still.norm());
 }
