@@ -107,10 +107,19 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(forces/froude_krylov_closed_sum.cpp forces/froude_krylov_point_table.cpp
                               PROPERTIES COMPILE_OPTIONS -fvect-cost-model=dynamic)
 endif()
-# the hydrodynamics layer reads Capytaine's netCDF files (Debian libnetcdf-dev)
+# the hydrodynamics layer reads Capytaine's netCDF files (Debian libnetcdf-dev). The library
+# is loaded when the first file is read (src/hydrodynamics/netcdf_runtime.cpp), not linked:
+# with its forty dependencies it cost every start of the program about 16 ms in the dynamic
+# loader. Only its header is needed to build, and its path to run.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
-target_link_libraries(shipmotion_hydrodynamics PUBLIC PkgConfig::NETCDF)
+find_library(SHIPMOTION_NETCDF_SO NAMES netcdf HINTS ${NETCDF_LIBRARY_DIRS} REQUIRED)
+get_filename_component(SHIPMOTION_NETCDF_SO_REAL "${SHIPMOTION_NETCDF_SO}" REALPATH)
+target_include_directories(shipmotion_hydrodynamics PRIVATE
+                           $<TARGET_PROPERTY:PkgConfig::NETCDF,INTERFACE_INCLUDE_DIRECTORIES>)
+set_source_files_properties(src/hydrodynamics/netcdf_runtime.cpp PROPERTIES COMPILE_DEFINITIONS
+                            SHIPMOTION_NETCDF_LIBRARY="${SHIPMOTION_NETCDF_SO_REAL}")
+target_link_libraries(shipmotion_hydrodynamics PUBLIC ${CMAKE_DL_LIBS})
 # JSON documents are written with nlohmann-json (Debian nlohmann-json3-dev, header-only,
 # src/core/json.h); build-only like CLI11: the public header does not expose it, so the
 # installed package does not need it

@@ -40,6 +40,15 @@ foreach(test_source ${SHIPMOTION_TEST_SOURCES})
       DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# the reader's test writes its netCDF files with the library itself (the program loads it
+# only when it reads one, CMakeLists.txt)
+target_link_libraries(capytaine_reader_test PRIVATE PkgConfig::NETCDF)
+# ... and the command itself does not link it (nor anything that pulls it in)
+add_test(NAME Build.CommandLoadsNetcdfOnlyWhenItReadsAFile
+         COMMAND sh -c "ldd \"$1\" | grep -q libSimTKsimbody && ! ldd \"$1\" | grep -q libnetcdf" sh
+                 $<TARGET_FILE:shipmotion_cli>)
+set_tests_properties(Build.CommandLoadsNetcdfOnlyWhenItReadsAFile PROPERTIES LABELS unit)
+
 # a missing ./paper_figures is a build error: build it with its test
 if(TARGET paper_figures_test AND TARGET paper_figures)
   add_dependencies(paper_figures_test paper_figures)
