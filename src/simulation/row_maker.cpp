@@ -40,8 +40,7 @@ double RowMaker::deepestDraft(const HullMotion& motion) const {
 }
 
 OutputRow RowMaker::make(const HullMotion& motion, const SimTK::State* state,
-                         const Eigen::VectorXd* q, const Eigen::VectorXd* u,
-                         unsigned parts) const {
+                         const Eigen::VectorXd* q, const Eigen::VectorXd* u, unsigned parts) const {
   const VesselModel& model = ship_.getModel();
   OutputRow row;
   if (const LiftSystem* lifts = ship_.getLifts(); lifts && (parts & kRowWires)) {

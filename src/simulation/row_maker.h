@@ -3,8 +3,8 @@
 // controllers' held values).
 #pragma once
 
-#include <Eigen/Dense>
 #include <Simbody.h>
+#include <Eigen/Dense>
 
 #include "forces/hydrostatic_force.h"
 #include "src/simulation/ship_system.h"

@@ -225,23 +225,33 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
                                   const Eigen::VectorXd* u = nullptr) {
     const OutputRow row = row_maker.make(motion, exact, q, u);
     pushRow(row);
-    std::ostringstream out;
+    // the message's stream only when a row stops the run (its construction was 2 % of a
+    // row's cost, callgrind)
+    const auto stopAt = [&](StopReason reason, const auto& write) {
+      std::ostringstream out;
+      write(out);
+      stop(reason, out.str());
+    };
     if (!row.eta.allFinite() || !row.nu.allFinite()) {
-      out << "the state became non-finite (NaN or infinite) at t = " << row.time << " s";
-      stop(StopReason::kNotFinite, out.str());
+      stopAt(StopReason::kNotFinite, [&](std::ostream& out) {
+        out << "the state became non-finite (NaN or infinite) at t = " << row.time << " s";
+      });
     } else if (row.submerged_volume >= hull_volume * (1.0 - 1e-9)) {
-      out << "the vessel sank at t = " << row.time << " s: the whole hull (" << hull_volume
-          << " m^3) is under water";
-      stop(StopReason::kSinking, out.str());
+      stopAt(StopReason::kSinking, [&](std::ostream& out) {
+        out << "the vessel sank at t = " << row.time << " s: the whole hull (" << hull_volume
+            << " m^3) is under water";
+      });
     } else if (std::abs(row.eta[kRoll]) > options.capsize_heel) {
-      out << "the vessel capsized at t = " << row.time << " s: heel " << radToDeg(row.eta[kRoll])
-          << " deg exceeds the capsize limit " << radToDeg(options.capsize_heel) << " deg";
-      stop(StopReason::kCapsize, out.str());
+      stopAt(StopReason::kCapsize, [&](std::ostream& out) {
+        out << "the vessel capsized at t = " << row.time << " s: heel " << radToDeg(row.eta[kRoll])
+            << " deg exceeds the capsize limit " << radToDeg(options.capsize_heel) << " deg";
+      });
     }
     if (result.stop_reason == StopReason::kCompleted && options.observer &&
         !options.observer(row)) {
-      out << "stopped by the caller at t = " << row.time << " s";
-      stop(StopReason::kStoppedByCaller, out.str());
+      stopAt(StopReason::kStoppedByCaller, [&](std::ostream& out) {
+        out << "stopped by the caller at t = " << row.time << " s";
+      });
     }
     return result.stop_reason == StopReason::kCompleted;
   };

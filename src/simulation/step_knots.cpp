@@ -51,8 +51,8 @@ HullMotion interpolateMotion(const Knot& a, const Knot& b, double t) {
   const HermiteWeights w = hermiteWeights(a, b, t);
   const Eigen::Matrix<double, 7, 1> q = w.h00 * a.q.head<7>() + w.h10 * w.h * a.qdot.head<7>() +
                                         w.h01 * b.q.head<7>() + w.h11 * w.h * b.qdot.head<7>();
-  const Vector6 u = w.h00 * a.u.head<6>() + w.h10 * w.h * a.udot.head<6>() +
-                    w.h01 * b.u.head<6>() + w.h11 * w.h * b.udot.head<6>();
+  const Vector6 u = w.h00 * a.u.head<6>() + w.h10 * w.h * a.udot.head<6>() + w.h01 * b.u.head<6>() +
+                    w.h11 * w.h * b.udot.head<6>();
   const SimTK::Rotation R_WB(SimTK::Quaternion(SimTK::Vec4(q[0], q[1], q[2], q[3])));
   HullMotion motion;
   motion.time = t;

@@ -4,8 +4,8 @@
 // controllers' rows read the motion from here rather than copying Simbody States.
 #pragma once
 
-#include <Eigen/Dense>
 #include <Simbody.h>
+#include <Eigen/Dense>
 
 #include "forces/hull_load.h"
 
