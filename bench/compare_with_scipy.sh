@@ -1,14 +1,38 @@
 #!/usr/bin/env bash
-# Issue 4's speed goal measured side by side: the Simbody run of the crane-loading case and
-# its linearised SciPy baseline (bench/linearised_baseline.py), in one run.
+# Issue 14's goal 2 measured side by side in one run: the whole `shipmotion run
+# bench/loading_1h.yaml --no-report` process (start-up, the run, timeseries.csv and
+# summary.json written) against the SciPy solve of its linearised equations alone
+# (bench/linearised_baseline.py), N times each (default 5, interleaved), with the medians
+# of the wall times and of the process's CPU time (user + sys), and the Simbody run alone
+# (simulation_bench, the same case built in code). Goal: the SciPy median / the process's
+# median >= 3.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+n="${1:-5}"
 if ! /usr/bin/python3 -c 'import scipy' 2>/dev/null; then
   sudo_cmd=(); [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends python3-scipy
 fi
 source "$root/scripts/setup.sh"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+for _ in $(seq "$n"); do
+  /usr/bin/time -f "%e %U %S" -o "$tmp/time" "$BUILD_DIR/shipmotion" run "$root/bench/loading_1h.yaml" \
+    --out "$tmp/out" --no-report >/dev/null
+  awk '{printf "%s %.3f\n", $1, $2 + $3}' "$tmp/time" >>"$tmp/process"
+  /usr/bin/python3 "$root/bench/linearised_baseline.py" | tee -a "$tmp/scipy_lines" |
+    sed -E 's/.*wall ([0-9.]+) s.*/\1/' >>"$tmp/scipy"
+done
+tail -n 1 "$tmp/scipy_lines"
+process_wall="$(awk '{print $1}' "$tmp/process" | median)"
+process_cpu="$(awk '{print $2}' "$tmp/process" | median)"
+scipy_wall="$(median <"$tmp/scipy")"
+awk -v n="$n" -v pw="$process_wall" -v pc="$process_cpu" -v sw="$scipy_wall" 'BEGIN {
+  printf "shipmotion run --no-report, whole process (median of %d): wall %.3f s, CPU %.3f s\n", n, pw, pc
+  printf "SciPy solve alone (median of %d): wall %.3f s\n", n, sw
+  printf "ratio SciPy / process: %.2fx by wall time, %.2fx by the process CPU time (goal 3x)\n", sw / pw, sw / pc
+}'
 "$BUILD_DIR/bench/simulation_bench" --benchmark_filter='CraneLoading.*rk_merson' --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true
-/usr/bin/python3 "$root/bench/linearised_baseline.py"
