@@ -23,16 +23,17 @@ for _ in $(seq "$n"); do
     --out "$tmp/out" --no-report >/dev/null
   awk '{printf "%s %.3f\n", $1, $2 + $3}' "$tmp/time" >>"$tmp/process"
   /usr/bin/python3 "$root/bench/linearised_baseline.py" | tee -a "$tmp/scipy_lines" |
-    sed -E 's/.*wall ([0-9.]+) s.*/\1/' >>"$tmp/scipy"
+    sed -E 's/.*wall ([0-9.]+) s, cpu ([0-9.]+) s.*/\1 \2/' >>"$tmp/scipy"
 done
 tail -n 1 "$tmp/scipy_lines"
 process_wall="$(awk '{print $1}' "$tmp/process" | median)"
 process_cpu="$(awk '{print $2}' "$tmp/process" | median)"
-scipy_wall="$(median <"$tmp/scipy")"
-awk -v n="$n" -v pw="$process_wall" -v pc="$process_cpu" -v sw="$scipy_wall" 'BEGIN {
+scipy_wall="$(awk '{print $1}' "$tmp/scipy" | median)"
+scipy_cpu="$(awk '{print $2}' "$tmp/scipy" | median)"
+awk -v n="$n" -v pw="$process_wall" -v pc="$process_cpu" -v sw="$scipy_wall" -v sc="$scipy_cpu" 'BEGIN {
   printf "shipmotion run --no-report, whole process (median of %d): wall %.3f s, CPU %.3f s\n", n, pw, pc
-  printf "SciPy solve alone (median of %d): wall %.3f s\n", n, sw
-  printf "ratio SciPy / process: %.2fx by wall time, %.2fx by the process CPU time (goal 3x)\n", sw / pw, sw / pc
+  printf "SciPy solve alone (median of %d): wall %.3f s, CPU %.3f s\n", n, sw, sc
+  printf "ratio SciPy / process: %.2fx by wall time, %.2fx by CPU time (goal 3x)\n", sw / pw, sc / pc
 }'
 "$BUILD_DIR/bench/simulation_bench" --benchmark_filter='CraneLoading.*rk_merson' --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true

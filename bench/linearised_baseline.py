@@ -65,11 +65,11 @@ def rhs(t, y):
 
 
 def main():
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     solution = solve_ivp(rhs, (0.0, 3600.0), np.zeros(12), method="RK45", rtol=1e-6,
                          t_eval=np.arange(0.0, 3600.0 + 1e-9, 1.0))
-    wall = time.perf_counter() - start
-    print(f"scipy solve_ivp RK45 rtol 1e-6, 1 h: wall {wall:.3f} s, real-time factor "
+    wall, cpu = time.perf_counter() - start, time.process_time() - start_cpu
+    print(f"scipy solve_ivp RK45 rtol 1e-6, 1 h: wall {wall:.3f} s, cpu {cpu:.3f} s, real-time factor "
           f"{3600.0 / wall:.0f}x, {solution.nfev} evaluations, final roll "
           f"{math.degrees(solution.y[3, -1]):.4f} deg")
 
