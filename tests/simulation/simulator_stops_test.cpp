@@ -234,6 +234,20 @@ INSTANTIATE_TEST_SUITE_P(Integrators, ThrowingLoadTest,
                                   (instance.param.t_throw > 0 ? "InTheRun" : "AtTheStart");
                          });
 
+TEST(SimulatorStops, AnObserverThatReturnsFalseStopsAtItsRow) {
+  // the row the observer refuses is the last one kept, and the run says why it stopped
+  const testing::BoxBarge box;
+  ShipSystem ship(box.model());
+  SimulationOptions options = uprightRun(box, 10, 0.5);
+  options.observer = [](const OutputRow& row) { return row.time < 2.0; };
+  const SimulationResult result = simulate(ship, options);
+  EXPECT_EQ(result.stop_reason, StopReason::kStoppedByCaller) << result.stop_message;
+  EXPECT_NE(result.stop_message.find("stopped by the caller at t = 2 s"), std::string::npos)
+      << result.stop_message;
+  ASSERT_FALSE(result.rows.empty());
+  EXPECT_DOUBLE_EQ(result.rows.back().time, 2.0);
+}
+
 TEST(SimulatorStops, TheInterruptFlagBelongsToOneRun) {
   // simulate() sets the force guard's flag for its run only: a later run is not stopped
   const testing::BoxBarge box;
