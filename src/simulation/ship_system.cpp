@@ -128,6 +128,16 @@ ShipSystem::ShipSystem(const VesselModel& model)
   if (model.radiation)
     radiation_ = addRadiationForce(forces_, hull_, model.radiation, *vessel_force_);
   if (model.cargo && !model.cargo->empty()) {
+    const SimTK::Body::Rigid empty_slot(
+        SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)));
+    for (const auto& item : model.cargo->getItems()) {
+      item_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(item.properties.p_BG)), empty_slot,
+                               SimTK::Transform());
+    }
+    for (const auto& tank : model.cargo->getTanks()) {
+      tank_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(tank.centre)), empty_slot,
+                               SimTK::Transform());
+    }
     cargo_load_ = std::make_shared<CargoLoad>(model.cargo, model.gravity);
     vessel_force_->addLoad(cargo_load_);
     setSlotMasses(0.0);
@@ -149,17 +159,25 @@ ShipSystem::ShipSystem(const VesselModel& model)
 
 void ShipSystem::setSlotMasses(double t) {
   const CargoPlan& plan = *model_.cargo;
-  std::vector<MassProperties> folded(plan.getTanks().size());
-  for (size_t i = 0; i < folded.size(); ++i) {
+  for (size_t i = 0; i < item_slots_.size(); ++i) {
+    const CargoItem& item = plan.getItems()[i];
+    MassProperties in_slot;  // about the slot frame at the item's G
+    if (CargoPlan::isAttached(item, t)) {
+      in_slot.mass = item.properties.mass;
+      in_slot.I_G_B = item.properties.I_G_B;
+    }
+    item_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
+  }
+  std::vector<MassProperties> folded(tank_slots_.size());
+  for (size_t i = 0; i < tank_slots_.size(); ++i) {
     const int tank = static_cast<int>(i);
     folded[i] = plan.calcTankWater(tank, plan.getTankVolume(tank, t));
+    MassProperties in_slot = folded[i];  // about the slot frame at the tank centre
+    in_slot.p_BG -= plan.getTanks()[i].centre;
+    tank_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
   }
   cargo_load_->setFoldedWater(std::move(folded));
-  // the items on board and the water folded now are rigid with the hull: one body with the
-  // composite's mass properties (Simbody's cost per evaluation grows with every body)
-  const MassProperties composite = plan.calcMassProperties(model_.lightship, t);
-  hull_.setDefaultMassProperties(toSimbodyMassProperties(composite));
-  vessel_force_->setRigidMassProperties(composite);
+  vessel_force_->setRigidMassProperties(plan.calcMassProperties(model_.lightship, t));
 }
 
 SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {

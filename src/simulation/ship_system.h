@@ -2,15 +2,12 @@
 // gravity on the rigid masses, and one VesselForce carrying hydrostatics, damping, the
 // other loads and the added-mass correction.
 //
-// Cargo items on board and the ballast water folded at the last fold are rigid with the
-// hull: the hull body carries the composite's mass properties (lightship, items, water;
-// CargoPlan::calcMassProperties), their "slots" being their places in it. They were weld
-// bodies of their own until Simbody's cost per evaluation (about 0.45 us per extra body,
-// loaded machine) showed it pays to merge them; the dynamics is the same to rounding.
-// Simbody fixes mass properties at Topology stage, so the cargo plan is applied at events:
-// the hull's mass properties are set, the topology realized again and the state (t, q, u,
-// z) carried over. Velocities are unchanged, as the item arrives moving with the hull
-// (m dv/dt = F).
+// Cargo items and ballast water are bodies of their own: one MobilizedBody::Weld slot on
+// the hull per item (frame at its centre of gravity) and per tank (frame at the tank
+// centre). Simbody fixes mass properties at Topology stage, so the cargo plan is applied
+// at events: the slots' masses are set (zero when an item is not on board), the topology
+// realized again and the state (t, q, u, z) carried over. Velocities are unchanged, as the
+// item arrives moving with the hull (m dv/dt = F).
 #pragma once
 
 #include <atomic>
@@ -102,6 +99,8 @@ class ShipSystem {
   VesselForce* vessel_force_;  // owned by force_guard_
   ForceGuard* force_guard_;    // owned by the Force::Custom below
   SimTK::Force::Custom vessel_force_handle_;
+  std::vector<SimTK::MobilizedBody::Weld> item_slots_;
+  std::vector<SimTK::MobilizedBody::Weld> tank_slots_;
   std::shared_ptr<CargoLoad> cargo_load_;
   ControllerStateHolder* controller_states_ = nullptr;  // owned by the handle below
   SimTK::Force::Custom controller_states_handle_;
