@@ -31,9 +31,9 @@ const NetcdfLibrary& library() {
     loaded.handle = dlopen(SHIPMOTION_NETCDF_LIBRARY, RTLD_NOW | RTLD_LOCAL);
     if (loaded.handle == nullptr) {
       const char* why = dlerror();
-      loaded.error = std::string("the netCDF library " SHIPMOTION_NETCDF_LIBRARY
-                                 " cannot be loaded: ") +
-                     (why != nullptr ? why : "unknown reason");
+      loaded.error =
+          std::string("the netCDF library " SHIPMOTION_NETCDF_LIBRARY " cannot be loaded: ") +
+          (why != nullptr ? why : "unknown reason");
     }
   });
   return loaded;
@@ -62,8 +62,10 @@ int nc_open(const char* path, int mode, int* ncidp) {
   return forward(function, path, mode, ncidp);
 }
 
-int nc_close(int ncid) { static auto* const function = resolve<decltype(nc_close)>("nc_close");
-  return forward(function, ncid); }
+int nc_close(int ncid) {
+  static auto* const function = resolve<decltype(nc_close)>("nc_close");
+  return forward(function, ncid);
+}
 
 int nc_inq_varid(int ncid, const char* name, int* varidp) {
   static auto* const function = resolve<decltype(nc_inq_varid)>("nc_inq_varid");
@@ -98,7 +100,8 @@ int nc_get_var_text(int ncid, int varid, char* ip) {
 const char* nc_strerror(int status) {
   const NetcdfLibrary& netcdf = library();
   if (netcdf.handle == nullptr) return netcdf.error.c_str();
-  if (status == kLibraryMissing) return "a function is missing from the netCDF library " SHIPMOTION_NETCDF_LIBRARY;
+  if (status == kLibraryMissing)
+    return "a function is missing from the netCDF library " SHIPMOTION_NETCDF_LIBRARY;
   static decltype(nc_strerror)* const function = resolve<decltype(nc_strerror)>("nc_strerror");
   return function != nullptr ? function(status) : "nc_strerror is missing from the netCDF library";
 }
