@@ -10,6 +10,7 @@
 #include "forces/external_load.h"
 #include "src/simulation/control_signal.h"
 #include "src/simulation/simulator.h"
+#include "src/simulation/timeseries_columns.h"
 
 namespace shipmotion {
 
@@ -38,11 +39,18 @@ struct ControlSystem::Hold : TimeFunction {
   double secondIntegral(double t) const override { return held * t * t / 2.0; }
 };
 
+struct ControlSystem::Signals {
+  SignalSources names;
+  ColumnReaders readers;
+  std::vector<TimeSeriesColumn> columns;  // controller k's signal column
+};
+
 ControlSystem::ControlSystem(std::vector<ControllerDefinition> controllers,
                              std::shared_ptr<CargoPlan> plan, double gravity, double fold_interval)
     : controllers_(std::move(controllers)),
       plan_(std::move(plan)),
       schedule_(std::make_shared<PumpSchedule>()),
+      signals_(std::make_unique<Signals>()),
       gravity_(gravity),
       fold_interval_(fold_interval),
       pending_stop_(kInf) {
@@ -72,50 +80,55 @@ ControlSystem::ControlSystem(std::vector<ControllerDefinition> controllers,
   if (!schedule_->getPumps().empty()) plan_->setPumpSchedule(schedule_);
   current_.resize(controllers_.size());
   external_.resize(controllers_.size());
-  for (const CargoItem& item : plan_->getItems()) signal_names_.items.push_back(item.name);
-  for (const BallastTank& tank : plan_->getTanks()) signal_names_.tanks.push_back(tank.name);
-  signal_readers_.plan = plan_;
+  SignalSources& names = signals_->names;
+  for (const CargoItem& item : plan_->getItems()) names.items.push_back(item.name);
+  for (const BallastTank& tank : plan_->getTanks()) names.tanks.push_back(tank.name);
+  signals_->readers.plan = plan_;
   resolveSignals();
   reset();
 }
 
+ControlSystem::~ControlSystem() = default;
+
 void ControlSystem::setSignalSources(SignalSources names, ColumnReaders readers) {
-  signal_names_ = std::move(names);
-  signal_readers_ = std::move(readers);
+  signals_->names = std::move(names);
+  signals_->readers = std::move(readers);
   resolveSignals();
 }
 
 void ControlSystem::setLifts(std::shared_ptr<const LiftPlan> lifts) {
-  signal_names_.lifts.clear();
-  signal_names_.cranes.clear();
+  SignalSources& names = signals_->names;
+  names.lifts.clear();
+  names.cranes.clear();
   if (lifts) {
-    for (const SuspendedLoad& lift : lifts->lifts) signal_names_.lifts.push_back(lift.name);
-    for (const ShipCrane& crane : lifts->cranes) signal_names_.cranes.push_back(crane.name);
+    for (const SuspendedLoad& lift : lifts->lifts) names.lifts.push_back(lift.name);
+    for (const ShipCrane& crane : lifts->cranes) names.cranes.push_back(crane.name);
   }
-  signal_readers_.lifts = std::move(lifts);
+  signals_->readers.lifts = std::move(lifts);
   resolveSignals();
 }
 
 void ControlSystem::resolveSignals() {
-  signal_names_.controllers.clear();
-  for (const ControllerDefinition& c : controllers_) signal_names_.controllers.push_back(c.name);
-  const std::vector<TimeSeriesColumn> columns =
-      makeTimeSeriesColumns(signal_names_, &signal_readers_);
-  signals_.clear();
+  SignalSources& names = signals_->names;
+  names.controllers.clear();
+  for (const ControllerDefinition& c : controllers_) names.controllers.push_back(c.name);
+  const std::vector<TimeSeriesColumn> columns = makeTimeSeriesColumns(names, &signals_->readers);
+  std::vector<TimeSeriesColumn>& signals = signals_->columns;
+  signals.clear();
   signal_problem_.clear();
   try {
     for (const ControllerDefinition& c : controllers_)
-      signals_.push_back(findControlSignal(columns, c.signal));
+      signals.push_back(findControlSignal(columns, c.signal));
   } catch (const std::invalid_argument& error) {
     signal_problem_ = error.what();
-    signals_.clear();
+    signals.clear();
   }
 }
 
 unsigned ControlSystem::getSignalParts() const {
   if (!signal_problem_.empty()) return kRowAll;
   unsigned parts = kRowMotion;
-  for (const TimeSeriesColumn& column : signals_) parts |= column.parts;
+  for (const TimeSeriesColumn& column : signals_->columns) parts |= column.parts;
   return parts;
 }
 
@@ -320,7 +333,7 @@ void ControlSystem::handleEvent(double t, const OutputRow& row, std::vector<doub
     const ControllerDefinition& c = controllers_[k];
     if (!isMultiple(t, c.sample_period)) continue;
     ControllerState& s = current_[k];
-    double raw = signals_[k].value(row);
+    double raw = signals_->columns[k].value(row);
     if (c.signal_noise > 0.0)
       raw += c.signal_noise * noiseSample(c.seed, static_cast<long long>(s.samples));
     double filtered = raw;

@@ -29,11 +29,13 @@
 #include "src/loading/lift_plan.h"
 #include "src/loading/pump_schedule.h"
 #include "src/simulation/controller.h"
-#include "src/simulation/timeseries_columns.h"
+#include "src/simulation/row_parts.h"
 
 namespace shipmotion {
 
+struct ColumnReaders;
 struct OutputRow;
+struct SignalSources;
 
 // a warning the controllers raise during a run (a pump stopped at an empty or full tank)
 struct ControlEvent {
@@ -48,6 +50,9 @@ class ControlSystem {
   // non-positive limit or sample period).
   ControlSystem(std::vector<ControllerDefinition> controllers, std::shared_ptr<CargoPlan> plan,
                 double gravity, double fold_interval = 10.0);
+  ~ControlSystem();
+  ControlSystem(const ControlSystem&) = delete;
+  ControlSystem& operator=(const ControlSystem&) = delete;
 
   const std::vector<ControllerDefinition>& getControllers() const { return controllers_; }
   // the columns of timeseries.csv the signals may name (timeseries_columns.h): from
@@ -98,13 +103,14 @@ class ControlSystem {
 
  private:
   struct Hold;
+  // the column names and readers the signals may name and controller k's signal column
+  // (timeseries_columns.h, kept out of this header: most of the project includes it)
+  struct Signals;
   std::vector<ControllerDefinition> controllers_;
   std::shared_ptr<CargoPlan> plan_;
   std::shared_ptr<PumpSchedule> schedule_;
-  SignalSources signal_names_;
-  ColumnReaders signal_readers_;
-  std::vector<TimeSeriesColumn> signals_;  // controller k's signal column
-  std::string signal_problem_;             // why a signal names no column; empty when all do
+  std::unique_ptr<Signals> signals_;
+  std::string signal_problem_;  // why a signal names no column; empty when all do
   double gravity_;
   double fold_interval_;
   std::vector<int> pump_of_;

@@ -14,22 +14,12 @@
 #include "src/core/time_function.h"
 #include "src/loading/cargo_plan.h"
 #include "src/loading/lift_plan.h"
+#include "src/simulation/row_parts.h"
 #include "src/waves/wave_field.h"
 
 namespace shipmotion {
 
 struct OutputRow;
-
-// the parts of an output row a column reads (bits): a controller's sample fills only those
-// its signals need
-enum RowPart : unsigned {
-  kRowMotion = 1u << 0,        // time, eta, nu (always filled)
-  kRowLoading = 1u << 1,       // mass, free-surface correction, hook load, items on board
-  kRowHydrostatics = 1u << 2,  // submerged volume, drafts, GM_T and GM_L
-  kRowWires = 1u << 3,         // wire readings, hanging mass
-  kRowControl = 1u << 4,       // the controllers' held values
-};
-constexpr unsigned kRowAll = kRowMotion | kRowLoading | kRowHydrostatics | kRowWires | kRowControl;
 
 struct TimeSeriesColumn {
   std::string name;                // as in the header of timeseries.csv, its unit at the end
