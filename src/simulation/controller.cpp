@@ -79,7 +79,8 @@ ControllerState stepLaw(const ControllerLaw& law, const ControllerState& previou
     case ControllerLaw::Type::kExternal: wanted = input.external; break;
   }
   double command = std::clamp(wanted, law.output_min, law.output_max);
-  if (std::isfinite(law.rate_limit) && !first) {
+  if (std::isfinite(law.rate_limit)) {
+    // from rest at the first sample (previous.command is 0): an actuator cannot jump either
     const double step = law.rate_limit * input.dt;
     command = std::clamp(command, previous.command - step, previous.command + step);
   }
