@@ -19,6 +19,7 @@
 #include "src/analytic/closed_loop_model.h"
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
+#include "src/simulation/controller.h"
 #include "src/simulation/ship_system.h"
 #include "src/simulation/simulator.h"
 
@@ -128,37 +129,61 @@ TEST(ControlLoop, ProportionalPumpMatchesTheThirdOrderLoopWithoutSampling) {
   const double peak = peakOf(expected);
   EXPECT_LT(radToDeg(peak), 2.0);
   EXPECT_GT(radToDeg(peak), 0.3);  // a real response, not a flat line
+  // the 10 ms hold shifts the response by about 6e-4 of the peak (a tenth of the 0.1 s
+  // hold's 6e-3, next test), the hydrostatics' nonlinearity by 1.3e-4; measured up to 5e-3
+  // here (the integrator restarted at each of the 4,000 samples, against 1.3e-4 at 0.1 s)
   for (size_t i = 0; i < expected.size(); ++i)
     ASSERT_NEAR(simulated[i], expected[i], 0.01 * peak) << "t = " << r.rows[i].time;
 }
 
-// sampled loop: between samples x' = A0 x + B_M M + B_q q_k with q_k = -Kp theta(t_k)
-// held; the exact one-period map from the augmented 5 x 5 exponential
-TEST(ControlLoop, SampledProportionalPumpMatchesTheExactDiscreteTimeLoop) {
-  const Barge b;
-  const double T = 0.1;
-  const SimulationResult r = run(bargeScenario(kStepMoment, proportionalController(T), 60.0, T));
-  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
+// the exact one-period map of the linear roll loop with a held moment M and flow q:
+// x_{k+1} = Phi x_k + Gamma [M; q], from the augmented 5 x 5 exponential
+struct HeldStep {
+  Eigen::Matrix3d Phi;
+  Eigen::Matrix<double, 3, 2> Gamma;
+};
+
+HeldStep heldStep(const Barge& b, double T) {
   Eigen::Matrix<double, 5, 5> aug = Eigen::Matrix<double, 5, 5>::Zero();
   aug.topLeftCorner<3, 3>() = plantMatrix(b);
   aug(1, 3) = 1.0 / b.I;           // input 1: the heeling moment M
   aug(2, 4) = kRho * kG * kLever;  // input 2: the flow q
   const Eigen::Matrix<double, 5, 5> step = (aug * T).exp();
-  const Eigen::Matrix3d Phi = step.topLeftCorner<3, 3>();
-  const Eigen::Matrix<double, 3, 2> Gamma = step.topRightCorner<3, 2>();
+  return {step.topLeftCorner<3, 3>(), step.topRightCorner<3, 2>()};
+}
+
+// sampled loop: between samples x' = A0 x + B_M M + B_q q_k with q_k = -Kp theta(t_k) held
+TEST(ControlLoop, SampledProportionalPumpMatchesTheExactDiscreteTimeLoop) {
+  const Barge b;
+  const double T = 0.1;
+  const SimulationResult r = run(bargeScenario(kStepMoment, proportionalController(T), 60.0, T));
+  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
+  const HeldStep step = heldStep(b, T);
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   std::vector<double> expected;
   for (size_t k = 0; k < r.rows.size(); ++k) {
     expected.push_back(x[0]);
     const double q = -kKpPerRad * x[0];
-    x = Phi * x + Gamma * Eigen::Vector2d(kMoment, q);
+    x = step.Phi * x + step.Gamma * Eigen::Vector2d(kMoment, q);
   }
   const double peak = peakOf(expected);
   EXPECT_LT(radToDeg(peak), 2.0);
+  // the simulation's hydrostatics are exact: the wall-sided GZ's BM tan^2(phi) / 2 term is
+  // 1.3e-4 of GM at the peak (0.63 deg), the water's shift of G less; 1e-3 of the peak
   for (size_t i = 0; i < expected.size(); ++i)
-    ASSERT_NEAR(r.rows[i].eta[kRoll], expected[i], 0.01 * peak) << "t = " << r.rows[i].time;
-  // and the sampled loop is not the continuous one: the hold shows (the test can tell them
-  // apart)
+    ASSERT_NEAR(r.rows[i].eta[kRoll], expected[i], 1e-3 * peak) << "t = " << r.rows[i].time;
+  // and the sampled loop is not the continuous one: the hold of 0.1 s shows by several times
+  // that bound (6e-3 of the peak), so a run that ignored the hold would fail above
+  Eigen::Matrix4d continuous = Eigen::Matrix4d::Zero();
+  continuous.topLeftCorner<3, 3>() = plantMatrix(b);
+  continuous(2, 0) = -kRho * kG * kLever * kKpPerRad;
+  continuous(1, 3) = kMoment / b.I;
+  double apart = 0.0;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    const double held_not = ((continuous * r.rows[i].time).exp() * Eigen::Vector4d(0, 0, 0, 1))[0];
+    apart = std::max(apart, std::abs(held_not - expected[i]));
+  }
+  EXPECT_GT(apart, 3e-3 * peak);
 }
 
 // the column values of controller k in a row: measured, setpoint, command, saturated
@@ -221,8 +246,11 @@ TEST(ControlLoop, PiReturnsTheHeelToZeroAndTheWaterBalancesTheMoment) {
 }
 
 // on/off with a band of 0.1 deg and a hysteresis of 0.05 deg: the pump (0.5 m^3/s) runs
-// when |heel| > 0.1 deg and stops when |heel| < 0.05 deg; the 16.6 m^3 that balance the
-// step moment take about 33 s of pumping.
+// when |heel| > 0.1 deg and stops when |heel| < 0.05 deg; the 14-17 m^3 that bring the step
+// moment's static heel (0.37 deg) into the band take about 30 s of pumping. The switches are
+// those of the same relay on the exact discrete-time linear loop (heldStep), sample by
+// sample: their number, and each switch within 0.5 s (the two loops differ by under 1 % of the
+// heel, which moves a crossing of the band by a few samples at most).
 TEST(ControlLoop, OnOffHoldsTheHeelInTheBandWithFewSwitches) {
   const std::string controller =
       "  - name: anti_heel\n"
@@ -232,13 +260,11 @@ TEST(ControlLoop, OnOffHoldsTheHeelInTheBandWithFewSwitches) {
       "    sample_period: 0.1\n";
   const SimulationResult r = run(bargeScenario(kStepMoment, controller, 300.0, 0.1));
   ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
-  int switches = 0;
-  double last_switch = -1.0;
+  std::vector<double> switch_times;
   for (size_t i = 1; i < r.rows.size(); ++i) {
     const double before = commandOf(r.rows[i - 1]), now = commandOf(r.rows[i]);
     if (before == now) continue;
-    ++switches;
-    last_switch = r.rows[i].time;
+    switch_times.push_back(r.rows[i].time);
     const double e = -measuredOf(r.rows[i]);  // setpoint 0
     // the law switches on only outside the band and off only inside the inner band
     if (now != 0.0) {
@@ -248,15 +274,30 @@ TEST(ControlLoop, OnOffHoldsTheHeelInTheBandWithFewSwitches) {
       EXPECT_LT(std::abs(e), 0.05) << "t = " << r.rows[i].time;
     }
   }
-  EXPECT_GE(switches, 2);   // on, then off at least once
-  EXPECT_LE(switches, 20);  // a finite number over the constant load
-  EXPECT_LT(last_switch, 200.0);
+  // the relay on the linear loop, sampled at the same 0.1 s
+  const HeldStep step = heldStep(Barge(), 0.1);
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  double latch = 0.0;
+  std::vector<double> expected_times;
+  for (int k = 0; k <= 3000; ++k) {
+    const double e = -radToDeg(x[0]);
+    const double before = latch;
+    if (std::abs(e) > 0.1) latch = e > 0.0 ? 1.0 : -1.0;
+    if (std::abs(e) < 0.05) latch = 0.0;
+    if (latch != before) expected_times.push_back(0.1 * k);
+    x = step.Phi * x + step.Gamma * Eigen::Vector2d(kMoment, 0.5 * latch);
+  }
+  ASSERT_GE(expected_times.size(), 2u);  // on, then off at least once
+  ASSERT_EQ(switch_times.size(), expected_times.size());
+  for (size_t i = 0; i < switch_times.size(); ++i)
+    EXPECT_NEAR(switch_times[i], expected_times[i], 0.5) << "switch " << i;
   for (const OutputRow& row : r.rows) {
-    if (row.time > 200.0) {
+    if (row.time > expected_times.back() + 60.0) {
       EXPECT_LE(std::abs(radToDeg(row.eta[kRoll])), 0.1) << row.time;
     }
   }
-  std::cout << "on/off: " << switches << " switches, the last at t = " << last_switch << " s\n";
+  std::cout << "on/off: " << switch_times.size()
+            << " switches, the last at t = " << switch_times.back() << " s\n";
 }
 
 // a tank running dry: the pump (an external law holding +1 m^3/s) empties wing_port's 55 m^3
@@ -299,6 +340,36 @@ TEST(ControlLoop, TankRunningDryStopsThePumpWithAWarningAndExactMass) {
     }
     if (row.time > 55.0) {
       EXPECT_EQ(row.control.at(3), 1.0) << row.time;  // saturated
+    }
+  }
+}
+
+// a tank running full: the pump (an external law holding -1 m^3/s, so to -> from: from
+// wing_stbd into wing_port) fills wing_port's 240 m^3 from 228.5 m^3 at exactly t = 11.5 s,
+// stops there with a warning naming the full tank, does not restart, and the water is kept
+TEST(ControlLoop, TankRunningFullStopsThePumpWithAWarningAndExactMass) {
+  std::string text = dryScenario();
+  const std::string fill = "initial_volume: 55.0";
+  text.replace(text.find(fill), fill.size(), "initial_volume: 228.5");
+  const std::string initial = "initial: 1.0";
+  text.replace(text.find(initial), initial.size(), "initial: -1.0");
+  ScenarioModel model;
+  const SimulationResult r = run(text, &model);
+  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
+  ASSERT_EQ(r.control_events.size(), 1u);
+  EXPECT_NEAR(r.control_events[0].time, 11.5, 1e-9);
+  EXPECT_NE(r.control_events[0].message.find("'wing_port' is full"), std::string::npos)
+      << r.control_events[0].message;
+  const CargoPlan& plan = *model.plan;
+  for (double t : {0.0, 5.0, 11.4, 11.5, 11.6, 80.0}) {
+    const double port = plan.getTankVolume(0, t), stbd = plan.getTankVolume(1, t);
+    EXPECT_NEAR(port, std::min(228.5 + t, 240.0), 1e-9) << t;
+    EXPECT_LE(port, 240.0 + 1e-9) << t;
+    EXPECT_NEAR(port + stbd, 348.5, 1e-9) << t;
+  }
+  for (const OutputRow& row : r.rows) {
+    if (row.time > 11.5) {
+      EXPECT_EQ(commandOf(row), 0.0) << row.time;
     }
   }
 }
@@ -399,6 +470,128 @@ TEST(ControlLoop, FeedForwardFromTheCargoPlanHoldsAQuasiStaticLift) {
             << " deg feedback only\n";
   EXPECT_LT(largestHeelDeg(ff), 0.2);
   EXPECT_GT(largestHeelDeg(fb), 0.2);
+  // added to the same weak loop (feed_forward: true), the feed-forward does the work: the
+  // loop only trims what is left, within the 0.2 deg too
+  const SimulationResult both =
+      run(bargeScenario("", piController("anti_heel", 20.0, 0.0, 2.0, ", feed_forward: true"),
+                        250.0, 0.5, craneLift(200.0)));
+  ASSERT_EQ(both.stop_reason, StopReason::kCompleted) << both.stop_message;
+  std::cout << "largest heel: " << largestHeelDeg(both) << " deg feed-forward and feedback\n";
+  EXPECT_LT(largestHeelDeg(both), 0.2);
+  EXPECT_LT(largestHeelDeg(both), 0.5 * largestHeelDeg(fb));
+}
+
+// a proportional law on a moment actuator (a pure torque, Kp = 1e8 N m/rad) and on a
+// vertical force at y = 8 m (Kp / 8 N/rad: the same moment about x_B) under the step moment:
+// the static heel M / (C44 + Kp), and with the actuator's limit (2e5 N m, 2.5e4 N) below what
+// the loop asks, (M - limit) / C44 with the command at -limit and flagged. After 150 s the
+// roll transient (1 / (zeta omega_n) = 13 s) is e^-11 of itself; at 0.3 deg the wall-sided
+// GZ is GM sin(phi) within 1e-4, and the force's sinkage (1 mm) changes GM by 1e-4: 0.5 %
+// holds both and is far below the 25 % the controller moves the heel by.
+TEST(ControlLoop, MomentAndForceActuatorsHoldTheStaticHeelOfTheirLawAndLimit) {
+  const Barge b;
+  const double kp_rad = 1.0e8;
+  const auto controller = [&](const std::string& actuator, double kp_per_rad) {
+    return "  - name: stabiliser\n"
+           "    signal: roll_deg\n"
+           "    law: {type: pid, kp: " +
+           std::to_string(kp_per_rad * kPi / 180.0) + "}\n    actuator: " + actuator +
+           "\n    sample_period: 0.1\n";
+  };
+  struct Case {
+    std::string actuator;
+    double kp, limit;  // per rad; the command's limit
+    double moment;     // N m about x_B per unit of command
+  };
+  const std::vector<Case> cases = {
+      {"{type: moment, axis: roll, max_moment: 1.0e7}", kp_rad, 1.0e7, 1.0},
+      {"{type: moment, axis: roll, max_moment: 2.0e5}", kp_rad, 2.0e5, 1.0},
+      {"{type: force, direction: [0.0, 0.0, 1.0], point: [0.0, 8.0, 5.0], max_force: 1.0e7}",
+       kp_rad / 8.0, 1.0e7, 8.0},
+      {"{type: force, direction: [0.0, 0.0, 1.0], point: [0.0, 8.0, 5.0], max_force: 2.5e4}",
+       kp_rad / 8.0, 2.5e4, 8.0}};
+  for (const Case& c : cases) {
+    const SimulationResult r =
+        run(bargeScenario(kStepMoment, controller(c.actuator, c.kp), 150.0, 1.0));
+    ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
+    const double free_heel = kMoment / (b.C44 + c.kp * c.moment);
+    const bool limited = c.kp * free_heel > c.limit;
+    const double expected = limited ? (kMoment - c.limit * c.moment) / b.C44 : free_heel;
+    const OutputRow& last = r.rows.back();
+    EXPECT_NEAR(last.eta[kRoll], expected, 0.005 * expected) << c.actuator;
+    EXPECT_NEAR(commandOf(last), limited ? -c.limit : -c.kp * last.eta[kRoll], 1e-3 * c.limit)
+        << c.actuator;
+    EXPECT_EQ(last.control.at(3), limited ? 1.0 : 0.0) << c.actuator;
+  }
+}
+
+// a PI pump tracks a setpoint that is a time function: a ramp to 0.3 deg (starboard down)
+// over 20 s from t = 10 s, then held. The pump integrates into the water's moment, the PI law
+// adds a second integrator: the heel ends on the setpoint, and the water moved to starboard
+// balances C44 theta (rho g l V = C44 theta, the heel small: 0.5 %)
+TEST(ControlLoop, PiTracksASetpointThatIsATimeFunction) {
+  std::string controller = piController("anti_heel", 200.0, 10.0, 100.0);
+  const std::string signal = "    signal: roll_deg\n";
+  controller.replace(controller.find(signal), signal.size(),
+                     signal + "    setpoint: {type: ramp, start: 10.0, duration: 20.0, to: 0.3}\n");
+  ScenarioModel model;
+  const SimulationResult r = run(bargeScenario("", controller, 300.0, 1.0), &model);
+  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
+  for (const OutputRow& row : r.rows) {
+    const double setpoint = 0.3 * std::clamp((row.time - 10.0) / 20.0, 0.0, 1.0);
+    EXPECT_NEAR(row.control.at(1), setpoint, 1e-12) << row.time;  // anti_heel_setpoint
+  }
+  EXPECT_NEAR(radToDeg(r.rows.back().eta[kRoll]), 0.3, 0.01);
+  const Barge b;
+  const double moved = kTankFill - model.plan->getTankVolume(0, 300.0);  // out of wing_port
+  const double expected = b.C44 * degToRad(0.3) / (kRho * kG * kLever);
+  EXPECT_NEAR(moved, expected, 0.005 * expected);
+}
+
+// the measured signal: a load's value column (1 N m from t = 1.05 s, too small to move the
+// barge) through a first-order lag tau = 2 s sampled at T = 0.1 s, and through seeded noise.
+// The lag, updated exactly with each sample held over the period before it, is
+// y_n = 1 - exp(-(t_n - 1.0) / tau) from the first sample after the step (t = 1.1 s): the
+// continuous lag of a step at 1.0 s, within (1 - e^(-T / (2 tau))) = 2.5 % of the continuous
+// lag of the true step at 1.05 s. The noise adds sigma noiseSample(seed, n) at sample n:
+// the same seed gives the same run, its spread is sigma within 5 sqrt(1 / (2 n)).
+TEST(ControlLoop, SignalLagAndSeededNoiseOnTheMeasuredValue) {
+  const std::string load =
+      "  - {type: heeling_moment, name: probe, value: {type: step, time: 1.05, value: 1.0}}\n";
+  const auto controller = [](const std::string& name, const std::string& extra) {
+    return "  - name: " + name +
+           "\n"
+           "    signal: probe_N_m\n"
+           "    law: {type: external}\n"
+           "    actuator: {type: moment, axis: roll, max_moment: 1.0}\n"
+           "    sample_period: 0.1\n" +
+           extra;
+  };
+  const std::string controllers = controller("lagged", "    signal_lag: 2.0\n") +
+                                  controller("noisy", "    signal_noise: 0.01\n    seed: 3\n");
+  const std::string text = bargeScenario(load, controllers, 100.0, 0.1);
+  const SimulationResult r = run(text);
+  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
+  double squares = 0.0;
+  int n = 0;
+  for (const OutputRow& row : r.rows) {
+    const double t = row.time;
+    const double lagged = row.control.at(0), noisy = row.control.at(4);
+    const double discrete = t < 1.05 ? 0.0 : 1.0 - std::exp(-(t - 1.0) / 2.0);
+    const double continuous = t < 1.05 ? 0.0 : 1.0 - std::exp(-(t - 1.05) / 2.0);
+    EXPECT_NEAR(lagged, discrete, 1e-12) << t;
+    EXPECT_NEAR(lagged, continuous, 1.0 - std::exp(-0.1 / 4.0)) << t;
+    const double truth = t < 1.05 ? 0.0 : 1.0;
+    const long long k = std::llround(t / 0.1);
+    EXPECT_NEAR(noisy - truth, 0.01 * noiseSample(3, k), 1e-15) << t;
+    squares += (noisy - truth) * (noisy - truth);
+    ++n;
+  }
+  ASSERT_GT(n, 900);
+  EXPECT_NEAR(std::sqrt(squares / n), 0.01, 0.01 * 5.0 * std::sqrt(0.5 / n));
+  const SimulationResult again = run(text);
+  ASSERT_EQ(again.rows.size(), r.rows.size());
+  for (size_t i = 0; i < r.rows.size(); ++i) EXPECT_EQ(again.rows[i].control, r.rows[i].control);
 }
 }  // namespace
 }  // namespace shipmotion
