@@ -4,6 +4,7 @@
 // and nothing written.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -75,10 +76,13 @@ struct BadCase {
   std::string text;
   const char* key;   // the key path the message must name
   const char* says;  // a part of what is allowed
+  int line;          // the line of the offending key or value in text
 };
 
 class ControllerReaderBadInput : public ::testing::TestWithParam<BadCase> {};
 
+// file:line:column first, the line that of the offending key (counted in the texts above:
+// kHead has 9 lines, the example's keys are on lines 10-16, kSecond's on 17-20)
 TEST_P(ControllerReaderBadInput, FailsNamingTheControllerKey) {
   const BadCase& c = GetParam();
   try {
@@ -86,9 +90,31 @@ TEST_P(ControllerReaderBadInput, FailsNamingTheControllerKey) {
     FAIL() << "accepted: " << c.text;
   } catch (const ScenarioError& error) {
     const std::string message = error.what();
-    EXPECT_EQ(message.rfind("ctl.yaml:", 0), 0u) << message;  // file:line:column first
+    const std::string location = "ctl.yaml:" + std::to_string(c.line) + ":";
+    EXPECT_EQ(message.rfind(location, 0), 0u) << message;
+    const size_t column = location.size();
+    ASSERT_LT(column, message.size()) << message;
+    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(message[column]))) << message;
     EXPECT_NE(message.find(c.key), std::string::npos) << message;
     EXPECT_NE(message.find(c.says), std::string::npos) << message;
+  }
+}
+
+// the same input through the command: exit 2, the message on stderr, no output folder
+TEST_P(ControllerReaderBadInput, ExitsWithCode2AndWritesNothing) {
+  const BadCase& c = GetParam();
+  const fs::path dir = testing::freshTestDir(std::string("controller_reader_") + c.name);
+  fs::create_directories(dir);
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << c.text;
+  const fs::path out = dir / "out";
+  for (const char* command : {"run", "compare"}) {
+    const auto r = testing::cli({command, file.string(), "--out", out.string()});
+    EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+    EXPECT_NE(r.err.find(file.string() + ":" + std::to_string(c.line) + ":"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(c.key), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << command;
   }
 }
 
@@ -102,37 +128,42 @@ INSTANTIATE_TEST_SUITE_P(
     Issue, ControllerReaderBadInput,
     ::testing::Values(
         BadCase{"UnknownSignal", edited("signal: roll_deg", "signal: rol_deg"),
-                "controllers[0].signal", "roll_deg"},
+                "controllers[0].signal", "roll_deg", 12},
         BadCase{"UnknownTank", edited("to: wing_stbd", "to: wing_stb"),
-                "controllers[0].actuator.to", "wing_stbd"},
+                "controllers[0].actuator.to", "wing_stbd", 15},
         BadCase{"UnknownActuator", edited("type: pump", "type: pupm"),
-                "controllers[0].actuator.type", "pump"},
+                "controllers[0].actuator.type", "pump", 15},
         BadCase{"TwoControllersOnePump", kHead + kExample + kSecond, "controllers[1].actuator",
-                "one actuator takes one controller"},
+                "one actuator takes one controller", 20},
         BadCase{"NegativeMaxFlow", edited("max_flow: 3.0", "max_flow: -3.0"),
-                "controllers[0].actuator.max_flow", "> 0"},
+                "controllers[0].actuator.max_flow", "> 0", 15},
         BadCase{"ZeroMaxFlow", edited("max_flow: 3.0", "max_flow: 0"),
-                "controllers[0].actuator.max_flow", "> 0"},
+                "controllers[0].actuator.max_flow", "> 0", 15},
         BadCase{"SamplePeriodBelow1ms", edited("sample_period: 0.1", "sample_period: 0.0005"),
-                "controllers[0].sample_period", "from 1 ms"},
+                "controllers[0].sample_period", "from 1 ms", 16},
         BadCase{"SamplePeriodAboveTheRun", edited("sample_period: 0.1", "sample_period: 30"),
-                "controllers[0].sample_period", "duration 20"},
-        BadCase{"NanGain", edited("kp: 0.5", "kp: .nan"), "controllers[0].law.kp", "finite"},
+                "controllers[0].sample_period", "duration 20", 16},
+        BadCase{"NanKp", edited("kp: 0.5", "kp: .nan"), "controllers[0].law.kp", "finite", 14},
+        BadCase{"NanKi", edited("ki: 0.05", "ki: .nan"), "controllers[0].law.ki", "finite", 14},
+        BadCase{"NanKd", edited("kd: 0.0", "kd: .nan"), "controllers[0].law.kd", "finite", 14},
         BadCase{"SetpointBeyond90Deg", edited("setpoint: 0.0", "setpoint: 95.0"),
-                "controllers[0].setpoint", "-90 .. 90"},
+                "controllers[0].setpoint", "-90 .. 90", 13},
+        BadCase{"SetpointRampBeyond90Deg",
+                edited("setpoint: 0.0", "setpoint: {type: ramp, duration: 10.0, to: -120.0}"),
+                "controllers[0].setpoint", "-90 .. 90", 13},
         BadCase{"PumpBetweenATankAndItself", edited("to: wing_stbd", "to: wing_port"),
-                "controllers[0].actuator.to", "a tank and itself"},
+                "controllers[0].actuator.to", "a tank and itself", 15},
         BadCase{"PumpPairOfOneTank",
                 edited("{type: pump, from: wing_port, to: wing_stbd,",
                        "{type: pump_pair, from: [wing_port], to: [wing_stbd, wing_port],"),
-                "controllers[0].actuator.from", "two tanks"},
+                "controllers[0].actuator.from", "two tanks", 15},
         BadCase{"PumpPairBetweenATankAndItself",
                 edited("{type: pump, from: wing_port, to: wing_stbd,",
                        "{type: pump_pair, from: [wing_port, wing_stbd], to: [wing_port, "
                        "wing_port],"),
-                "controllers[0].actuator.to[0]", "a tank and itself"},
+                "controllers[0].actuator.to[0]", "a tank and itself", 15},
         BadCase{"ZeroBand", edited("sample_period: 0.1", "sample_period: 0.1\n    band: 0"),
-                "controllers[0].band", "> 0"}),
+                "controllers[0].band", "> 0", 17}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 // compare's band: the on/off deadband unless given, 0.5 in the signal's unit for other laws
@@ -143,19 +174,6 @@ TEST(ControllerReader, TheBandDefaultsToTheDeadband) {
   EXPECT_EQ(readScenarioFromString(on_off, "ctl.yaml").controllers[0].band, 0.3);
   const std::string given = edited("sample_period: 0.1", "sample_period: 0.1\n    band: 0.25");
   EXPECT_EQ(readScenarioFromString(given, "ctl.yaml").controllers[0].band, 0.25);
-}
-
-TEST(ControllerReader, BadInputExitsWithCode2AndWritesNothing) {
-  const fs::path dir = testing::freshTestDir("controller_reader");
-  fs::create_directories(dir);
-  const fs::path file = dir / "bad.yaml";
-  std::ofstream(file) << edited("max_flow: 3.0", "max_flow: 0");
-  const fs::path out = dir / "out";
-  const auto r = testing::cli({"run", file.string(), "--out", out.string()});
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("controllers[0].actuator.max_flow"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
 }  // namespace
