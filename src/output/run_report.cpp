@@ -190,9 +190,14 @@ ReportSection controlSection(const ControlComparison& control) {
   }
   std::vector<ReportBlock> blocks = {
       ReportText{"The same scenario run a second time with every controller off (the motion "
-                 "plots above show both runs). The band (each controller's band key; by "
-                 "default the on/off deadband): " +
-                     bands + ".",
+                 "plots above show both runs: \"simulation (model C)\" is the run with "
+                 "control). The band (each controller's band key; by default the on/off "
+                 "deadband): " +
+                     bands +
+                     ". The comparison table above measures models A and B against the run "
+                     "with control, while both leave the controllers out: they model the run "
+                     "without control, and their errors there are mostly what the controllers "
+                     "change.",
                  false},
       table, ReportText{control.closed_loop.validity, false}};
   if (!control.closed_loop.error.empty())

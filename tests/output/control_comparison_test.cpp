@@ -318,6 +318,8 @@ TEST(ControlComparison, CompareWritesTheUncontrolledRunAndTheTable) {
   const std::string report = readText(dir / "out" / "report.html");
   EXPECT_NE(report.find("Control: with and without"), std::string::npos);
   EXPECT_NE(report.find("uncontrolled run (model C)"), std::string::npos);
+  // the report says that the open-loop models' errors are measured against the controlled run
+  EXPECT_NE(report.find("measures models A and B against the run with control"), std::string::npos);
 }
 
 // scenarios/paper_fig4_pi.yaml, the paper's Fig. 4 case with a PI anti-heeling pump: model
@@ -365,6 +367,11 @@ TEST(ControlComparison, PaperFig4WithPiStaysBoundedWhereModelAGrows) {
       << c.simulation[last][0] << " vs " << c.control->uncontrolled[last][0];
   // model B of the closed loop holds here (a PI law never at its limit, small heel)
   ASSERT_EQ(c.control->closed_loop.error, "");
+  // and the report says which model holds where: A at early times only, the closed loop's B
+  // while the command stays within its limits
+  EXPECT_NE(paper->validity.find("holds at early times"), std::string::npos) << paper->validity;
+  EXPECT_NE(c.control->closed_loop.validity.find("holds for small heel"), std::string::npos)
+      << c.control->closed_loop.validity;
   for (size_t i = 0; i <= last; ++i)
     EXPECT_NEAR(c.control->closed_loop.motion[i][0], c.simulation[i][0], 0.05 * first_half)
         << "t = " << c.time[i];
