@@ -13,12 +13,14 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "src/analytic/closed_loop_model.h"
 #include "src/output/comparison.h"
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
 #include "src/simulation/ship_system.h"
+#include "tests/support/box_equilibrium.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
 
@@ -79,9 +81,9 @@ struct Both {
   ComparisonResult comparison;
 };
 
-Both runBoth(const std::string& text) {
+Both runBothOf(Scenario scenario) {
   Both both;
-  both.scenario = readScenarioFromString(text, "compare_control.yaml");
+  both.scenario = std::move(scenario);
   both.free_scenario = both.scenario;
   both.free_scenario.controllers.clear();
   both.model = buildScenarioModel(both.scenario);
@@ -93,6 +95,10 @@ Both runBoth(const std::string& text) {
   addControlComparison(both.comparison, both.scenario, both.model, both.result, both.free_scenario,
                        both.free_model, both.free_result);
   return both;
+}
+
+Both runBoth(const std::string& text) {
+  return runBothOf(readScenarioFromString(text, "compare_control.yaml"));
 }
 
 double heelDeg(const OutputRow& row) { return radToDeg(row.eta[kRoll]); }
@@ -327,20 +333,8 @@ TEST(ControlComparison, CompareWritesTheUncontrolledRunAndTheTable) {
 // the 50 t item's 4.905e6 N m from 0.5 s), while the controlled roll stays bounded, decays,
 // and follows model B of the closed loop
 TEST(ControlComparison, PaperFig4WithPiStaysBoundedWhereModelAGrows) {
-  const std::string file = SHIPMOTION_SOURCE_DIR "/scenarios/paper_fig4_pi.yaml";
-  Both both;
-  both.scenario = readScenario(file);
-  both.free_scenario = both.scenario;
-  both.free_scenario.controllers.clear();
-  both.model = buildScenarioModel(both.scenario);
-  both.free_model = buildScenarioModel(both.free_scenario);
-  ShipSystem ship(both.model.vessel), free_ship(both.free_model.vessel);
-  both.result = simulate(ship, both.model.options);
-  both.free_result = simulate(free_ship, both.free_model.options);
+  const Both both = runBothOf(readScenario(SHIPMOTION_SOURCE_DIR "/scenarios/paper_fig4_pi.yaml"));
   ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
-  both.comparison = compareWithModels(both.scenario, both.model, both.result.rows);
-  addControlComparison(both.comparison, both.scenario, both.model, both.result, both.free_scenario,
-                       both.free_model, both.free_result);
   const ComparisonResult& c = both.comparison;
   const auto paper = std::find_if(c.models.begin(), c.models.end(),
                                   [](const ModelRun& m) { return m.name == "paper"; });
@@ -375,6 +369,53 @@ TEST(ControlComparison, PaperFig4WithPiStaysBoundedWhereModelAGrows) {
   for (size_t i = 0; i <= last; ++i)
     EXPECT_NEAR(c.control->closed_loop.motion[i][0], c.simulation[i][0], 0.05 * first_half)
         << "t = " << c.time[i];
+}
+
+// scenarios/anti_heeling.yaml, the README tour's control case: a 150 t module lifted onto the
+// port side by the barge's own crane, an on/off pump (1.5 m^3/s, band 0.3 deg) between wing
+// tanks at y = +-8 m (20 x 4 m plan, floors at z = 0). Both runs end at the exact static
+// equilibrium of the box with the module and the tanks' water as point weights
+// (tests/support/box_equilibrium.h): the run without control with 200 m^3 in each tank, the
+// run with control with the water the pump left. 250 s after the lift leave e^-20 of the
+// roll transient (damping ratio 0.1); the closed form leaves out the tanks' free surface,
+// 0.6 % of GM_T (the loading table's solid and fluid GM_T): 1 % of the uncontrolled heel, and
+// 0.005 deg of the controlled 0.15 deg. The pump switches on once and off once, and moves its
+// full flow times the time it runs.
+TEST(ControlComparison, AntiHeelingScenarioOfTheReadmeTourEndsAtItsStaticHeels) {
+  const Both both = runBothOf(readScenario(SHIPMOTION_SOURCE_DIR "/scenarios/anti_heeling.yaml"));
+  ASSERT_EQ(both.result.stop_reason, StopReason::kCompleted) << both.result.stop_message;
+  ASSERT_EQ(both.free_result.stop_reason, StopReason::kCompleted);
+  testing::BoxBarge box;
+  box.KG = 5.5;
+  box.T = 9.0e6 / (box.rho * box.L * box.B);  // the lightship as the box's own mass
+  const auto staticHeelDeg = [&](double port, double stbd) {
+    return radToDeg(testing::boxEquilibrium(box, {{150000.0, Vector3(0.0, 7.0, 12.0)},
+                                                  {1025.0 * port, Vector3(0.0, 8.0, port / 160)},
+                                                  {1025.0 * stbd, Vector3(0.0, -8.0, stbd / 160)}})
+                        .roll);
+  };
+  const double free_final = heelDeg(both.free_result.rows.back());
+  const double free_static = staticHeelDeg(200.0, 200.0);
+  EXPECT_LT(free_static, -1.0);  // to port
+  EXPECT_NEAR(free_final, free_static, 0.01 * std::abs(free_static));
+  const CargoPlan& plan = *both.model.plan;
+  const double port = plan.getTankVolume(0, 300.0), stbd = plan.getTankVolume(1, 300.0);
+  EXPECT_NEAR(port + stbd, 400.0, 1e-9);
+  EXPECT_NEAR(heelDeg(both.result.rows.back()), staticHeelDeg(port, stbd), 0.005);
+  // the command on the 0.5 s grid of the samples and rows: one switch on, one off
+  int switches = 0;
+  double running = 0.0;
+  const std::vector<OutputRow>& rows = both.result.rows;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].control.at(2) != rows[i - 1].control.at(2)) ++switches;
+    if (rows[i - 1].control.at(2) != 0.0) running += rows[i].time - rows[i - 1].time;
+  }
+  EXPECT_EQ(switches, 2);
+  const ControlFigures& f = both.comparison.control->figures.at(0);
+  EXPECT_NEAR(f.controlled.water_moved, 1.5 * running, 1e-9);
+  EXPECT_NEAR(200.0 - port, 1.5 * running, 1e-9);  // out of the port tank
+  EXPECT_NEAR(f.controlled.final_value, heelDeg(rows.back()), 1e-12);
+  EXPECT_LT(std::abs(f.controlled.final_value), 0.3);  // inside the band
 }
 
 }  // namespace
