@@ -9,7 +9,7 @@
 #include "forces/hydrostatic_force.h"
 #include "src/simulation/ship_system.h"
 #include "src/simulation/simulator.h"
-#include "src/simulation/timeseries_columns.h"
+#include "src/simulation/row_parts.h"
 
 namespace shipmotion {
 
@@ -21,7 +21,7 @@ class RowMaker {
 
   // a row from the hull's motion; `state` (may be null) is the exact state at that time,
   // needed only for the energy; q and u (may be null when `state` is given) are every
-  // body's coordinates, for the wires. parts (RowPart bits, timeseries_columns.h): the
+  // body's coordinates, for the wires. parts (RowPart bits, row_parts.h): the
   // parts filled, the others left at their defaults (a controller's sample fills what its
   // signals read)
   OutputRow make(const HullMotion& motion, const SimTK::State* state,
