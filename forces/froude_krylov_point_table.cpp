@@ -21,6 +21,13 @@ constexpr double kInverse[PointSumTable::kDegree + 1] = {
     1.0 / 14, 1.0 / 15, 1.0 / 16, 1.0 / 17, 1.0 / 18, 1.0 / 19};
 // a component's direction of travel equals d to this many ulp of k_j
 constexpr double kSameDirectionUlp = 4.0;
+// calcTriangleSums: the farthest a vertex may be from its cell's centre, in half-diagonals
+constexpr double kReach = 1.5;
+
+// complex product without the C99 Annex G inf/NaN recovery (a library call; finite here)
+inline Complex mul(Complex a, Complex b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
 
 }  // namespace
 
@@ -86,23 +93,29 @@ const Complex* PointSumTable::cellCoefficients(size_t row, size_t column, int pl
   return beta;
 }
 
-bool PointSumTable::calcSums(const Vector3& q, PointSums& sums) const {
-  if (!closed_) return false;
-  const double u = closed_->dx * q.x() + closed_->dy * q.y();
+bool PointSumTable::locateCell(double z, double u, size_t& row, size_t& column) const {
   // a point on the table's edge may be a rounding outside it (a cut point on z = 0, a vertex at
   // the end of the hull): the edge cell
   constexpr double kEdge = 1e-9;  // of a side
-  const double depth = -q.z() / side_, along = (u - u0_) / side_;
+  const double depth = -z / side_, along = (u - u0_) / side_;
   if (!(depth >= -kEdge && depth <= double(rows_) + kEdge && along >= -kEdge &&
         along <= double(columns_) + kEdge)) {
     return false;
   }
-  const double row = std::min(std::floor(std::max(depth, 0.0)), double(rows_ - 1));
-  const double column = std::min(std::floor(std::max(along, 0.0)), double(columns_ - 1));
-  const double z_c = -(row + 0.5) * side_, u_c = u0_ + (column + 0.5) * side_;
+  row = size_t(std::min(std::floor(std::max(depth, 0.0)), double(rows_ - 1)));
+  column = size_t(std::min(std::floor(std::max(along, 0.0)), double(columns_ - 1)));
+  return true;
+}
+
+bool PointSumTable::calcSums(const Vector3& q, PointSums& sums) const {
+  if (!closed_) return false;
+  const double u = closed_->dx * q.x() + closed_->dy * q.y();
+  size_t row, column;
+  if (!locateCell(q.z(), u, row, column)) return false;
+  const double z_c = -(double(row) + 0.5) * side_, u_c = u0_ + (double(column) + 0.5) * side_;
   const double tr = (q.z() - z_c) / r_, ti = (u - u_c) / r_;  // t = (Z - Z_c) / r, |t| <= 1
   for (int plane = 0; plane < planes_; ++plane) {
-    const Complex* beta = cellCoefficients(size_t(row), size_t(column), plane);
+    const Complex* beta = cellCoefficients(row, column, plane);
     // the image plane's variable is W - W_c = -conj(Z - Z_c)
     const double sr = plane == 0 ? tr : -tr;
     // Horner for p(t) and p'(t)
@@ -121,6 +134,47 @@ bool PointSumTable::calcSums(const Vector3& q, PointSums& sums) const {
       sums.A2 = Complex(dr / r_, di / r_);
     }
   }
+  return true;
+}
+
+bool PointSumTable::calcTriangleSums(const Vector3 q[3], double& s0, double s[3]) const {
+  if (!closed_) return false;
+  double u[3];
+  for (int i = 0; i < 3; ++i) u[i] = closed_->dx * q[i].x() + closed_->dy * q[i].y();
+  size_t row, column;
+  const double z_mean = (q[0].z() + q[1].z() + q[2].z()) / 3.0;
+  if (!locateCell(z_mean, (u[0] + u[1] + u[2]) / 3.0, row, column)) return false;
+  const double z_c = -(double(row) + 0.5) * side_, u_c = u0_ + (double(column) + 0.5) * side_;
+  Complex t[3];
+  for (int i = 0; i < 3; ++i) {
+    t[i] = Complex((q[i].z() - z_c) / r_, (u[i] - u_c) / r_);
+    if (!(std::norm(t[i]) <= kReach * kReach)) return false;
+  }
+  const double scale = 1.0 / (r_ * r_ * r_);
+  double sum0 = 0.0, sum[3] = {0.0, 0.0, 0.0};
+  for (int plane = 0; plane < planes_; ++plane) {
+    const Complex* beta = cellCoefficients(row, column, plane);
+    // the image plane's variable is W - W_c = -conj(Z - Z_c)
+    Complex v[3];
+    for (int i = 0; i < 3; ++i) v[i] = plane == 0 ? t[i] : -std::conj(t[i]);
+    // h_n(v0), h_n(v0, v1), H_n = h_n(v0, v1, v2), G_n^i = h_n(v_i, v0, v1, v2), n = m - 3
+    Complex h0 = 1.0, h01 = 1.0, H = 1.0, G[3] = {1.0, 1.0, 1.0};
+    Complex a = 3.0 * beta[3], b[3] = {beta[3], beta[3], beta[3]};
+    for (int m = 4; m <= kDegree; ++m) {
+      h0 = mul(h0, v[0]);
+      h01 = h0 + mul(v[1], h01);
+      H = h01 + mul(v[2], H);
+      a += double(m) * mul(beta[m], H);
+      for (int i = 0; i < 3; ++i) {
+        G[i] = H + mul(v[i], G[i]);
+        b[i] += mul(beta[m], G[i]);
+      }
+    }
+    sum0 += a.real();
+    for (int i = 0; i < 3; ++i) sum[i] += b[i].real();
+  }
+  s0 = scale * sum0;
+  for (int i = 0; i < 3; ++i) s[i] = scale * sum[i];
   return true;
 }
 

@@ -40,11 +40,25 @@ class PointSumTable {
   // the sums A, B (and A2, B2) of the sorted sea at q (W); false when the table is not used or
   // q is outside it (sums untouched: the caller sums directly)
   bool calcSums(const Vector3& q, PointSums& sums) const;
+  // the sums of sumTriangleFast over every component for the flat triangle q (W),
+  //   s0 = Re sum_j w_j e[f0, f1, f2],  s[i] = Re sum_j w_j e[f_i, f0, f1, f2]  (+ image terms),
+  // as divided differences of the polynomials of the cell holding the triangle's centroid:
+  // with Z = Z_c + r t, sum_j w_j e[f0, f1, f2] = A[Z0, Z1, Z2] = r^-3 sum_m m beta_m
+  // h_(m-3)(t0, t1, t2) and sum_j w_j e[f_i, f0, f1, f2] = B[Z_i, Z0, Z1, Z2] = r^-3 sum_m
+  // beta_m h_(m-3)(t_i, t0, t1, t2) (h_n the complete homogeneous symmetric polynomials). No
+  // division by the triangle's sides: exact where the closed form cancels (a sliver cut at
+  // z = 0). Truncation at |t| <= kReach, relative to a component's third divided difference:
+  // about kReach^17 / 17! / 3! < 5e-13. false when the table is not used or a vertex lies
+  // beyond kReach (sums untouched: the caller sums per component).
+  bool calcTriangleSums(const Vector3 q[3], double& s0, double s[3]) const;
 
  private:
   // the coefficients beta_m (m = 0 .. kDegree) of a cell in the plane (0: e^(k Z), 1: the
   // image exponentials e^(k W)), computed on first use
   const Complex* cellCoefficients(size_t row, size_t column, int plane) const;
+  // the cell (row, column) holding the point (z, u), a rounding beyond the table's edge
+  // included; false outside
+  bool locateCell(double z, double u, size_t& row, size_t& column) const;
 
   const ClosedOrder* closed_ = nullptr;        // null: not used
   int planes_ = 1;                             // 2 at finite depth

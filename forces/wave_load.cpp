@@ -171,6 +171,17 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
     const int ids[3] = {a, b, c};
     const Vector3 p[3] = {point[a].p, point[b].p, point[c].p};
     if (hv.closed && froude_krylov::countClosedComponents(*hv.closed, p) < hv.closed->size()) {
+      // a piece the closed form would lose digits on (a sliver cut at z = 0): its sums over
+      // all components from the table's polynomials when it reaches, else per component
+      double s0, s[3];
+      if (hv.table && hv.table->calcTriangleSums(p, s0, s)) {
+        const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+        DynamicHeadIntegral I;
+        I.head = 2.0 * area * s0;
+        I.head_moment = 2.0 * area * (s[0] * p[0] + s[1] * p[1] + s[2] * p[2]);
+        addDynamicHead(I, p, ev.rho_g, ev.p_WBo, ev.sum);
+        return;
+      }
       ensurePieceExp(ids);
     }
     const Complex* Ep[3] = {point[a].E, point[b].E, point[c].E};

@@ -10,6 +10,7 @@
 // waves alone (k_j r near 1 for all) puts the truncation at its largest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -100,6 +101,65 @@ TEST_P(PointSumTableTest, MatchesTheDirectSums) {
   }
   EXPECT_EQ(checked, 71 * 17);
   EXPECT_LE(worst, 1e-14);
+}
+
+// the triangle sums from the polynomials against the reference's per-component divided
+// differences (addTriangleTerms, from the library's exp, cos and sin): slivers cut at z = 0,
+// where the closed form would cancel, a tiny triangle and an ordinary one, along the whole
+// hull. Both are accurate to about 1e-13 of sum_j |w_j| e^(k_j z_max) (the reference's
+// recursion divides by sides >= 0.1 / k; the polynomial's truncation is below 5e-13 of each
+// component's third divided difference): 1e-12 of that scale.
+TEST_P(PointSumTableTest, TriangleSumsMatchThePerComponentIntegrals) {
+  const WaveSnapshot snapshot(*GetParam().field, 41.7);
+  ClosedOrder closed;
+  closed.reset(SeaTerms(snapshot));
+  PointSumTable table;
+  ASSERT_TRUE(table.reset(closed, -8.0, -60.0, 45.0, 2000));
+  const double dx = closed.dx, dy = closed.dy;
+  const size_t N = closed.size();
+  // (u, z) of the vertices, relative to u0
+  const double shapes[][3][2] = {
+      {{0.0, 0.0}, {2.0, 0.0}, {1.0, -0.002}},         // a sliver below the cut
+      {{0.0, 0.0}, {0.003, 0.0}, {1.5, -0.4}},         // a 3 mm side on z = 0
+      {{0.0, -1e-4}, {1.2, 0.0}, {0.0, 0.0}},          // a vertex just below z = 0
+      {{0.0, -3.0}, {0.004, -3.002}, {0.001, -3.01}},  // a tiny one, deep
+      {{0.0, -1.0}, {2.0, -1.2}, {0.5, -2.0}},         // an ordinary panel
+  };
+  int checked = 0;
+  for (double u0 = -58.0; u0 < 42.0; u0 += 7.3) {
+    for (const auto& shape : shapes) {
+      Vector3 q[3];
+      const double across = 2.0 * std::sin(u0);
+      for (int i = 0; i < 3; ++i) {
+        const double u = u0 + shape[i][0];
+        q[i] = Vector3(u * dx - across * dy, u * dy + across * dx, shape[i][1]);
+      }
+      double s0 = 0.0, s[3] = {0.0, 0.0, 0.0};
+      ASSERT_TRUE(table.calcTriangleSums(q, s0, s)) << "u0 " << u0;
+      std::vector<Complex> E(3 * N), E2(3 * N);
+      double scale = 0.0;
+      for (int i = 0; i < 3; ++i) calcPointExp(closed.sea, q[i], &E[i * N], &E2[i * N]);
+      for (size_t n = 0; n < N; ++n) {
+        const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
+        const double e = std::exp(closed.k[n] * z_max);
+        scale += std::fabs(closed.sea.weight[n]) * (e + closed.sea.image[n] / e);
+      }
+      const Complex* Ev[3] = {&E[0], &E[N], &E[2 * N]};
+      const Complex* E2v[3] = {&E2[0], &E2[N], &E2[2 * N]};
+      double r0 = 0.0, r[3] = {0.0, 0.0, 0.0};
+      addTriangleTerms(closed.sea, q, Ev, E2v, closed.index.data(), N, r0, r);
+      EXPECT_NEAR(s0, r0, 1e-12 * scale) << "u0 " << u0 << " shape " << shape[1][0];
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(s[i], r[i], 1e-12 * scale) << "u0 " << u0 << " vertex " << i;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 14 * 5);
+  // a panel wider than the table's reach: summed per component by the caller
+  const Vector3 wide[3] = {Vector3(0, 0, -1), Vector3(8 * dx, 8 * dy, -1), Vector3(0, 0, -7)};
+  double s0 = 0.0, s[3];
+  EXPECT_FALSE(table.calcTriangleSums(wide, s0, s));
 }
 
 INSTANTIATE_TEST_SUITE_P(
