@@ -6,6 +6,11 @@
 // ratio is measured side by side. CPU time per evaluation, one core; counters: hull triangles
 // ("panels"), triangles with a vertex below z = 0 ("wetted"), and the time per wetted triangle
 // and component ("ns_per_tri_comp", printed with a unit "s" by the inverted rate: read ns).
+// The `Threads1` / `Threads2` pairs run the fast path with one thread and with the load's
+// helper thread (WaveLoadOptions::threads) and report wall time ("Time") beside the CPU time
+// of the whole process ("CPU"), so the pair shows what the second core gives; they include the
+// sea of bench/wigley_jonswap_60s.yaml (head seas, Hs 2 m, Tp 9 s, the hull at its design
+// draft: a waterline on a row of vertices, many slivers).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -35,6 +40,18 @@ std::shared_ptr<WaveField> irregularSea() {
   return std::make_shared<WaveField>(makeIrregularWaveField(sea));
 }
 
+// the sea of bench/wigley_jonswap_60s.yaml (bench/wigley_run.sh), at full amplitude
+std::shared_ptr<WaveField> runSea() {
+  IrregularSea sea;
+  sea.Hs = 2.0;
+  sea.Tp = 9.0;
+  sea.gamma = 3.3;
+  sea.components = 100;
+  sea.seed = 42;
+  sea.heading = kPi;
+  return std::make_shared<WaveField>(makeIrregularWaveField(sea));
+}
+
 const HullMesh& boxHull() {
   static const HullMesh mesh = makeBoxHull(100, 20, 10);
   return mesh;
@@ -59,9 +76,11 @@ const HullMesh& stlHull() {
 enum class Path { kFast, kReference };
 
 void runLoad(benchmark::State& state, const HullMesh& mesh, double draft,
-             std::shared_ptr<WaveField> field, Path path) {
+             std::shared_ptr<WaveField> field, Path path, int threads = 1) {
   const size_t components = field->getComponents().size();
-  const FroudeKrylovLoad load(std::make_shared<HullMesh>(mesh), std::move(field), 1025.0);
+  WaveLoadOptions options;
+  options.threads = threads;
+  const FroudeKrylovLoad load(std::make_shared<HullMesh>(mesh), std::move(field), 1025.0, options);
   HullMotion motion;
   motion.p_WBo = Vector3(0.0, 0.0, -draft);
   size_t wetted = 0;
@@ -119,6 +138,35 @@ void BM_Stl10kIrregular100Reference(benchmark::State& s) {
   runLoad(s, stlHull(), 6.25, irregularSea(), Path::kReference);
 }
 
+// one thread and two (wall time and the process's CPU time)
+void BM_BoxIrregular100Threads1(benchmark::State& s) {
+  runLoad(s, boxHull(), 5.0, irregularSea(), Path::kFast, 1);
+}
+void BM_BoxIrregular100Threads2(benchmark::State& s) {
+  runLoad(s, boxHull(), 5.0, irregularSea(), Path::kFast, 2);
+}
+void BM_WigleyIrregular100Threads1(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, irregularSea(), Path::kFast, 1);
+}
+void BM_WigleyIrregular100Threads2(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, irregularSea(), Path::kFast, 2);
+}
+void BM_WigleyRunSeaThreads1(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, runSea(), Path::kFast, 1);
+}
+void BM_WigleyRunSeaThreads2(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, runSea(), Path::kFast, 2);
+}
+void BM_WigleyRunSeaReference(benchmark::State& s) {
+  runLoad(s, wigleyHull(), 6.25, runSea(), Path::kReference);
+}
+void BM_Stl10kIrregular100Threads1(benchmark::State& s) {
+  runLoad(s, stlHull(), 6.25, irregularSea(), Path::kFast, 1);
+}
+void BM_Stl10kIrregular100Threads2(benchmark::State& s) {
+  runLoad(s, stlHull(), 6.25, irregularSea(), Path::kFast, 2);
+}
+
 BENCHMARK(BM_BoxRegular)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoxRegularReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoxIrregular100)->Unit(benchmark::kMillisecond);
@@ -131,6 +179,39 @@ BENCHMARK(BM_Stl10kRegular)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stl10kRegularReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Stl10kIrregular100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stl10kIrregular100Reference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WigleyRunSeaReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BoxIrregular100Threads1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_BoxIrregular100Threads2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_WigleyIrregular100Threads1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_WigleyIrregular100Threads2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_WigleyRunSeaThreads1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_WigleyRunSeaThreads2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_Stl10kIrregular100Threads1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_Stl10kIrregular100Threads2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace shipmotion

@@ -71,7 +71,6 @@ void ClosedOrder::reset(const SeaTerms& unsorted) {
   sea.image.resize(N);
   padded = (N + kLanes - 1) / kLanes * kLanes;
   kx_max = ky_max = k_max = phase_max = 0.0;
-  scratch.assign(padded, 0.0);
   for (std::vector<double>* v : {&kx, &ky, &k, &phase, &amplitude, &c2, &c3, &image}) {
     v->assign(padded, 0.0);
   }
@@ -134,7 +133,10 @@ template <bool kDeep>
 double calcPointLanes(const ClosedOrder& c, const Vector3& q, double* E, double* E2,
                       PointSums& sums) {
   const size_t P = c.padded;
-  double* cosine = c.scratch.data();
+  // per thread: the helper of FroudeKrylovLoad sums points at the same time
+  thread_local std::vector<double> scratch;
+  scratch.resize(P);
+  double* cosine = scratch.data();
   calcExpLoop<kDeep>(P, q.x(), q.y(), q.z(), c.kx.data(), c.ky.data(), c.k.data(), c.phase.data(),
                      c.image.data(), cosine, E, E2);
   const double* amplitude = c.amplitude.data();

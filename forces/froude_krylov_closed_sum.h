@@ -49,7 +49,6 @@ struct ClosedOrder {
   size_t padded = 0;
   std::vector<double> kx, ky, k, phase, amplitude, c2, c3, image;
   double kx_max = 0.0, ky_max = 0.0, k_max = 0.0, phase_max = 0.0;  // of |kx|, |ky|, k, |phase|
-  mutable std::vector<double> scratch;  // padded values: calcPointFast's cosines
 
   ClosedOrder() = default;
   ClosedOrder(const ClosedOrder&) = delete;  // `sea` points into `terms`

@@ -2,11 +2,19 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <complex>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -258,7 +266,158 @@ void addWaterlineBand(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   addBandGrid(ev.sea, q, panel_size, bound, ev.rho_g, ev.p_WBo, ev.sum, ev.vertices.elevation);
 }
 
+// the inputs of one evaluation that every part of it shares (read only)
+struct Setup {
+  const SeaTerms& snapshot_sea;
+  const ClosedOrder* closed;  // the fast path's sorted sea; null on the reference path
+  const HullMesh& mesh;
+  const HullMotion& motion;
+  double rho_g;        // N/m^3
+  double panel_size;   // m
+  double bound;        // m: |zeta| <= bound everywhere
+  double slope_bound;  // |grad zeta| <= slope_bound; 0 on the reference path
+  const SeaTerms& sea() const { return closed ? closed->sea : snapshot_sea; }
+};
+
+// the working memory of one thread's part of an evaluation: the hull's vertices and the
+// tables filled on first use. Every value in it is a function of the point or cell alone, so a
+// part's sums do not depend on which other triangles filled it first.
+struct Part {
+  HullVertices vertices;
+  ElevationTable elevation;
+  PointSumTable table;
+
+  void reset(const Setup& setup) {
+    vertices.reset(setup.sea(), setup.mesh, setup.motion, setup.closed);
+    vertices.elevation = nullptr;
+    if (!setup.closed || !setup.closed->long_crested) return;
+    // u = d . p over the hull, widened by the grid cells' reach beyond a triangle
+    const ClosedOrder& closed = *setup.closed;
+    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min, z_min = 0.0;
+    size_t wet = 0;
+    for (const Vector3& p : vertices.q_W) {
+      const double u = closed.dx * p.x() + closed.dy * p.y();
+      u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+      z_min = std::min(z_min, p.z());
+      wet += p.z() < 0.0 ? 1 : 0;
+    }
+    elevation.reset(setup.sea(), closed, u_min - 2.0 * setup.panel_size,
+                    u_max + 2.0 * setup.panel_size);
+    vertices.elevation = &elevation;
+    // the sums at the wet vertices and cut points from Taylor series, when that pays
+    if (table.reset(closed, z_min, u_min, u_max, wet)) vertices.table = &table;
+  }
+};
+
+// adds the load of the triangles [begin, end) of the mesh to sum
+void sumTriangles(Part& part, const Setup& setup, size_t begin, size_t end, LoadSum& sum) {
+  Evaluation ev{setup.sea(),        part.vertices,     setup.rho_g,
+                setup.motion.p_WBo, setup.slope_bound, LoadSum()};
+  const auto& triangles = setup.mesh.triangles;
+  for (size_t i = begin; i < end; ++i) {
+    const auto& t = triangles[i];
+    const Vector3 q[3] = {part.vertices.q_W[t[0]], part.vertices.q_W[t[1]],
+                          part.vertices.q_W[t[2]]};
+    const double z_min = std::min({q[0].z(), q[1].z(), q[2].z()});
+    const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
+    if (z_min < 0.0) addSubmergedPart(ev, t, q);
+    if (z_min >= setup.bound || z_max < -setup.bound) continue;  // no waterline band here
+    addWaterlineBand(ev, t, q, setup.panel_size, setup.bound);
+  }
+  sum = ev.sum;
+}
+
+// the first triangle of the second half: half of the triangles that reach below the crests
+// (those with work to do) before it; a function of the pose alone
+size_t splitTriangles(const HullMesh& mesh, const HullMotion& motion, double bound) {
+  const Vector3 r_z = motion.R_WB.row(2).transpose();
+  thread_local std::vector<char> working;
+  working.resize(mesh.triangles.size());
+  size_t count = 0;
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    double z_min = std::numeric_limits<double>::infinity();
+    for (int v : mesh.triangles[i]) z_min = std::min(z_min, r_z.dot(mesh.vertices[v]));
+    working[i] = z_min + motion.p_WBo.z() < bound ? 1 : 0;
+    count += size_t(working[i]);
+  }
+  size_t seen = 0, split = 0;
+  while (split < working.size() && 2 * seen < count) seen += size_t(working[split++]);
+  return split;
+}
+
 }  // namespace
+
+// a persistent second thread of one load, created with it: takes the posted half of an
+// evaluation, unless the caller, done with its own half first, takes it back (so a helper that
+// the machine does not schedule in time never delays the load)
+class FroudeKrylovLoad::Helper {
+ public:
+  Helper() : thread_([this] { run(); }) {}
+  ~Helper() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  Helper(const Helper&) = delete;
+  Helper& operator=(const Helper&) = delete;
+
+  std::mutex busy;  // held by the one evaluation that uses the helper
+  Part part;        // the posted half's working memory, whichever thread sums it
+
+  void post(std::function<void()> job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_ = std::move(job);
+      ++posted_;
+      open_.store(posted_);
+    }
+    wake_.notify_one();
+  }
+  // the posted job done: here, if the helper has not taken it yet, else by the helper
+  void finish() {
+    std::uint64_t open = posted_;
+    if (open_.compare_exchange_strong(open, 0)) {
+      job_();
+      return;
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_cv_.wait(lock, [&] { return done_ >= posted_; });
+  }
+
+ private:
+  void run() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      std::uint64_t generation;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || posted_ > seen; });
+        if (stop_) return;
+        generation = seen = posted_;
+      }
+      std::uint64_t open = generation;
+      if (!open_.compare_exchange_strong(open, 0)) continue;  // the caller took it
+      job_();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_ = generation;
+      }
+      done_cv_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_cv_;
+  std::function<void()> job_;           // the posted job (written under mutex_, before open_)
+  std::uint64_t posted_ = 0;            // generation of the last job posted (under mutex_)
+  std::uint64_t done_ = 0;              // of the last job the helper finished (under mutex_)
+  std::atomic<std::uint64_t> open_{0};  // the posted generation until one thread takes it
+  bool stop_ = false;
+  std::thread thread_;  // last: starts once the members above exist
+};
 
 DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 q[3]) {
   const SeaTerms terms(sea);
@@ -272,6 +431,30 @@ DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 
   }
   return sumTriangle(terms, q, Ev, E2v);
 }
+
+namespace {
+
+// WaveLoadOptions::threads resolved to 1 or 2 (wave_load.h)
+int resolveThreads(int threads, size_t triangles) {
+  if (threads == 1 || threads == 2) return threads;
+  if (threads != 0) {
+    std::ostringstream out;
+    out << "froude_krylov: threads " << threads << " is invalid; allowed: 0 (automatic), 1, 2";
+    throw std::invalid_argument(out.str());
+  }
+  if (const char* value = std::getenv("SHIPMOTION_FK_THREADS")) {
+    const std::string text(value);
+    if (text == "1") return 1;
+    if (text == "2") return 2;
+    throw std::invalid_argument("environment variable SHIPMOTION_FK_THREADS: '" + text +
+                                "' is invalid; allowed: 1 (one thread), 2 (a helper thread), "
+                                "or unset (automatic)");
+  }
+  return triangles >= kFroudeKrylovThreadTriangles && std::thread::hardware_concurrency() >= 2 ? 2
+                                                                                               : 1;
+}
+
+}  // namespace
 
 FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
                                    std::shared_ptr<const WaveField> field, double water_density,
@@ -297,7 +480,12 @@ FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
   panel_size_ = options.panel_size > 0.0
                     ? options.panel_size
                     : field_->calcShortestWavelength() / options.panels_per_wavelength;
+  if (resolveThreads(options.threads, mesh_->triangles.size()) == 2) {
+    helper_ = std::make_unique<Helper>();
+  }
 }
+
+FroudeKrylovLoad::~FroudeKrylovLoad() = default;
 
 Vector6 FroudeKrylovLoad::calcLoad(const HullMotion& motion) const {
   return calcLoadOnPath(motion, true);
@@ -315,44 +503,43 @@ Vector6 FroudeKrylovLoad::calcLoadOnPath(const HullMotion& motion, bool fast) co
     return tau;
   }
   const SeaTerms snapshot_sea(snapshot);
-  const double bound = snapshot.getAmplitudeBound();  // |zeta| <= bound everywhere
-  double slope_bound = 0.0;                           // |grad zeta| <= slope_bound
+  Setup setup{
+      snapshot_sea, nullptr, *mesh_, motion, rho_g_, panel_size_, snapshot.getAmplitudeBound(),
+      0.0};
   thread_local ClosedOrder closed;
-  if (fast) {
+  LoadSum sum;
+  if (!fast) {
+    thread_local Part part;
+    part.reset(setup);
+    sumTriangles(part, setup, 0, mesh_->triangles.size(), sum);
+  } else {
     closed.reset(snapshot_sea);  // the fast path sums the sea in closed-form order
-    for (const Term& c : snapshot.getTerms()) slope_bound += std::fabs(c.amplitude) * c.k;
-  }
-  const SeaTerms& sea = fast ? closed.sea : snapshot_sea;
-  thread_local HullVertices vertices;
-  vertices.reset(sea, *mesh_, motion, fast ? &closed : nullptr);
-  vertices.elevation = nullptr;
-  thread_local ElevationTable elevation;
-  if (fast && closed.long_crested) {
-    // u = d . p over the hull, widened by the grid cells' reach beyond a triangle
-    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min, z_min = 0.0;
-    size_t wet = 0;
-    for (const Vector3& p : vertices.q_W) {
-      const double u = closed.dx * p.x() + closed.dy * p.y();
-      u_min = std::min(u_min, u), u_max = std::max(u_max, u);
-      z_min = std::min(z_min, p.z());
-      wet += p.z() < 0.0 ? 1 : 0;
+    setup.closed = &closed;
+    for (const Term& c : snapshot.getTerms()) setup.slope_bound += std::fabs(c.amplitude) * c.k;
+    // two halves of the triangles, the same whoever sums them, added in this order
+    const size_t split = splitTriangles(*mesh_, motion, setup.bound);
+    LoadSum second;
+    std::unique_lock<std::mutex> helper_lock;
+    if (helper_) helper_lock = std::unique_lock<std::mutex>(helper_->busy, std::try_to_lock);
+    if (helper_lock.owns_lock()) {
+      helper_->post([&] {
+        helper_->part.reset(setup);
+        sumTriangles(helper_->part, setup, split, mesh_->triangles.size(), second);
+      });
+      thread_local Part part;
+      part.reset(setup);
+      sumTriangles(part, setup, 0, split, sum);
+      helper_->finish();
+    } else {  // one thread (or the helper busy with another caller): one cache for both
+      thread_local Part part;
+      part.reset(setup);
+      sumTriangles(part, setup, 0, split, sum);
+      sumTriangles(part, setup, split, mesh_->triangles.size(), second);
     }
-    elevation.reset(sea, closed, u_min - 2.0 * panel_size_, u_max + 2.0 * panel_size_);
-    vertices.elevation = &elevation;
-    // the sums at the wet vertices and cut points from Taylor series, when that pays
-    thread_local PointSumTable table;
-    if (table.reset(closed, z_min, u_min, u_max, wet)) vertices.table = &table;
+    sum.F_W += second.F_W;
+    sum.M_Bo_W += second.M_Bo_W;
   }
-  Evaluation ev{sea, vertices, rho_g_, motion.p_WBo, slope_bound, LoadSum()};
-  for (const auto& t : mesh_->triangles) {
-    const Vector3 q[3] = {vertices.q_W[t[0]], vertices.q_W[t[1]], vertices.q_W[t[2]]};
-    const double z_min = std::min({q[0].z(), q[1].z(), q[2].z()});
-    const double z_max = std::max({q[0].z(), q[1].z(), q[2].z()});
-    if (z_min < 0.0) addSubmergedPart(ev, t, q);
-    if (z_min >= bound || z_max < -bound) continue;  // no waterline band here
-    addWaterlineBand(ev, t, q, panel_size_, bound);
-  }
-  tau << motion.R_WB.transpose() * ev.sum.F_W, motion.R_WB.transpose() * ev.sum.M_Bo_W;
+  tau << motion.R_WB.transpose() * sum.F_W, motion.R_WB.transpose() * sum.M_Bo_W;
   if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
   return tau;
 }

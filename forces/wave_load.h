@@ -44,6 +44,7 @@
 // Depends only on time and pose (no velocity: the incident pressure at the hull's position).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,7 +71,14 @@ struct WaveLoadOptions {
   // field divided by panels_per_wavelength.
   double panel_size = 0.0;
   double panels_per_wavelength = 8.0;  // > 0
+  // threads of the fast path: 1 one; 2 the calling thread and a helper thread of this load
+  // (created once with it) that sums a fixed half of the triangles, the halves added in a fixed
+  // order, so the load is the same bit for bit with 1 or 2; 0 from the environment variable
+  // SHIPMOTION_FK_THREADS (1 or 2) or, unset, 2 for a hull of kFroudeKrylovThreadTriangles
+  // triangles or more on a machine with two cores or more
+  int threads = 0;
 };
+constexpr size_t kFroudeKrylovThreadTriangles = 1000;
 
 class FroudeKrylovLoad : public HullLoad {
  public:
@@ -79,6 +87,9 @@ class FroudeKrylovLoad : public HullLoad {
   FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh, std::shared_ptr<const WaveField> field,
                    double water_density, const WaveLoadOptions& options = {},
                    std::shared_ptr<const WaveExcitationModel> excitation = nullptr);
+  ~FroudeKrylovLoad() override;
+  FroudeKrylovLoad(const FroudeKrylovLoad&) = delete;
+  FroudeKrylovLoad& operator=(const FroudeKrylovLoad&) = delete;
 
   // the fast path: the closed-form components summed per vertex (froude_krylov_closed_sum.h)
   // and waterline cells skipped where provably dry or wet throughout.
@@ -93,6 +104,10 @@ class FroudeKrylovLoad : public HullLoad {
   double getPanelSize() const { return panel_size_; }
   // triangles of the hull mesh (the panels integrated exactly).
   size_t getPanelCount() const { return mesh_->triangles.size(); }
+  // 1 or 2: the threads the fast path uses (WaveLoadOptions::threads resolved)
+  int getThreadCount() const { return helper_ ? 2 : 1; }
+
+  class Helper;  // the helper thread and its half's working memory (wave_load.cpp)
 
  private:
   Vector6 calcLoadOnPath(const HullMotion& motion, bool fast) const;
@@ -102,6 +117,7 @@ class FroudeKrylovLoad : public HullLoad {
   std::shared_ptr<const WaveExcitationModel> excitation_;
   double rho_g_;  // N/m^3
   double panel_size_;
+  std::unique_ptr<Helper> helper_;  // null: one thread
 };
 
 // the exact integrals over the flat triangle q (in W, all z <= 0) of the dynamic pressure

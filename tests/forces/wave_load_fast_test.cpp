@@ -10,12 +10,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "forces/froude_krylov_closed_sum.h"
 #include "forces/wave_load.h"
+#include "tests/support/expect_invalid.h"
 
 namespace shipmotion {
 namespace {
@@ -127,6 +129,61 @@ TEST(FroudeKrylovFast, IsBitIdenticalFromRunToRun) {
   load.calcLoad(motion);
   motion.time = 12.3;
   EXPECT_EQ(load.calcLoad(motion), first);
+}
+
+// the helper thread sums a fixed half of the triangles, the halves added in a fixed order:
+// with one thread or two, the load is the same bit for bit, whichever thread sums the second
+// half (the caller takes it back when the helper is late); many evaluations in a row, so that
+// both orders happen. Run under ThreadSanitizer by scripts/test.sh.
+TEST(FroudeKrylovFast, TwoThreadsGiveTheOneThreadLoadBitForBit) {
+  const double rho = 1025.0;
+  int compared = 0;
+  for (const Hull& hull : hulls()) {
+    if (hull.name != "wigley" && hull.name != "box") continue;
+    for (const Sea& sea : seas()) {
+      WaveLoadOptions one, two;
+      one.threads = 1;
+      two.threads = 2;
+      const FroudeKrylovLoad single(hull.mesh, sea.field, rho, one);
+      const FroudeKrylovLoad pair(hull.mesh, sea.field, rho, two);
+      ASSERT_EQ(single.getThreadCount(), 1);
+      ASSERT_EQ(pair.getThreadCount(), 2);
+      for (const Pose& pose : kPoses) {
+        for (int i = 0; i < 8; ++i) {
+          HullMotion motion;
+          motion.time = 3.0 + 5.3 * i;
+          motion.R_WB = toEigen(rotationFromRollPitchYaw(pose.roll, pose.pitch, pose.yaw));
+          motion.p_WBo = Vector3(pose.x, pose.y, pose.heave - hull.draft);
+          const Vector6 expected = single.calcLoad(motion);
+          EXPECT_EQ(pair.calcLoad(motion), expected)
+              << hull.name << " " << sea.name << " " << pose.name << " t " << motion.time;
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 2 * 5 * 4 * 8);
+}
+
+TEST(FroudeKrylovFast, ThreadsAreOneOrTwo) {
+  const Hull hull = hulls()[2];
+  const Sea sea = seas()[1];
+  WaveLoadOptions options;
+  options.threads = 3;
+  testing::expectThrowsMentioning([&] { FroudeKrylovLoad(hull.mesh, sea.field, 1025.0, options); },
+                                  {"threads", "3", "1, 2"});
+  options.threads = 0;
+  setenv("SHIPMOTION_FK_THREADS", "many", 1);
+  testing::expectThrowsMentioning([&] { FroudeKrylovLoad(hull.mesh, sea.field, 1025.0, options); },
+                                  {"SHIPMOTION_FK_THREADS", "'many'", "1 (one thread), 2"});
+  setenv("SHIPMOTION_FK_THREADS", "1", 1);
+  EXPECT_EQ(FroudeKrylovLoad(hull.mesh, sea.field, 1025.0, options).getThreadCount(), 1);
+  setenv("SHIPMOTION_FK_THREADS", "2", 1);
+  EXPECT_EQ(FroudeKrylovLoad(hull.mesh, sea.field, 1025.0, options).getThreadCount(), 2);
+  unsetenv("SHIPMOTION_FK_THREADS");
+  // automatic: a small hull never takes a second thread
+  const Hull box = hulls()[0];
+  EXPECT_EQ(FroudeKrylovLoad(box.mesh, sea.field, 1025.0, options).getThreadCount(), 1);
 }
 
 TEST(FroudeKrylovFast, SinCosIsWithinTwoUlpOfTheLibrary) {
