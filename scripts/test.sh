@@ -23,13 +23,15 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   # C++ side runs under the sanitizers in the output tests, so the pass skips its slow demo.
   LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs" -LE browser
   phase "ASan + UBSan tests"
-  # parallel sweeps and the stepping API's worker thread under ThreadSanitizer: only the
-  # command, the sweep test and the API test are built (a data race is an error:
+  # parallel sweeps, the stepping API's worker thread and the Froude-Krylov load's helper
+  # thread under ThreadSanitizer: only the command, the sweep, API and fast wave-load tests
+  # are built (a data race is an error:
   # halt_on_error, exit code 66)
   BUILD_DIR="$SHIPMOTION_ROOT/build-tsan" BUILD_TARGET=shipmotion_cli \
     CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_TSAN=ON -DSHIPMOTION_WERROR=OFF -DSHIPMOTION_BENCH=OFF -DSHIPMOTION_PCH=ON" \
     source "$here/setup.sh"
-  cmake --build "$SHIPMOTION_ROOT/build-tsan" -j "$jobs" --target sweep_test api_test
+  cmake --build "$SHIPMOTION_ROOT/build-tsan" -j "$jobs" --target sweep_test api_test \
+    wave_load_fast_test
   phase "TSan build"
   tsan_out="$(mktemp -d)"
   (
@@ -37,6 +39,7 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
     export TSAN_OPTIONS="halt_on_error=1 exitcode=66"
     ./tests/sweep_test --gtest_filter='SweepCases.ThreadsBuildTheCasesOneThreadBuilds:SweepRun.*'
     ./tests/api_test
+    ./tests/wave_load_fast_test --gtest_filter='FroudeKrylovFast.TwoThreads*'
     ./shipmotion sweep "$SHIPMOTION_ROOT/tests/data/scenarios/parallel_sweep.yaml" --jobs 2 \
       --out "$tsan_out/sweep"
   )

@@ -241,6 +241,19 @@ TEST(Cli, AnEmptyOutIsAnError) {
     EXPECT_FALSE(std::filesystem::exists(cwd / name)) << name;
 }
 
+TEST(Cli, ABadFroudeKrylovThreadsVariableIsAnError) {
+  const std::string dir = freshDir("fk_threads");
+  setenv("SHIPMOTION_FK_THREADS", "4", 1);
+  const Result r = cli({"run", kScenarios + "/jonswap.yaml", "--no-report", "--out", dir});
+  unsetenv("SHIPMOTION_FK_THREADS");
+  EXPECT_EQ(r.code, kExitBadInput);
+  for (const char* word : {"jonswap.yaml", "environment.waves", "SHIPMOTION_FK_THREADS", "'4'",
+                           "allowed: 1 (one thread), 2"}) {
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << " in: " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 // ./shipmotion under a file size limit of limit_kib (bash's ulimit -f, KiB; SIGXFSZ
 // ignored so that write(2) fails with EFBIG as it would with ENOSPC on a full disk)
 int binaryWithFileSizeLimit(int limit_kib, const std::string& args) {
