@@ -58,6 +58,11 @@ bool PointSumTable::reset(const ClosedOrder& closed, double z_min, double u_min,
   const size_t slots = rows_ * columns_ * size_t(planes_);
   coefficients_.resize(slots * (kDegree + 1));
   ready_.assign(slots, 0);
+  column_cos_.resize(columns_ * N);
+  column_sin_.resize(columns_ * N);
+  column_ready_.assign(columns_, 0);
+  row_exp_.resize(rows_ * size_t(planes_) * N);
+  row_ready_.assign(rows_ * size_t(planes_), 0);
   power_.resize(N * (kDegree + 1));
   for (size_t n = 0; n < N; ++n) {
     double* power = &power_[n * (kDegree + 1)];
@@ -74,13 +79,27 @@ const Complex* PointSumTable::cellCoefficients(size_t row, size_t column, int pl
   if (ready_[slot]) return beta;
   const ClosedOrder& c = *closed_;
   const double z_c = -(double(row) + 0.5) * side_, u_c = u0_ + (double(column) + 0.5) * side_;
+  const size_t N = c.size();
+  double* cosine = &column_cos_[column * N];
+  double* sine = &column_sin_[column * N];
+  if (!column_ready_[column]) {
+    for (size_t n = 0; n < N; ++n) calcSinCos(c.k[n] * u_c + c.phase[n], sine[n], cosine[n]);
+    column_ready_[column] = 1;
+  }
+  const size_t row_plane = row * size_t(planes_) + size_t(plane);
+  double* exponential = &row_exp_[row_plane * N];
+  if (!row_ready_[row_plane]) {
+    for (size_t n = 0; n < N; ++n) {
+      exponential[n] = plane == 0 ? std::exp(c.k[n] * z_c) : std::exp(-c.k[n] * z_c);
+    }
+    row_ready_[row_plane] = 1;
+  }
   double re[kDegree + 1] = {}, im[kDegree + 1] = {};
-  for (size_t n = 0; n < c.size(); ++n) {
-    double sn, cs;
-    calcSinCos(c.k[n] * u_c + c.phase[n], sn, cs);
+  for (size_t n = 0; n < N; ++n) {
+    const double sn = sine[n], cs = cosine[n];
     // e^(k z_c) (w / k^3), or e^(-2 k h) e^(-k z_c) (w / k^3) for the image plane
-    const double scale = plane == 0 ? c.c3[n] * std::exp(c.k[n] * z_c)
-                                    : c.c3[n] * c.image[n] * std::exp(-c.k[n] * z_c);
+    const double scale =
+        plane == 0 ? c.c3[n] * exponential[n] : c.c3[n] * c.image[n] * exponential[n];
     const double er = scale * cs, ei = scale * sn;
     const double* power = &power_[n * (kDegree + 1)];
     for (int m = 0; m <= kDegree; ++m) {

@@ -69,6 +69,10 @@ class PointSumTable {
   mutable std::vector<Complex> coefficients_;  // (kDegree + 1) per cell and plane
   mutable std::vector<char> ready_;            // per cell and plane
   std::vector<double> power_;                  // (k_j r)^m / m!, kDegree + 1 per component
+  // shared by the cells of a column: cos and sin of k_j u_c + phase_j; of a row and plane:
+  // e^(k_j z_c) (image plane e^(-k_j z_c)); filled on first use
+  mutable std::vector<double> column_cos_, column_sin_, row_exp_;
+  mutable std::vector<char> column_ready_, row_ready_;
 };
 
 }  // namespace shipmotion::froude_krylov
