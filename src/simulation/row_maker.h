@@ -7,9 +7,9 @@
 #include <Eigen/Dense>
 
 #include "forces/hydrostatic_force.h"
+#include "src/simulation/row_parts.h"
 #include "src/simulation/ship_system.h"
 #include "src/simulation/simulator.h"
-#include "src/simulation/row_parts.h"
 
 namespace shipmotion {
 
