@@ -337,6 +337,9 @@ SimulationResult runSimulation(ShipSystem& ship, const SimulationOptions& option
   constexpr double kTimeTolerance = 1e-9;  // s: an event and an output this close coincide
   const long output_count =
       static_cast<long>(std::ceil(options.duration / options.output_interval - kTimeTolerance));
+  // every row at once (k = 0 .. output_count, and a stop row): no copies of the rows as
+  // the vector grows
+  result.rows.reserve(static_cast<size_t>(output_count) + 2);
   const auto outputTime = [&](long k) {
     return std::min(k * options.output_interval, options.duration);
   };
