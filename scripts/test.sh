@@ -37,7 +37,7 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   (
     cd "$SHIPMOTION_ROOT/build-tsan"
     export TSAN_OPTIONS="halt_on_error=1 exitcode=66"
-    ./tests/sweep_test --gtest_filter='SweepCases.ThreadsBuildTheCasesOneThreadBuilds:SweepRun.*'
+    ./tests/sweep_test --gtest_filter='SweepCases.ThreadsBuildTheCasesOneThreadBuilds:SweepInput.CheckedOnSeveralThreads*:SweepRun.*'
     ./tests/api_test
     ./tests/wave_load_fast_test --gtest_filter='FroudeKrylovFast.TwoThreads*'
     ./shipmotion sweep "$SHIPMOTION_ROOT/tests/data/scenarios/parallel_sweep.yaml" --jobs 2 \
