@@ -2,13 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <complex>
-#include <condition_variable>
-#include <cstdint>
 #include <cstdlib>
-#include <functional>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -21,6 +17,7 @@
 #include "forces/froude_krylov_closed_sum.h"
 #include "forces/froude_krylov_integrals.h"
 #include "forces/froude_krylov_point_table.h"
+#include "forces/helper_thread.h"
 #include "forces/hull_load_force.h"
 
 namespace shipmotion {
@@ -347,76 +344,11 @@ size_t splitTriangles(const HullMesh& mesh, const HullMotion& motion, double bou
 
 }  // namespace
 
-// a persistent second thread of one load, created with it: takes the posted half of an
-// evaluation, unless the caller, done with its own half first, takes it back (so a helper that
-// the machine does not schedule in time never delays the load)
-class FroudeKrylovLoad::Helper {
+// the load's helper thread (helper_thread.h) and the working memory of the half it sums
+class FroudeKrylovLoad::Helper : public HelperThread {
  public:
-  Helper() : thread_([this] { run(); }) {}
-  ~Helper() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  Helper(const Helper&) = delete;
-  Helper& operator=(const Helper&) = delete;
-
   std::mutex busy;  // held by the one evaluation that uses the helper
   Part part;        // the posted half's working memory, whichever thread sums it
-
-  void post(std::function<void()> job) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      job_ = std::move(job);
-      ++posted_;
-      open_.store(posted_);
-    }
-    wake_.notify_one();
-  }
-  // the posted job done: here, if the helper has not taken it yet, else by the helper
-  void finish() {
-    std::uint64_t open = posted_;
-    if (open_.compare_exchange_strong(open, 0)) {
-      job_();
-      return;
-    }
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_cv_.wait(lock, [&] { return done_ >= posted_; });
-  }
-
- private:
-  void run() {
-    std::uint64_t seen = 0;
-    for (;;) {
-      std::uint64_t generation;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || posted_ > seen; });
-        if (stop_) return;
-        generation = seen = posted_;
-      }
-      std::uint64_t open = generation;
-      if (!open_.compare_exchange_strong(open, 0)) continue;  // the caller took it
-      job_();
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        done_ = generation;
-      }
-      done_cv_.notify_all();
-    }
-  }
-
-  std::mutex mutex_;
-  std::condition_variable wake_, done_cv_;
-  std::function<void()> job_;           // the posted job (written under mutex_, before open_)
-  std::uint64_t posted_ = 0;            // generation of the last job posted (under mutex_)
-  std::uint64_t done_ = 0;              // of the last job the helper finished (under mutex_)
-  std::atomic<std::uint64_t> open_{0};  // the posted generation until one thread takes it
-  bool stop_ = false;
-  std::thread thread_;  // last: starts once the members above exist
 };
 
 DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 q[3]) {

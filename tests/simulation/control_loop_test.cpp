@@ -6,8 +6,9 @@
 //   Eigen's matrix exponential, continuous and sampled (the exact discrete-time solution of
 //   the same loop with a zero-order hold);
 // - a PI law returns the heel to zero and the water moved balances the moment;
-// - on/off with deadband and hysteresis, saturation with and without anti-windup,
-//   feed-forward from the cargo plan, a tank running dry, the integral across a cargo event.
+// - on/off with deadband and hysteresis, a tank running dry or full, the integral across a
+//   cargo event. The barge is tests/support/control_barge.h; saturation, feed-forward, the
+//   actuators, setpoints and the signal's lag and noise are in control_limits_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,59 +23,12 @@
 #include "src/simulation/controller.h"
 #include "src/simulation/ship_system.h"
 #include "src/simulation/simulator.h"
+#include "tests/support/control_barge.h"
 
 namespace shipmotion {
 namespace {
 
-constexpr double kRho = 1025.0, kG = 9.81;
-constexpr double kL = 100.0, kB = 20.0, kDraft = 5.0;
-constexpr double kTankFill = 120.0;  // m^3 per wing tank, 20 x 3 m plan: 2 m of water
-constexpr double kLever = 12.0;      // m between the tank centres
-constexpr double kLightKG = 6.2;     // m
-constexpr double kRxx = 7.0;         // m, lightship roll radius of gyration
-constexpr double kB44 = 8.0e7;       // N m s/rad, linear roll damping
-
-// the barge's numbers from the box formulas (PHYSICS.md section 4), independent of the code
-struct Barge {
-  double mass_total = kRho * kL * kB * kDraft;  // floats at 5 m
-  double m_water = kRho * kTankFill;            // per tank
-  double m_light = mass_total - 2 * m_water;
-  double KG = (m_light * kLightKG + 2 * m_water * 1.0) / mass_total;  // water centroid 1 m
-  double GM = kDraft / 2 + kB * kB / (12 * kDraft) - KG;
-  double C44 = kRho * kG * kL * kB * kDraft * GM;
-  // lightship m r^2 about its G, shifted to the total G; water blocks 3 x 2 m in section
-  double I = m_light * kRxx * kRxx + m_light * (kLightKG - KG) * (kLightKG - KG) +
-             2 * (m_water * (9.0 + 4.0) / 12.0 + m_water * (36.0 + (1.0 - KG) * (1.0 - KG)));
-};
-
-std::string bargeScenario(const std::string& extra_loads, const std::string& controllers,
-                          double duration, double output_interval, const std::string& cargo = "") {
-  const Barge b;
-  return "name: loop\n"
-         "vessel:\n"
-         "  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}\n"
-         "  mass: " +
-         std::to_string(b.m_light) + "\n" + "  centre_of_gravity: [0.0, 0.0, " +
-         std::to_string(kLightKG) + "]\n" + "  radii_of_gyration: [" + std::to_string(kRxx) +
-         ", 25.0, 25.0]\n" + "  damping: {linear: {roll: " + std::to_string(kB44) + "}}\n" +
-         "tanks:\n"
-         "  - {name: wing_port, centre: [0.0, 6.0, 2.0], size: [20.0, 3.0, 4.0], "
-         "initial_volume: 120.0}\n"
-         "  - {name: wing_stbd, centre: [0.0, -6.0, 2.0], size: [20.0, 3.0, 4.0], "
-         "initial_volume: 120.0}\n" +
-         cargo + (extra_loads.empty() ? "" : "loads:\n" + extra_loads) + "controllers:\n" +
-         controllers + "simulation: {duration: " + std::to_string(duration) +
-         ", output_interval: " + std::to_string(output_interval) + ", accuracy: 1e-8}\n";
-}
-
-SimulationResult run(const std::string& text, ScenarioModel* model_out = nullptr) {
-  const Scenario scenario = readScenarioFromString(text, "loop.yaml");
-  ScenarioModel model = buildScenarioModel(scenario);
-  ShipSystem ship(model.vessel);
-  SimulationResult result = simulate(ship, model.options);
-  if (model_out) *model_out = model;
-  return result;
-}
+using namespace control_barge;
 
 // the roll oscillator with the water moment as a third state, x = [theta, theta', M_w]:
 // I theta'' + b theta' + C44 theta = M + M_w, M_w' = rho g l q (PHYSICS.md section 5)
@@ -84,7 +38,6 @@ Eigen::Matrix3d plantMatrix(const Barge& b) {
   return A;
 }
 
-constexpr double kMoment = 2.0e6;   // N m, step heeling moment at t = 0
 constexpr double kKpPerRad = 50.0;  // m^3/s per rad of heel
 const double kKpPerDeg = kKpPerRad * kPi / 180.0;
 
@@ -97,9 +50,6 @@ std::string proportionalController(double sample_period) {
          "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: 100.0}\n" +
          "    sample_period: " + std::to_string(sample_period) + "\n";
 }
-
-const std::string kStepMoment =
-    "  - {type: heeling_moment, value: {type: step, time: 0.0, value: 2.0e6}}\n";
 
 double peakOf(const std::vector<double>& values) {
   double peak = 0.0;
@@ -184,24 +134,6 @@ TEST(ControlLoop, SampledProportionalPumpMatchesTheExactDiscreteTimeLoop) {
     apart = std::max(apart, std::abs(held_not - expected[i]));
   }
   EXPECT_GT(apart, 3e-3 * peak);
-}
-
-// the column values of controller k in a row: measured, setpoint, command, saturated
-double commandOf(const OutputRow& row, int k = 0) { return row.control.at(4 * k + 2); }
-double measuredOf(const OutputRow& row, int k = 0) { return row.control.at(4 * k); }
-
-std::string piController(const std::string& name, double kp_per_rad, double ki_per_rad_s,
-                         double max_flow, const std::string& extra = "",
-                         double sample_period = 0.1) {
-  return "  - name: " + name +
-         "\n"
-         "    signal: roll_deg\n"
-         "    law: {type: pid, kp: " +
-         std::to_string(kp_per_rad * kPi / 180.0) +
-         ", ki: " + std::to_string(ki_per_rad_s * kPi / 180.0) + extra + "}\n" +
-         "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: " +
-         std::to_string(max_flow) + "}\n" + "    sample_period: " + std::to_string(sample_period) +
-         "\n";
 }
 
 // a PI law on the pump returns the heel to zero; the water moved then balances the moment:
@@ -404,194 +336,5 @@ TEST(ControlLoop, IntegralIsContinuousAcrossACargoEvent) {
   EXPECT_GT(largest, 1e-3);  // the item heels the barge: the integral grows
 }
 
-// a 100 t item on the quay crane, 8 m to port, handed over in `duration` s from t = 10 s:
-// M = -m g y = -7.85e6 N m at the end (about 1.45 deg to port without control), balanced
-// by 65 m^3 moved from wing_port to wing_stbd
-std::string craneLift(double duration) {
-  return "cargo:\n"
-         "  - {name: heavy, mass: 100000.0, size: [6.0, 4.0, 3.0], centre_of_gravity: [0.0, "
-         "8.0, 11.5], load: {time: 10.0, duration: " +
-         std::to_string(duration) + "}}\n";
-}
-
-double largestHeelDeg(const SimulationResult& r, double from = 0.0) {
-  double largest = 0.0;
-  for (const OutputRow& row : r.rows)
-    if (row.time >= from) largest = std::max(largest, std::abs(radToDeg(row.eta[kRoll])));
-  return largest;
-}
-
-// the largest heel to starboard (the overshoot of a port heel), deg
-double overshootDeg(const SimulationResult& r) {
-  double largest = 0.0;
-  for (const OutputRow& row : r.rows) largest = std::max(largest, radToDeg(row.eta[kRoll]));
-  return largest;
-}
-
-// a fast lift (10 s) with a pump of 0.5 m^3/s: the 65 m^3 take at least 130 s, so the heel
-// leaves a 0.5 deg band whatever the law; an unprotected integral winds up while the pump is
-// at its limit and carries the water past the balance (a heel to starboard), the clamped
-// one does not
-TEST(ControlLoop, SaturationWithAndWithoutAntiWindup) {
-  // sampled at 0.5 s (a sixteenth of the roll period) to keep the test short
-  const std::string clamped = piController("anti_heel", 200.0, 10.0, 0.5, "", 0.5);
-  const std::string unprotected =
-      piController("anti_heel", 200.0, 10.0, 0.5, ", anti_windup: none", 0.5);
-  const SimulationResult a = run(bargeScenario("", clamped, 300.0, 0.5, craneLift(10.0)));
-  const SimulationResult b = run(bargeScenario("", unprotected, 300.0, 0.5, craneLift(10.0)));
-  ASSERT_EQ(a.stop_reason, StopReason::kCompleted) << a.stop_message;
-  ASSERT_EQ(b.stop_reason, StopReason::kCompleted) << b.stop_message;
-  EXPECT_GT(largestHeelDeg(a), 0.5);
-  EXPECT_GT(largestHeelDeg(b), 0.5);
-  const double with = overshootDeg(a), without = overshootDeg(b);
-  std::cout << "overshoot to starboard: " << with << " deg clamped, " << without
-            << " deg unprotected\n";
-  EXPECT_LT(with, 0.1);                       // returns without a real overshoot
-  EXPECT_GT(without, 0.3);                    // the wound-up integral overshoots
-  EXPECT_LT(largestHeelDeg(a, 250.0), 0.05);  // and the clamped loop settles
-}
-
-// a quasi-static lift (200 s hand-over, 25 roll periods): the feed-forward from the plan
-// alone keeps the heel within 0.2 deg; a weak proportional loop alone (Kp = 20 m^3/s/rad)
-// lags the ramp by q / Kp = 0.33 / 20 rad, about 0.9 deg
-TEST(ControlLoop, FeedForwardFromTheCargoPlanHoldsAQuasiStaticLift) {
-  const std::string feed_forward =
-      "  - name: anti_heel\n"
-      "    signal: roll_deg\n"
-      "    law: {type: feed_forward}\n"
-      "    actuator: {type: pump, from: wing_port, to: wing_stbd, max_flow: 2.0}\n"
-      "    sample_period: 0.1\n";
-  const SimulationResult ff = run(bargeScenario("", feed_forward, 250.0, 0.5, craneLift(200.0)));
-  const SimulationResult fb = run(
-      bargeScenario("", piController("anti_heel", 20.0, 0.0, 2.0), 250.0, 0.5, craneLift(200.0)));
-  ASSERT_EQ(ff.stop_reason, StopReason::kCompleted) << ff.stop_message;
-  ASSERT_EQ(fb.stop_reason, StopReason::kCompleted) << fb.stop_message;
-  std::cout << "largest heel: " << largestHeelDeg(ff) << " deg feed-forward, " << largestHeelDeg(fb)
-            << " deg feedback only\n";
-  EXPECT_LT(largestHeelDeg(ff), 0.2);
-  EXPECT_GT(largestHeelDeg(fb), 0.2);
-  // added to the same weak loop (feed_forward: true), the feed-forward does the work: the
-  // loop only trims what is left, within the 0.2 deg too
-  const SimulationResult both =
-      run(bargeScenario("", piController("anti_heel", 20.0, 0.0, 2.0, ", feed_forward: true"),
-                        250.0, 0.5, craneLift(200.0)));
-  ASSERT_EQ(both.stop_reason, StopReason::kCompleted) << both.stop_message;
-  std::cout << "largest heel: " << largestHeelDeg(both) << " deg feed-forward and feedback\n";
-  EXPECT_LT(largestHeelDeg(both), 0.2);
-  EXPECT_LT(largestHeelDeg(both), 0.5 * largestHeelDeg(fb));
-}
-
-// a proportional law on a moment actuator (a pure torque, Kp = 1e8 N m/rad) and on a
-// vertical force at y = 8 m (Kp / 8 N/rad: the same moment about x_B) under the step moment:
-// the static heel M / (C44 + Kp), and with the actuator's limit (2e5 N m, 2.5e4 N) below what
-// the loop asks, (M - limit) / C44 with the command at -limit and flagged. After 150 s the
-// roll transient (1 / (zeta omega_n) = 13 s) is e^-11 of itself; at 0.3 deg the wall-sided
-// GZ is GM sin(phi) within 1e-4, and the force's sinkage (1 mm) changes GM by 1e-4: 0.5 %
-// holds both and is far below the 25 % the controller moves the heel by.
-TEST(ControlLoop, MomentAndForceActuatorsHoldTheStaticHeelOfTheirLawAndLimit) {
-  const Barge b;
-  const double kp_rad = 1.0e8;
-  const auto controller = [&](const std::string& actuator, double kp_per_rad) {
-    return "  - name: stabiliser\n"
-           "    signal: roll_deg\n"
-           "    law: {type: pid, kp: " +
-           std::to_string(kp_per_rad * kPi / 180.0) + "}\n    actuator: " + actuator +
-           "\n    sample_period: 0.1\n";
-  };
-  struct Case {
-    std::string actuator;
-    double kp, limit;  // per rad; the command's limit
-    double moment;     // N m about x_B per unit of command
-  };
-  const std::vector<Case> cases = {
-      {"{type: moment, axis: roll, max_moment: 1.0e7}", kp_rad, 1.0e7, 1.0},
-      {"{type: moment, axis: roll, max_moment: 2.0e5}", kp_rad, 2.0e5, 1.0},
-      {"{type: force, direction: [0.0, 0.0, 1.0], point: [0.0, 8.0, 5.0], max_force: 1.0e7}",
-       kp_rad / 8.0, 1.0e7, 8.0},
-      {"{type: force, direction: [0.0, 0.0, 1.0], point: [0.0, 8.0, 5.0], max_force: 2.5e4}",
-       kp_rad / 8.0, 2.5e4, 8.0}};
-  for (const Case& c : cases) {
-    const SimulationResult r =
-        run(bargeScenario(kStepMoment, controller(c.actuator, c.kp), 150.0, 1.0));
-    ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
-    const double free_heel = kMoment / (b.C44 + c.kp * c.moment);
-    const bool limited = c.kp * free_heel > c.limit;
-    const double expected = limited ? (kMoment - c.limit * c.moment) / b.C44 : free_heel;
-    const OutputRow& last = r.rows.back();
-    EXPECT_NEAR(last.eta[kRoll], expected, 0.005 * expected) << c.actuator;
-    EXPECT_NEAR(commandOf(last), limited ? -c.limit : -c.kp * last.eta[kRoll], 1e-3 * c.limit)
-        << c.actuator;
-    EXPECT_EQ(last.control.at(3), limited ? 1.0 : 0.0) << c.actuator;
-  }
-}
-
-// a PI pump tracks a setpoint that is a time function: a ramp to 0.3 deg (starboard down)
-// over 20 s from t = 10 s, then held. The pump integrates into the water's moment, the PI law
-// adds a second integrator: the heel ends on the setpoint, and the water moved to starboard
-// balances C44 theta (rho g l V = C44 theta, the heel small: 0.5 %)
-TEST(ControlLoop, PiTracksASetpointThatIsATimeFunction) {
-  std::string controller = piController("anti_heel", 200.0, 10.0, 100.0);
-  const std::string signal = "    signal: roll_deg\n";
-  controller.replace(controller.find(signal), signal.size(),
-                     signal + "    setpoint: {type: ramp, start: 10.0, duration: 20.0, to: 0.3}\n");
-  ScenarioModel model;
-  const SimulationResult r = run(bargeScenario("", controller, 300.0, 1.0), &model);
-  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
-  for (const OutputRow& row : r.rows) {
-    const double setpoint = 0.3 * std::clamp((row.time - 10.0) / 20.0, 0.0, 1.0);
-    EXPECT_NEAR(row.control.at(1), setpoint, 1e-12) << row.time;  // anti_heel_setpoint
-  }
-  EXPECT_NEAR(radToDeg(r.rows.back().eta[kRoll]), 0.3, 0.01);
-  const Barge b;
-  const double moved = kTankFill - model.plan->getTankVolume(0, 300.0);  // out of wing_port
-  const double expected = b.C44 * degToRad(0.3) / (kRho * kG * kLever);
-  EXPECT_NEAR(moved, expected, 0.005 * expected);
-}
-
-// the measured signal: a load's value column (1 N m from t = 1.05 s, too small to move the
-// barge) through a first-order lag tau = 2 s sampled at T = 0.1 s, and through seeded noise.
-// The lag, updated exactly with each sample held over the period before it, is
-// y_n = 1 - exp(-(t_n - 1.0) / tau) from the first sample after the step (t = 1.1 s): the
-// continuous lag of a step at 1.0 s, within (1 - e^(-T / (2 tau))) = 2.5 % of the continuous
-// lag of the true step at 1.05 s. The noise adds sigma noiseSample(seed, n) at sample n:
-// the same seed gives the same run, its spread is sigma within 5 sqrt(1 / (2 n)).
-TEST(ControlLoop, SignalLagAndSeededNoiseOnTheMeasuredValue) {
-  const std::string load =
-      "  - {type: heeling_moment, name: probe, value: {type: step, time: 1.05, value: 1.0}}\n";
-  const auto controller = [](const std::string& name, const std::string& extra) {
-    return "  - name: " + name +
-           "\n"
-           "    signal: probe_N_m\n"
-           "    law: {type: external}\n"
-           "    actuator: {type: moment, axis: roll, max_moment: 1.0}\n"
-           "    sample_period: 0.1\n" +
-           extra;
-  };
-  const std::string controllers = controller("lagged", "    signal_lag: 2.0\n") +
-                                  controller("noisy", "    signal_noise: 0.01\n    seed: 3\n");
-  const std::string text = bargeScenario(load, controllers, 100.0, 0.1);
-  const SimulationResult r = run(text);
-  ASSERT_EQ(r.stop_reason, StopReason::kCompleted) << r.stop_message;
-  double squares = 0.0;
-  int n = 0;
-  for (const OutputRow& row : r.rows) {
-    const double t = row.time;
-    const double lagged = row.control.at(0), noisy = row.control.at(4);
-    const double discrete = t < 1.05 ? 0.0 : 1.0 - std::exp(-(t - 1.0) / 2.0);
-    const double continuous = t < 1.05 ? 0.0 : 1.0 - std::exp(-(t - 1.05) / 2.0);
-    EXPECT_NEAR(lagged, discrete, 1e-12) << t;
-    EXPECT_NEAR(lagged, continuous, 1.0 - std::exp(-0.1 / 4.0)) << t;
-    const double truth = t < 1.05 ? 0.0 : 1.0;
-    const long long k = std::llround(t / 0.1);
-    EXPECT_NEAR(noisy - truth, 0.01 * noiseSample(3, k), 1e-15) << t;
-    squares += (noisy - truth) * (noisy - truth);
-    ++n;
-  }
-  ASSERT_GT(n, 900);
-  EXPECT_NEAR(std::sqrt(squares / n), 0.01, 0.01 * 5.0 * std::sqrt(0.5 / n));
-  const SimulationResult again = run(text);
-  ASSERT_EQ(again.rows.size(), r.rows.size());
-  for (size_t i = 0; i < r.rows.size(); ++i) EXPECT_EQ(again.rows[i].control, r.rows[i].control);
-}
 }  // namespace
 }  // namespace shipmotion
