@@ -35,7 +35,8 @@ struct Barge {
 };
 
 inline std::string bargeScenario(const std::string& extra_loads, const std::string& controllers,
-                          double duration, double output_interval, const std::string& cargo = "") {
+                                 double duration, double output_interval,
+                                 const std::string& cargo = "") {
   const Barge b;
   return "name: loop\n"
          "vessel:\n"
@@ -70,8 +71,8 @@ inline const std::string kStepMoment =
 
 // a PID controller `name` on the pump from wing_port to wing_stbd, gains per rad of heel
 inline std::string piController(const std::string& name, double kp_per_rad, double ki_per_rad_s,
-                         double max_flow, const std::string& extra = "",
-                         double sample_period = 0.1) {
+                                double max_flow, const std::string& extra = "",
+                                double sample_period = 0.1) {
   return "  - name: " + name +
          "\n"
          "    signal: roll_deg\n"
