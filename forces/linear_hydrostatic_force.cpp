@@ -1,10 +1,7 @@
 #include "forces/linear_hydrostatic_force.h"
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include <Eigen/Geometry>
 
 namespace shipmotion {
 
@@ -60,30 +57,25 @@ LinearHydrostaticLoad::LinearHydrostaticLoad(std::shared_ptr<const HullMesh> mes
   }
 }
 
-Vector3 LinearHydrostaticLoad::calcDeviation(const HullMotion& motion) const {
-  // R_WB = Rz(yaw) Ry(pitch) Rx(roll): its bottom row is [-sin pitch, cos pitch sin roll,
-  // cos pitch cos roll], free of yaw
-  const Matrix3& R = motion.R_WB;
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return Vector3(motion.p_WBo.z(), roll, pitch) - q_0_;
+Vector3 LinearHydrostaticLoad::calcDeviation(const HullMotion& motion, const Vector3& rpy) const {
+  return Vector3(motion.p_WBo.z(), rpy[0], rpy[1]) - q_0_;
 }
 
 Vector6 LinearHydrostaticLoad::calcLoad(const HullMotion& motion) const {
   // linear in the heading frame H = Rz(yaw), where buoyancy stays vertical (a restoring
   // linear in B would tilt with the hull and push it sideways: a spurious mean force from
   // heave times pitch), then in B: R_BH = R_WB^T Rz(yaw)
-  const Vector6 tau_H = tau_0_ + J_ * calcDeviation(motion);
-  const Matrix3& R = motion.R_WB;
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  const Matrix3 R_BH = R.transpose() * Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+  const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
+  const Vector6 tau_H = tau_0_ + J_ * calcDeviation(motion, rpy);
+  const Matrix3 R_BH =
+      motion.R_WB.transpose() * toEigen(rotationFromRollPitchYaw(0.0, 0.0, rpy[2]));
   Vector6 tau_B;
   tau_B << R_BH * tau_H.head<3>(), R_BH * tau_H.tail<3>();
   return tau_B;
 }
 
 double LinearHydrostaticLoad::calcPotentialEnergy(const HullMotion& motion) const {
-  const Vector3 dq = calcDeviation(motion);
+  const Vector3 dq = calcDeviation(motion, rollPitchYawFromRotation(toSimTKRotation(motion.R_WB)));
   return U_0_ + U_gradient_.dot(dq) + 0.5 * dq.dot(U_hessian_ * dq);
 }
 

@@ -41,8 +41,9 @@ class LinearHydrostaticLoad : public HydrostaticLoad {
   const Vector6& getEquilibriumLoad() const { return tau_0_; }
 
  private:
-  // [z - z_0, roll - roll_0, pitch - pitch_0]
-  Vector3 calcDeviation(const HullMotion& motion) const;
+  // [z - z_0, roll - roll_0, pitch - pitch_0]; rpy: the motion's [roll, pitch, yaw]
+  // (conventions.h)
+  Vector3 calcDeviation(const HullMotion& motion, const Vector3& rpy) const;
 
   Vector3 q_0_ = Vector3::Zero();
   Vector6 tau_0_ = Vector6::Zero();
