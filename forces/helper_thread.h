@@ -1,5 +1,5 @@
 // A persistent second thread that shares one job at a time with its caller (the
-// Froude-Krylov load's second half of the triangles, wave_load.cpp): the caller posts the
+// Froude-Krylov load's chunks of the triangles, wave_load.cpp): the caller posts the
 // job, does its own part, then finish() runs the job itself if the helper has not taken it
 // yet, else waits for the helper. A helper that the machine does not schedule in time
 // therefore never delays the caller. One caller at a time (the owner serialises them).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "src/core/conventions.h"
+#include "src/hydrostatics/hydrostatics.h"
 
 namespace SimTK {
 class State;
@@ -22,6 +23,16 @@ struct HullMotion {
   Vector3 p_WBo = Vector3::Zero();      // position of Bo in W (m)
   Vector6 nu = Vector6::Zero();         // [u v w p q r] in B (m/s, rad/s)
   const SimTK::State* state = nullptr;  // for loads that own state variables
+
+  // the part of `mesh` below z_W = 0 at this pose (computeSubmergedVolume), computed on the
+  // first call and kept while the pose and the mesh stay the same: the loads of one
+  // evaluation (hydrostatics, resistance) share one clipping of the mesh. One thread at a time.
+  const SubmergedVolume& getSubmerged(const HullMesh& mesh) const;
+
+ private:
+  mutable const HullMesh* submerged_mesh_ = nullptr;  // the cache of getSubmerged
+  mutable HullPose submerged_pose_;
+  mutable SubmergedVolume submerged_;
 };
 
 class HullLoad {
@@ -29,6 +40,10 @@ class HullLoad {
   virtual ~HullLoad() = default;
   // [Fx Fy Fz Mx My Mz] in B, moment about Bo (N, N m).
   virtual Vector6 calcLoad(const HullMotion& motion) const = 0;
+  // starts what of calcLoad(motion) can run beside the caller (a helper thread's share),
+  // so that the loads evaluated after this call and before calcLoad(motion) overlap it;
+  // calcLoad alone is always right. One thread calls both; default: nothing to start.
+  virtual void prepareLoad(const HullMotion& /*motion*/) const {}
   // potential energy of a conservative load (J); 0 for the others.
   virtual double calcPotentialEnergy(const HullMotion& /*motion*/) const { return 0.0; }
   // true for loads that read only the pose (no velocity, time or state variables).

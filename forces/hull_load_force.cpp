@@ -18,6 +18,16 @@ HullMotion calcHullMotion(const SimTK::State& state, const SimTK::MobilizedBody&
   return motion;
 }
 
+const SubmergedVolume& HullMotion::getSubmerged(const HullMesh& mesh) const {
+  if (submerged_mesh_ != &mesh || submerged_pose_.R_WB != R_WB || submerged_pose_.p_WBo != p_WBo) {
+    submerged_pose_.R_WB = R_WB;
+    submerged_pose_.p_WBo = p_WBo;
+    submerged_ = computeSubmergedVolume(mesh, submerged_pose_);
+    submerged_mesh_ = &mesh;
+  }
+  return submerged_;
+}
+
 HullLoadForce::HullLoadForce(const SimTK::MobilizedBody& hull, std::shared_ptr<const HullLoad> load)
     : hull_(hull), load_(std::move(load)) {}
 

@@ -30,7 +30,7 @@ SubmergedProperties HydrostaticLoad::calcSubmerged(const HullMotion& motion) con
 }
 
 Vector6 HydrostaticLoad::calcLoad(const HullMotion& motion) const {
-  const SubmergedProperties submerged = calcSubmerged(motion);
+  const SubmergedVolume& submerged = motion.getSubmerged(*mesh_);
   // buoyancy is vertical in W, through the centre of buoyancy
   const Vector3 F_W(0.0, 0.0, rho_g_ * submerged.volume);
   const Vector3 M_Bo_W = (submerged.p_WC - motion.p_WBo).cross(F_W);
@@ -40,7 +40,7 @@ Vector6 HydrostaticLoad::calcLoad(const HullMotion& motion) const {
 }
 
 double HydrostaticLoad::calcPotentialEnergy(const HullMotion& motion) const {
-  const SubmergedProperties submerged = calcSubmerged(motion);
+  const SubmergedVolume& submerged = motion.getSubmerged(*mesh_);
   return -rho_g_ * submerged.volume * submerged.p_WC.z();
 }
 

@@ -81,12 +81,14 @@ Vector6 ResistanceLoad::calcLoad(const HullMotion& motion) const {
   Vector6 tau = Vector6::Zero();
   const double u = motion.nu[kSurge];
   if (u == 0.0) return tau;
-  HullPose pose;
-  pose.R_WB = motion.R_WB;
-  pose.p_WBo = motion.p_WBo;
-  const double S = computeSubmerged(*mesh_, pose).wetted_area;
-  const double L =
-      parameters_.length > 0.0 ? parameters_.length : calcWaterlineLength(*mesh_, pose);
+  const double S = motion.getSubmerged(*mesh_).wetted_area;  // shared with the hydrostatics
+  double L = parameters_.length;
+  if (!(L > 0.0)) {
+    HullPose pose;
+    pose.R_WB = motion.R_WB;
+    pose.p_WBo = motion.p_WBo;
+    L = calcWaterlineLength(*mesh_, pose);
+  }
   // against the surge speed, along x_B at R
   const Vector3 F_B(-calcResistance(u, S, L), 0.0, 0.0);
   tau << F_B, parameters_.p_BoR.cross(F_B);

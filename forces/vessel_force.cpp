@@ -54,6 +54,9 @@ Vector6 VesselForce::calcCorrectionWithCranes(const HullMotion& motion,
 
 Vector6 VesselForce::calcLoadSum(const HullMotion& motion) const {
   Vector6 tau = Vector6::Zero();
+  // first what can run beside this thread (the Froude-Krylov load's helper), then every
+  // load in order: the hydrostatics and the rest overlap the helper's share
+  for (const auto& load : loads_) load->prepareLoad(motion);
   for (const auto& load : loads_) tau += load->calcLoad(motion);
   return tau;
 }

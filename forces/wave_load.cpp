@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
-#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -234,11 +236,13 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
 // zeta~ on its own vertices when its horizontal extent is at most panel_size, else on a grid
 void addWaterlineBand(Evaluation& ev, const std::array<int, 3>& t, const Vector3 q[3],
                       double panel_size, double bound) {
-  const auto horizontal = [](const Vector3& a, const Vector3& b) {
-    return std::hypot(a.x() - b.x(), a.y() - b.y());
+  // squared horizontal distances (std::hypot, a library call, was 3 % of a Wigley run)
+  const auto horizontal2 = [](const Vector3& a, const Vector3& b) {
+    const double dx = a.x() - b.x(), dy = a.y() - b.y();
+    return dx * dx + dy * dy;
   };
-  const double extent =
-      std::max({horizontal(q[0], q[1]), horizontal(q[1], q[2]), horizontal(q[2], q[0])});
+  const double extent = std::sqrt(
+      std::max({horizontal2(q[0], q[1]), horizontal2(q[1], q[2]), horizontal2(q[2], q[0])}));
   if (extent <= panel_size) {
     CellVertex cell[3];
     for (int i = 0; i < 3; ++i) {
@@ -324,9 +328,12 @@ void sumTriangles(Part& part, const Setup& setup, size_t begin, size_t end, Load
   sum = ev.sum;
 }
 
-// the first triangle of the second half: half of the triangles that reach below the crests
-// (those with work to do) before it; a function of the pose alone
-size_t splitTriangles(const HullMesh& mesh, const HullMotion& motion, double bound) {
+// the chunks of an evaluation: runs of the triangles with about equal numbers of triangles
+// that reach below the crests (those with work to do); a function of the pose alone
+constexpr size_t kChunks = 16;
+using ChunkBounds = std::array<size_t, kChunks + 1>;
+
+ChunkBounds splitTriangles(const HullMesh& mesh, const HullMotion& motion, double bound) {
   const Vector3 r_z = motion.R_WB.row(2).transpose();
   thread_local std::vector<char> working;
   working.resize(mesh.triangles.size());
@@ -337,18 +344,146 @@ size_t splitTriangles(const HullMesh& mesh, const HullMotion& motion, double bou
     working[i] = z_min + motion.p_WBo.z() < bound ? 1 : 0;
     count += size_t(working[i]);
   }
-  size_t seen = 0, split = 0;
-  while (split < working.size() && 2 * seen < count) seen += size_t(working[split++]);
-  return split;
+  ChunkBounds bounds{};
+  size_t seen = 0, end = 0;
+  for (size_t c = 1; c < kChunks; ++c) {
+    while (end < working.size() && kChunks * seen < c * count) seen += size_t(working[end++]);
+    bounds[c] = end;
+  }
+  bounds[kChunks] = working.size();
+  return bounds;
+}
+
+// one fast evaluation, shared by the threads that sum it: its inputs (built once, then read
+// only), its chunks, and each chunk's sum. The caller takes chunks from the front, the helper
+// from the back, until they meet: each thread's chunks are contiguous (its vertex and table
+// caches shared among them), and the one that started first or runs faster takes more. A
+// chunk's sum depends on the chunk alone (Part), and the chunks are added in their order, so
+// the load is the same bit for bit whoever sums which chunk, with one thread or two.
+class FastEvaluation {
+ public:
+  // `closed` holds the sea in closed-form order while the evaluation lasts
+  FastEvaluation(const HullMesh& mesh, const WaveField& field, const HullMotion& motion,
+                 double rho_g, double panel_size, ClosedOrder& closed)
+      : motion_(motion),
+        snapshot_(field, motion.time),
+        snapshot_sea_(snapshot_),
+        setup_{snapshot_sea_,
+               &closed,
+               mesh,
+               motion_,
+               rho_g,
+               panel_size,
+               snapshot_.getAmplitudeBound(),
+               0.0} {
+    if (snapshot_.getTerms().empty()) {  // calm water: no chunk, exactly zero
+      open_.store(0);
+      return;
+    }
+    closed.reset(snapshot_sea_);  // the fast path sums the sea in closed-form order
+    for (const Term& c : snapshot_.getTerms()) setup_.slope_bound += std::fabs(c.amplitude) * c.k;
+    bounds_ = splitTriangles(mesh, motion_, setup_.bound);
+  }
+  FastEvaluation(const FastEvaluation&) = delete;
+  FastEvaluation& operator=(const FastEvaluation&) = delete;
+
+  const HullMotion& getMotion() const { return motion_; }
+  // sums chunks with `part` until none is left: from the front or from the back
+  void run(Part& part, bool from_front) const {
+    bool ready = false;
+    size_t c;
+    while (take(from_front, c)) {
+      if (!ready) part.reset(setup_), ready = true;
+      sumTriangles(part, setup_, bounds_[c], bounds_[c + 1], sums_[c]);
+    }
+  }
+  // the load once every chunk is summed: F, M about Bo in W
+  LoadSum getTotal() const {
+    LoadSum total;
+    for (const LoadSum& sum : sums_) {
+      total.F_W += sum.F_W;
+      total.M_Bo_W += sum.M_Bo_W;
+    }
+    return total;
+  }
+
+ private:
+  // the next chunk from the front or the back, if any is left
+  bool take(bool from_front, size_t& chunk) const {
+    std::uint64_t state = open_.load();
+    for (;;) {
+      const std::uint64_t front = state >> 32, back = state & 0xffffffffu;
+      if (front >= back) return false;
+      const std::uint64_t next =
+          from_front ? ((front + 1) << 32) | back : (front << 32) | (back - 1);
+      if (open_.compare_exchange_weak(state, next)) {
+        chunk = size_t(from_front ? front : back - 1);
+        return true;
+      }
+    }
+  }
+
+  const HullMotion motion_;
+  const WaveSnapshot snapshot_;
+  const SeaTerms snapshot_sea_;
+  Setup setup_;
+  ChunkBounds bounds_{};
+  // the chunks [front, back) not taken yet, as front << 32 | back
+  mutable std::atomic<std::uint64_t> open_{kChunks};
+  mutable std::array<LoadSum, kChunks> sums_;  // each written by the thread that took it
+};
+
+// the load's moment and force in B from the sums in W
+Vector6 loadInBody(const LoadSum& sum, const HullMotion& motion) {
+  Vector6 tau;
+  tau << motion.R_WB.transpose() * sum.F_W, motion.R_WB.transpose() * sum.M_Bo_W;
+  return tau;
+}
+
+bool samePose(const HullMotion& a, const HullMotion& b) {
+  return a.time == b.time && a.R_WB == b.R_WB && a.p_WBo == b.p_WBo;
 }
 
 }  // namespace
 
-// the load's helper thread (helper_thread.h) and the working memory of the half it sums
+// the load's helper thread (helper_thread.h), the working memory of its chunks, and the one
+// evaluation it shares at a time, between prepareLoad and calcLoad (of its owner thread)
 class FroudeKrylovLoad::Helper : public HelperThread {
  public:
-  std::mutex busy;  // held by the one evaluation that uses the helper
-  Part part;        // the posted half's working memory, whichever thread sums it
+  ~Helper() {
+    if (evaluation_) finish();  // the helper's job done before its memory goes
+  }
+  // the evaluation of `motion` started here, the helper summing from the back; false if
+  // another thread's evaluation holds the helper
+  bool start(const FroudeKrylovLoad& load, const HullMotion& motion) {
+    if (isOwnedHere()) complete();  // a prepareLoad this thread did not collect
+    std::thread::id free;
+    if (!owner_.compare_exchange_strong(free, std::this_thread::get_id())) return false;
+    evaluation_.emplace(*load.mesh_, *load.field_, motion, load.rho_g_, load.panel_size_, closed_);
+    post([this] { evaluation_->run(part_, false); });
+    return true;
+  }
+  // the started evaluation of this thread, if it is of `motion`
+  FastEvaluation* find(const HullMotion& motion) {
+    if (!isOwnedHere() || !samePose(evaluation_->getMotion(), motion)) return nullptr;
+    return &*evaluation_;
+  }
+  // the started evaluation's load, once the helper's chunks are done (or done here, if the
+  // helper has not begun them); the helper is then free for the next evaluation
+  LoadSum complete() {
+    finish();
+    const LoadSum total = evaluation_->getTotal();
+    evaluation_.reset();
+    owner_.store(std::thread::id());
+    return total;
+  }
+
+ private:
+  bool isOwnedHere() const { return owner_.load() == std::this_thread::get_id(); }
+  std::atomic<std::thread::id> owner_{};  // the thread whose evaluation is in flight
+  std::optional<FastEvaluation> evaluation_;
+  ClosedOrder closed_;  // its sea in closed-form order
+  Part part_;           // the helper's working memory (or the caller's, if it runs the job)
 };
 
 DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 q[3]) {
@@ -419,59 +554,42 @@ FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
 
 FroudeKrylovLoad::~FroudeKrylovLoad() = default;
 
+void FroudeKrylovLoad::prepareLoad(const HullMotion& motion) const {
+  if (helper_) helper_->start(*this, motion);
+}
+
 Vector6 FroudeKrylovLoad::calcLoad(const HullMotion& motion) const {
-  return calcLoadOnPath(motion, true);
+  LoadSum sum;
+  FastEvaluation* shared = helper_ ? helper_->find(motion) : nullptr;
+  if (!shared && helper_ && helper_->start(*this, motion)) shared = helper_->find(motion);
+  thread_local Part part;
+  if (shared) {
+    shared->run(part, true);
+    sum = helper_->complete();
+  } else {  // one thread (or the helper in another caller's evaluation): all chunks here
+    thread_local ClosedOrder closed;
+    const FastEvaluation own(*mesh_, *field_, motion, rho_g_, panel_size_, closed);
+    own.run(part, true);
+    sum = own.getTotal();
+  }
+  Vector6 tau = loadInBody(sum, motion);
+  if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
+  return tau;
 }
 
 Vector6 FroudeKrylovLoad::calcLoadReference(const HullMotion& motion) const {
-  return calcLoadOnPath(motion, false);
-}
-
-Vector6 FroudeKrylovLoad::calcLoadOnPath(const HullMotion& motion, bool fast) const {
   const WaveSnapshot snapshot(*field_, motion.time);
-  Vector6 tau = Vector6::Zero();
-  if (snapshot.getTerms().empty()) {  // calm water: exactly zero
-    if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
-    return tau;
-  }
-  const SeaTerms snapshot_sea(snapshot);
-  Setup setup{
-      snapshot_sea, nullptr, *mesh_, motion, rho_g_, panel_size_, snapshot.getAmplitudeBound(),
-      0.0};
-  thread_local ClosedOrder closed;
   LoadSum sum;
-  if (!fast) {
+  if (!snapshot.getTerms().empty()) {  // calm water: exactly zero
+    const SeaTerms snapshot_sea(snapshot);
+    const Setup setup{
+        snapshot_sea, nullptr, *mesh_, motion, rho_g_, panel_size_, snapshot.getAmplitudeBound(),
+        0.0};
     thread_local Part part;
     part.reset(setup);
     sumTriangles(part, setup, 0, mesh_->triangles.size(), sum);
-  } else {
-    closed.reset(snapshot_sea);  // the fast path sums the sea in closed-form order
-    setup.closed = &closed;
-    for (const Term& c : snapshot.getTerms()) setup.slope_bound += std::fabs(c.amplitude) * c.k;
-    // two halves of the triangles, the same whoever sums them, added in this order
-    const size_t split = splitTriangles(*mesh_, motion, setup.bound);
-    LoadSum second;
-    std::unique_lock<std::mutex> helper_lock;
-    if (helper_) helper_lock = std::unique_lock<std::mutex>(helper_->busy, std::try_to_lock);
-    if (helper_lock.owns_lock()) {
-      helper_->post([&] {
-        helper_->part.reset(setup);
-        sumTriangles(helper_->part, setup, split, mesh_->triangles.size(), second);
-      });
-      thread_local Part part;
-      part.reset(setup);
-      sumTriangles(part, setup, 0, split, sum);
-      helper_->finish();
-    } else {  // one thread (or the helper busy with another caller): one cache for both
-      thread_local Part part;
-      part.reset(setup);
-      sumTriangles(part, setup, 0, split, sum);
-      sumTriangles(part, setup, split, mesh_->triangles.size(), second);
-    }
-    sum.F_W += second.F_W;
-    sum.M_Bo_W += second.M_Bo_W;
   }
-  tau << motion.R_WB.transpose() * sum.F_W, motion.R_WB.transpose() * sum.M_Bo_W;
+  Vector6 tau = loadInBody(sum, motion);
   if (excitation_) tau += excitation_->calcExcitation(*field_, motion);
   return tau;
 }

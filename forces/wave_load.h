@@ -72,8 +72,8 @@ struct WaveLoadOptions {
   double panel_size = 0.0;
   double panels_per_wavelength = 8.0;  // > 0
   // threads of the fast path: 1 one; 2 the calling thread and a helper thread of this load
-  // (created once with it) that sums a fixed half of the triangles, the halves added in a fixed
-  // order, so the load is the same bit for bit with 1 or 2; 0 from the environment variable
+  // (created once with it) that share 16 chunks of the triangles, the chunks' sums added in a
+  // fixed order, so the load is the same bit for bit with 1 or 2; 0 from the environment variable
   // SHIPMOTION_FK_THREADS (1 or 2) or, unset, 2 for a hull of kFroudeKrylovThreadTriangles
   // triangles or more on a machine with two cores or more
   int threads = 0;
@@ -94,6 +94,9 @@ class FroudeKrylovLoad : public HullLoad {
   // the fast path: the closed-form components summed per vertex (froude_krylov_closed_sum.h)
   // and waterline cells skipped where provably dry or wet throughout.
   Vector6 calcLoad(const HullMotion& motion) const override;
+  // with two threads: hands the helper thread its chunks of calcLoad(motion), which the
+  // caller's other loads then overlap; calcLoad with the same time and pose collects them
+  void prepareLoad(const HullMotion& motion) const override;
   // the same load by the per-triangle, per-component integrals of every component (the code
   // before the fast path, kept as the reference for tests and benchmarks); agrees with
   // calcLoad to round-off (the test asks 1e-9 of rho g a A_wp).
@@ -107,11 +110,9 @@ class FroudeKrylovLoad : public HullLoad {
   // 1 or 2: the threads the fast path uses (WaveLoadOptions::threads resolved)
   int getThreadCount() const { return helper_ ? 2 : 1; }
 
-  class Helper;  // the helper thread and its half's working memory (wave_load.cpp)
+  class Helper;  // the helper thread and the evaluation it shares (wave_load.cpp)
 
  private:
-  Vector6 calcLoadOnPath(const HullMotion& motion, bool fast) const;
-
   std::shared_ptr<const HullMesh> mesh_;
   std::shared_ptr<const WaveField> field_;
   std::shared_ptr<const WaveExcitationModel> excitation_;

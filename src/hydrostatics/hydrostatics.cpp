@@ -23,7 +23,9 @@ struct SurfaceSums {
   double wetted = 0.0;  // sum of triangle areas
 };
 
-// adds one submerged triangle (p0, p1, p2 in W, z <= 0, outward counter-clockwise).
+// adds one submerged triangle (p0, p1, p2 in W, z <= 0, outward counter-clockwise); the
+// waterplane's sums (a .. axy) only with kWaterplane
+template <bool kWaterplane>
 inline void addTriangle(const Vector3& p0, const Vector3& p1, const Vector3& p2, SurfaceSums& s) {
   const Vector3 N = (p1 - p0).cross(p2 - p0);  // 2 A n
   // n_z A = N_z / 2; the quadratic rule brings 1/12, the linear one 1/3
@@ -32,23 +34,24 @@ inline void addTriangle(const Vector3& p0, const Vector3& p1, const Vector3& p2,
   const double sx = p0.x() + p1.x() + p2.x();
   const double sy = p0.y() + p1.y() + p2.y();
   const double sz = p0.z() + p1.z() + p2.z();
-  const double xx = p0.x() * p0.x() + p1.x() * p1.x() + p2.x() * p2.x();
-  const double yy = p0.y() * p0.y() + p1.y() * p1.y() + p2.y() * p2.y();
   const double zz = p0.z() * p0.z() + p1.z() * p1.z() + p2.z() * p2.z();
-  const double xy = p0.x() * p0.y() + p1.x() * p1.y() + p2.x() * p2.y();
   const double xz = p0.x() * p0.z() + p1.x() * p1.z() + p2.x() * p2.z();
   const double yz = p0.y() * p0.z() + p1.y() * p1.z() + p2.y() * p2.z();
   s.vol += c1 * sz;
   s.mx += c2 * (xz + sx * sz);
   s.my += c2 * (yz + sy * sz);
   s.mz += 0.5 * c2 * (zz + sz * sz);
+  s.wetted += 0.5 * N.norm();
+  if (!kWaterplane) return;
+  const double xx = p0.x() * p0.x() + p1.x() * p1.x() + p2.x() * p2.x();
+  const double yy = p0.y() * p0.y() + p1.y() * p1.y() + p2.y() * p2.y();
+  const double xy = p0.x() * p0.y() + p1.x() * p1.y() + p2.x() * p2.y();
   s.a += 0.5 * N.z();
   s.ax += c1 * sx;
   s.ay += c1 * sy;
   s.axx += c2 * (xx + sx * sx);
   s.ayy += c2 * (yy + sy * sy);
   s.axy += c2 * (xy + sx * sy);
-  s.wetted += 0.5 * N.norm();
 }
 
 // point on the edge a-b where z = 0 (a and b on opposite sides).
@@ -57,9 +60,9 @@ inline Vector3 cutAtWaterline(const Vector3& a, const Vector3& b) {
   return {a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()), 0.0};
 }
 
-}  // namespace
-
-SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose) {
+// the sums over the part of the mesh below z_W = 0 at the pose
+template <bool kWaterplane>
+SurfaceSums sumSubmerged(const HullMesh& mesh, const HullPose& pose) {
   SurfaceSums s;
   const Matrix3& R_WB = pose.R_WB;
   const Vector3& p_WBo = pose.p_WBo;
@@ -80,7 +83,7 @@ SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose)
       p[k] = Vector3(R_WB.row(0).dot(v) + p_WBo.x(), R_WB.row(1).dot(v) + p_WBo.y(), z[k]);
     }
     if (n_dry == 0) {
-      addTriangle(p[0], p[1], p[2], s);
+      addTriangle<kWaterplane>(p[0], p[1], p[2], s);
       continue;
     }
     // rotate the vertex order (keeping orientation) so that p[i0] is the odd one out
@@ -97,14 +100,31 @@ SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose)
     const Vector3 ac = cutAtWaterline(a, c);
     if (n_dry == 1) {
       // a dry: the wet part is the quad ab, b, c, ac
-      addTriangle(ab, b, c, s);
-      addTriangle(ab, c, ac, s);
+      addTriangle<kWaterplane>(ab, b, c, s);
+      addTriangle<kWaterplane>(ab, c, ac, s);
     } else {
       // only a wet: the wet part is the triangle a, ab, ac
-      addTriangle(a, ab, ac, s);
+      addTriangle<kWaterplane>(a, ab, ac, s);
     }
   }
+  return s;
+}
 
+}  // namespace
+
+SubmergedVolume computeSubmergedVolume(const HullMesh& mesh, const HullPose& pose) {
+  const SurfaceSums s = sumSubmerged<false>(mesh, pose);
+  SubmergedVolume out;
+  if (s.vol > 0.0) {
+    out.volume = s.vol;
+    out.p_WC = Vector3(s.mx, s.my, s.mz) / s.vol;
+  }
+  out.wetted_area = s.wetted;
+  return out;
+}
+
+SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose) {
+  const SurfaceSums s = sumSubmerged<true>(mesh, pose);
   SubmergedProperties out;
   if (s.vol > 0.0) {
     out.volume = s.vol;

@@ -30,4 +30,15 @@ struct SubmergedProperties {
 // surface (the waterplane lid contributes nothing at z = 0). Cost linear in triangles.
 SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose);
 
+// what a load needs of the part below z_W = 0 (hydrostatics, resistance), in W
+struct SubmergedVolume {
+  double volume = 0.0;             // m^3
+  Vector3 p_WC = Vector3::Zero();  // centre of buoyancy (m); zero when volume is 0
+  double wetted_area = 0.0;        // m^2
+};
+
+// computeSubmerged's volume, p_WC and wetted_area, bit for bit (the same sums, in the same
+// order), without the waterplane's integrals
+SubmergedVolume computeSubmergedVolume(const HullMesh& mesh, const HullPose& pose);
+
 }  // namespace shipmotion

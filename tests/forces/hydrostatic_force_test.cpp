@@ -104,6 +104,25 @@ TEST_F(HydrostaticForceTest, OutOfTheWaterHasNoLoadAndNoEnergy) {
   EXPECT_EQ(load.calcPotentialEnergy(motion), 0.0);
 }
 
+TEST_F(HydrostaticForceTest, OneMotionKeepsItsClippingOnlyForItsPoseAndMesh) {
+  // HullMotion::getSubmerged: the loads of one evaluation share one clipping of the mesh;
+  // a motion moved to another pose, or asked about another mesh, clips again
+  HullMotion motion = poseToMotion(rotationRpy(0.1, 0.02, 0.3), Vector3(1, 0, -5));
+  const Vector6 first = load.calcLoad(motion);
+  EXPECT_EQ(load.calcLoad(motion), first);
+  motion.p_WBo.z() = -6.0;
+  EXPECT_EQ(load.calcLoad(motion), load.calcLoad(poseToMotion(motion.R_WB, motion.p_WBo)));
+  EXPECT_GT(load.calcLoad(motion)[kHeave], first[kHeave]);  // deeper: more buoyancy
+  motion.R_WB = rotationRpy(-0.1, 0.02, 0.3);
+  EXPECT_EQ(load.calcLoad(motion), load.calcLoad(poseToMotion(motion.R_WB, motion.p_WBo)));
+  const auto shorter = std::make_shared<HullMesh>(makeBoxHull(50, 20, 10));
+  const HydrostaticLoad other{shorter, box.rho, box.g};
+  const Vector6 on_shorter = other.calcLoad(motion);
+  EXPECT_EQ(on_shorter, other.calcLoad(poseToMotion(motion.R_WB, motion.p_WBo)));
+  EXPECT_NEAR(on_shorter[kHeave], 0.5 * load.calcLoad(motion)[kHeave],
+              1e-9 * on_shorter[kHeave]);  // half the length: half the displacement
+}
+
 TEST_F(HydrostaticForceTest, RejectsBadWaterDensity) {
   EXPECT_THROW(HydrostaticLoad(mesh, -1.0, 9.81), std::invalid_argument);
   EXPECT_THROW(HydrostaticLoad(mesh, 1025.0, std::nan("")), std::invalid_argument);

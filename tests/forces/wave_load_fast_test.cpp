@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "forces/froude_krylov_closed_sum.h"
@@ -163,6 +164,52 @@ TEST(FroudeKrylovFast, TwoThreadsGiveTheOneThreadLoadBitForBit) {
     }
   }
   EXPECT_EQ(compared, 2 * 5 * 4 * 8);
+}
+
+// prepareLoad hands the helper its chunks, which the caller's other loads overlap (the
+// vessel force prepares every load, then sums them): whatever was prepared, calcLoad gives
+// the one-thread load of its own motion, bit for bit; a prepare left uncollected (another
+// load threw in between) is settled by the next call or by the load's end. Under TSan.
+TEST(FroudeKrylovFast, TwoThreadsGiveTheOneThreadLoadWhateverWasPrepared) {
+  const Hull hull = hulls()[2];
+  ASSERT_EQ(hull.name, "wigley");
+  const Sea sea = seas()[1];
+  WaveLoadOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const FroudeKrylovLoad single(hull.mesh, sea.field, 1025.0, one);
+  const auto motionAt = [&](double t, double heave) {
+    HullMotion motion;
+    motion.time = t;
+    motion.R_WB = toEigen(rotationFromRollPitchYaw(0.05, -0.01, 0.2));
+    motion.p_WBo = Vector3(0.0, 0.0, heave - hull.draft);
+    return motion;
+  };
+  const HullMotion a = motionAt(12.0, 0.3), b = motionAt(12.0, -0.2), c = motionAt(14.0, 0.3);
+  const Vector6 load_a = single.calcLoad(a), load_b = single.calcLoad(b),
+                load_c = single.calcLoad(c);
+  ASSERT_NE(load_a, load_b);
+  ASSERT_NE(load_a, load_c);
+  for (int repeat = 0; repeat < 4; ++repeat) {
+    const FroudeKrylovLoad pair(hull.mesh, sea.field, 1025.0, two);
+    pair.prepareLoad(a);
+    EXPECT_EQ(pair.calcLoad(a), load_a);
+    pair.prepareLoad(a);
+    EXPECT_EQ(pair.calcLoad(b), load_b);  // prepared for another pose
+    pair.prepareLoad(a);
+    EXPECT_EQ(pair.calcLoad(c), load_c);  // for another time
+    pair.prepareLoad(a);
+    pair.prepareLoad(b);  // a left uncollected
+    EXPECT_EQ(pair.calcLoad(b), load_b);
+    // another thread's evaluation while this one holds the helper: one thread there
+    pair.prepareLoad(c);
+    Vector6 elsewhere;
+    std::thread other([&] { elsewhere = pair.calcLoad(a); });
+    other.join();
+    EXPECT_EQ(elsewhere, load_a);
+    EXPECT_EQ(pair.calcLoad(c), load_c);
+    pair.prepareLoad(b);  // never collected: the load ends with its helper's job in flight
+  }
 }
 
 TEST(FroudeKrylovFast, ThreadsAreOneOrTwo) {

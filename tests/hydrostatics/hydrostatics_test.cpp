@@ -224,6 +224,27 @@ TEST(Hydrostatics, YawDoesNotChangeVolumeOrWaterplaneInertiaSum) {
   expectRelNear(yawed.p_WF.x(), 7.0, 1e-9, "x_F");
 }
 
+TEST(Hydrostatics, SubmergedVolumeIsComputeSubmergedBitForBit) {
+  // the loads' lighter pass must give the very numbers of the full one, on a box and a
+  // Wigley hull at random heel, trim, yaw and draft (waterlines across every triangle type)
+  const HullMesh box = makeBoxHull(kL, kB, kD, 3);
+  const HullMesh wigley = makeWigleyHull(100, 10, 6.25, 10, 32, 8);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-0.3, 0.3), draft(1.0, 9.0);
+  for (const HullMesh* mesh : {&box, &wigley}) {
+    for (int i = 0; i < 50; ++i) {
+      const HullPose pose =
+          poseFrom(angle(rng), angle(rng), 5.0 * angle(rng), {3, -2, -draft(rng)});
+      const SubmergedProperties full = computeSubmerged(*mesh, pose);
+      const SubmergedVolume light = computeSubmergedVolume(*mesh, pose);
+      ASSERT_GT(full.volume, 0.0);
+      EXPECT_EQ(light.volume, full.volume);
+      EXPECT_EQ(light.p_WC, full.p_WC);
+      EXPECT_EQ(light.wetted_area, full.wetted_area);
+    }
+  }
+}
+
 TEST(Hydrostatics, WigleyDisplacementConvergesAtSecondOrder) {
   // V = 4 L B T / 9 (PHYSICS.md section 4) at the design draft
   const double L = 100, B = 10, T = 6.25, D = 10;
