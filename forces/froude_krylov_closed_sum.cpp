@@ -210,6 +210,16 @@ void calcSinCos(double x, double& sn, double& cs) {
   calcSinCosKernel(x, sn, cs);
 }
 
+void calcSinCosArray(const double* x, size_t n, double* sn, double* cs) {
+  bool in_range = true;
+  for (size_t i = 0; i < n; ++i) in_range &= std::fabs(x[i]) < 1e5;
+  if (!in_range) {
+    for (size_t i = 0; i < n; ++i) calcSinCos(x[i], sn[i], cs[i]);
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) calcSinCosKernel(x[i], sn[i], cs[i]);
+}
+
 double calcPointExpFast(const SeaTerms& sea, const Vector3& q, Complex* E, Complex* E2) {
   double zeta = 0.0;
   for (size_t j = 0; j < sea.size(); ++j) {
@@ -279,9 +289,14 @@ const double* ElevationTable::segmentCoefficients(size_t segment) const {
   double* c = &coefficients_[segment * (kDegree + 1)];
   if (!ready_[segment]) {
     std::fill(c, c + kDegree + 1, 0.0);
-    for (const Term& t : *sea_->terms) {
-      double sn, cs;
-      calcSinCos(t.k * u_c + t.phase, sn, cs);
+    const std::vector<Term>& terms = *sea_->terms;
+    const size_t N = terms.size();
+    phase_.resize(N), sine_.resize(N), cosine_.resize(N);
+    for (size_t j = 0; j < N; ++j) phase_[j] = terms[j].k * u_c + terms[j].phase;
+    calcSinCosArray(phase_.data(), N, sine_.data(), cosine_.data());
+    for (size_t j = 0; j < N; ++j) {
+      const Term& t = terms[j];
+      const double sn = sine_[j], cs = cosine_[j];
       // a k^m cos(theta + m pi / 2): cos, -sin, -cos, sin, ...
       const double quadrant[4] = {cs, -sn, -cs, sn};
       double p = t.amplitude;
@@ -313,7 +328,7 @@ size_t countClosedComponents(const ClosedOrder& closed, const Vector3 q[3]) {
 
 DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3],
                                     const Complex* const E[3], const Complex* const E2[3],
-                                    const PointSums* const sums[3]) {
+                                    const PointSums* const sums[3], size_t n_closed) {
   DynamicHeadIntegral out;
   const Vector3 e1 = q[1] - q[0], e2 = q[2] - q[0];
   const double area = 0.5 * e1.cross(e2).norm();
@@ -321,7 +336,6 @@ DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3
   const SeaTerms& sea = closed.sea;
   const size_t N = closed.size();
   double s0 = 0.0, s[3] = {0.0, 0.0, 0.0};
-  const size_t n_closed = countClosedComponents(closed, q);
   const Complex X1(e1.z(), closed.dx * e1.x() + closed.dy * e1.y());
   const Complex X2(e2.z(), closed.dx * e2.x() + closed.dy * e2.y());
   if (n_closed > 0) {

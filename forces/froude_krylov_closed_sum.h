@@ -92,11 +92,14 @@ class ElevationTable : public ElevationSource {
   mutable std::vector<double> coefficients_;  // kDegree + 1 per segment
   mutable std::vector<double> range_;         // per segment: c_0 -+ (sum |c_m| (h/2)^m + margin)
   mutable std::vector<char> ready_;
+  mutable std::vector<double> phase_, sine_, cosine_;  // segmentCoefficients' scratch, per term
 };
 
 // sin and cos of x (rad) within 2 ulp for |x| < 1e5 (Cody-Waite reduction by pi/2 and
 // fdlibm's kernel polynomials, deterministic, no library call), std::sin/std::cos beyond.
 void calcSinCos(double x, double& sn, double& cs);
+// calcSinCos of x[0 .. n-1], the same values: in one vectorised loop when every |x| < 1e5
+void calcSinCosArray(const double* x, size_t n, double* sn, double* cs);
 
 // the branch-free kernels of calcPointFast, in line so that its loop vectorises:
 // sin and cos of x for |x| < 1e5 as calcSinCos (garbage beyond: the caller checks), the
@@ -174,9 +177,9 @@ size_t countClosedComponents(const ClosedOrder& closed, const Vector3 q[3]);
 
 // as sumTriangle (froude_krylov_integrals.h) for closed.sea, the closed-form components from
 // the vertices' sums (sums[i], from calcPointFast) or, for a shorter prefix, from their
-// exponentials; the others per component.
+// exponentials; the others per component. n_closed = countClosedComponents(closed, q).
 DynamicHeadIntegral sumTriangleFast(const ClosedOrder& closed, const Vector3 q[3],
                                     const Complex* const E[3], const Complex* const E2[3],
-                                    const PointSums* const sums[3]);
+                                    const PointSums* const sums[3], size_t n_closed);
 
 }  // namespace shipmotion::froude_krylov

@@ -83,7 +83,9 @@ const Complex* PointSumTable::cellCoefficients(size_t row, size_t column, int pl
   double* cosine = &column_cos_[column * N];
   double* sine = &column_sin_[column * N];
   if (!column_ready_[column]) {
-    for (size_t n = 0; n < N; ++n) calcSinCos(c.k[n] * u_c + c.phase[n], sine[n], cosine[n]);
+    phase_.resize(N);
+    for (size_t n = 0; n < N; ++n) phase_[n] = c.k[n] * u_c + c.phase[n];
+    calcSinCosArray(phase_.data(), N, sine, cosine);
     column_ready_[column] = 1;
   }
   const size_t row_plane = row * size_t(planes_) + size_t(plane);

@@ -73,6 +73,7 @@ class PointSumTable {
   // e^(k_j z_c) (image plane e^(-k_j z_c)); filled on first use
   mutable std::vector<double> column_cos_, column_sin_, row_exp_;
   mutable std::vector<char> column_ready_, row_ready_;
+  mutable std::vector<double> phase_;  // cellCoefficients' scratch, per component
 };
 
 }  // namespace shipmotion::froude_krylov

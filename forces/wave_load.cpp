@@ -127,10 +127,12 @@ struct Evaluation {
   LoadSum sum;
 };
 
-// int h_w dS over the triangle p from its exponentials (and, fast path, their sums)
+// int h_w dS over the triangle p from its exponentials (and, fast path, their sums; n_closed
+// components in closed form)
 DynamicHeadIntegral sumPiece(const Evaluation& ev, const Vector3 p[3], const Complex* const E[3],
-                             const Complex* const E2[3], const PointSums* const sums[3]) {
-  if (ev.vertices.closed) return sumTriangleFast(*ev.vertices.closed, p, E, E2, sums);
+                             const Complex* const E2[3], const PointSums* const sums[3],
+                             size_t n_closed) {
+  if (ev.vertices.closed) return sumTriangleFast(*ev.vertices.closed, p, E, E2, sums, n_closed);
   return sumTriangle(ev.sea, p, E, E2);
 }
 
@@ -177,7 +179,8 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
   auto piece = [&](int a, int b, int c) {
     const int ids[3] = {a, b, c};
     const Vector3 p[3] = {point[a].p, point[b].p, point[c].p};
-    if (hv.closed && froude_krylov::countClosedComponents(*hv.closed, p) < hv.closed->size()) {
+    const size_t n_closed = hv.closed ? froude_krylov::countClosedComponents(*hv.closed, p) : 0;
+    if (hv.closed && n_closed < hv.closed->size()) {
       // a piece the closed form would lose digits on (a sliver cut at z = 0): its sums over
       // all components from the table's polynomials when it reaches, else per component
       double s0, s[3];
@@ -194,7 +197,7 @@ void addSubmergedPart(Evaluation& ev, const std::array<int, 3>& t, const Vector3
     const Complex* Ep[3] = {point[a].E, point[b].E, point[c].E};
     const Complex* E2p[3] = {point[a].E2, point[b].E2, point[c].E2};
     const PointSums* Pp[3] = {point[a].sums, point[b].sums, point[c].sums};
-    addDynamicHead(sumPiece(ev, p, Ep, E2p, Pp), p, ev.rho_g, ev.p_WBo, ev.sum);
+    addDynamicHead(sumPiece(ev, p, Ep, E2p, Pp, n_closed), p, ev.rho_g, ev.p_WBo, ev.sum);
   };
   if (n_wet == 3) {
     piece(0, 1, 2);

@@ -37,8 +37,15 @@ struct Balance {
 
   Vector3 residual(const Vector3& q, SubmergedProperties* sub_out = nullptr) const {
     const HullPose p = pose(q);
-    const SubmergedProperties sub = computeSubmerged(mesh, p);
-    if (sub_out != nullptr) *sub_out = sub;
+    // the waterplane's integrals only when the caller asks for them (the volume and centre
+    // of buoyancy are the same bit for bit either way)
+    SubmergedVolume sub;
+    if (sub_out != nullptr) {
+      *sub_out = computeSubmerged(mesh, p);
+      sub.volume = sub_out->volume, sub.p_WC = sub_out->p_WC;
+    } else {
+      sub = computeSubmergedVolume(mesh, p);
+    }
     const Vector3 p_WG = p.R_WB * p_BG + p.p_WBo;
     Vector3 r;
     r[0] = (rho * sub.volume - mass) / mass;

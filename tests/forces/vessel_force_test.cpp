@@ -17,7 +17,8 @@ namespace {
 // a load that writes down when it is prepared and when it is evaluated, and for which time
 class RecordingLoad : public HullLoad {
  public:
-  RecordingLoad(std::string name, std::vector<std::string>& log) : name_(std::move(name)), log_(log) {}
+  RecordingLoad(std::string name, std::vector<std::string>& log)
+      : name_(std::move(name)), log_(log) {}
   void prepareLoad(const HullMotion& motion) const override {
     log_.push_back("prepare " + name_ + " " + std::to_string(motion.time));
   }
