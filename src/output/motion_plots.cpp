@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 
 #include "src/core/conventions.h"
+#include "src/output/axis_range.h"
 
 namespace shipmotion {
 
@@ -141,10 +143,9 @@ ReportPlot makeMotionPlot(const std::string& title, const std::string& y_label,
   }
   if (n > 0 && n < time.size()) plot.x_range = AxisRange(t.front(), t.back());
   if (any_grows && lo <= hi) {
-    const double margin =
-        std::max(0.1 * (hi - lo), 1e-3 * std::max({1.0, std::abs(lo), std::abs(hi)}));
-    lo -= margin;
-    hi += margin;
+    // a 10 % margin, and at least the unit's minimum span about the centre
+    const double min_span = calcMinimumSpan(y_label, std::max(std::abs(lo), std::abs(hi)));
+    std::tie(lo, hi) = widenToSpan(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo), min_span);
     plot.y_range = AxisRange(lo, hi);
     std::string clip_text;
     for (const MotionCurve& curve : curves) {

@@ -24,7 +24,8 @@ struct MotionCurve {
 
 // a time history of one motion over t <= t_to (the whole run when t_to is the last time).
 // With model A among the curves, the y-range is that of the others (the simulation, model
-// B) with a 10 % margin, model A is clipped to it, and the caption says when it leaves.
+// B) with a 10 % margin and at least the unit's minimum span (axis_range.h), model A is
+// clipped to it, and the caption says when it leaves.
 ReportPlot makeMotionPlot(const std::string& title, const std::string& y_label,
                           const std::vector<double>& time, const std::vector<MotionCurve>& curves,
                           double t_to, std::string caption);

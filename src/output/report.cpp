@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "src/core/output_files.h"
+#include "src/output/axis_range.h"
 #include "src/output/report_assets.h"
 
 namespace shipmotion {
@@ -173,6 +174,12 @@ class PlotData {
   std::vector<std::string> plots_;
 };
 
+std::string displayNumber(double v) {
+  std::string out;
+  appendDisplayNumber(out, v);
+  return out;
+}
+
 std::string jsonRange(const std::optional<AxisRange>& range, const char* axis) {
   if (!range) return "null";
   if (!(std::isfinite(range->first) && std::isfinite(range->second) &&
@@ -222,7 +229,8 @@ std::string plotSpec(const ReportPlot& plot, const ReportOptions& options, PlotD
                      ",\"y_label\":" + jsonString(plot.y_label) +
                      ",\"group\":" + (time_axis ? jsonString(plot.x_label) : "null") +
                      ",\"x_range\":" + jsonRange(plot.x_range, "x") +
-                     ",\"y_range\":" + jsonRange(plot.y_range, "y") +
+                     ",\"y_range\":" + jsonRange(plot.y_range, "y") + ",\"min_y_span\":" +
+                     displayNumber(calcMinimumSpan(plot.y_label, calcMagnitude(plot.series))) +
                      ",\"height\":" + std::to_string(options.height) + ",\"series\":[";
   int position = 0;
   for (size_t i = 0; i < drawn.size(); ++i) {

@@ -76,6 +76,18 @@
   }
   function ticks(u, splits) { return splits.map(tick); }
 
+  // uPlot's own y-range of the data in view (10 % padding), widened about the data's centre
+  // to the plot's minimum span (src/output/axis_range.h), so that a flat series looks flat
+  function yRange(spec) {
+    return function (u, min, max) {
+      var r = uPlot.rangeNum(min, max, 0.1, true);
+      var span = spec.min_y_span;
+      if (min == null || max == null || !(span > 0) || r[1] - r[0] >= span) return r;
+      var centre = (min + max) / 2;
+      return [centre - span / 2, centre + span / 2];
+    };
+  }
+
   function makePlot(el, spec) {
     var same = spec.series.every(function (s) { return s.x === spec.series[0].x; });
     var table;
@@ -99,7 +111,8 @@
         x: {time: false, range: spec.x_range ? function () {
           return spec.x_range;
         } : undefined},
-        y: spec.y_range ? {range: function () { return spec.y_range; }} : {auto: true}
+        y: spec.y_range ? {range: function () { return spec.y_range; }} :
+                          {auto: true, range: yRange(spec)}
       },
       axes: [{label: spec.x_label, values: ticks}, {label: spec.y_label, size: 70, values: ticks}],
       cursor: {drag: {x: true, y: false, setScale: true},
@@ -178,10 +191,13 @@
     // ms since the navigation started: the page's open time, stated in the README
     var check = {page: 'report', open_ms: Math.round(performance.now()),
                  plots_expected: data.plots.length, plots_drawn: 0,
-                 blank_plots: [], errors: window.shipmotionErrors};
+                 blank_plots: [], errors: window.shipmotionErrors,
+                 y_spans: [], min_y_spans: []};
     plots.forEach(function (u, i) {
       if (inkPixels(u) > 200) check.plots_drawn++;
       else check.blank_plots.push(i);
+      check.y_spans.push(u.scales.y.max - u.scales.y.min);
+      check.min_y_spans.push(u.shipmotionSpec.min_y_span);
     });
     var pre = document.createElement('pre');
     pre.id = 'shipmotion-selfcheck';

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The browser test (ctest label `browser`): opens the demo's report.html and replay.html
 in headless Chromium (Debian's `chromium`), fails on any JavaScript error or failed
-resource, checks that every plot drew and that the replay drew the hull at t = 0 and after
+resource, checks that every plot drew (with at least its minimum y span) and that the replay drew the hull at t = 0 and after
 seeking to the end, and saves PNG screenshots in OUT_DIR. Then runs LIFT_SCENARIO (a ship's
 crane lifting a load in an irregular sea) and checks that its replay draws the crane, the
 wire and the hanging load (pixels of each alone), where the run's timeseries.csv puts them
@@ -147,6 +147,11 @@ if check["plots_expected"] != EXPECTED_PLOTS:
     fail(f"report.html has {check['plots_expected']} plots, expected {EXPECTED_PLOTS}")
 if check["plots_drawn"] != EXPECTED_PLOTS:
     fail(f"report.html: plots {check['blank_plots']} drew nothing")
+# every y-axis at least its quantity's minimum span (src/output/axis_range.h), so that a flat
+# series (the demo's pitch) is drawn flat
+for i, (span, least) in enumerate(zip(check["y_spans"], check["min_y_spans"])):
+    if not span >= least * (1 - 1e-9):
+        fail(f"report.html: plot {i} spans {span} on its y-axis, less than its minimum {least}")
 screenshot(browser, report, os.path.join(OUT_DIR, "report.png"), 5200)
 
 replay = os.path.join(demo, "replay.html")
