@@ -126,25 +126,23 @@ MassProperties baseLoading(const ScenarioModel& model) {
 Vector3 initialOffset(const Scenario& scenario) { return scenario.simulation.initial_offset; }
 
 void addMetrics(ComparisonResult& result, const ModelRun& run) {
-  const double t_end = result.time.empty() ? 0.0 : result.time.back();
-  const struct {
-    const char* name;
-    double from, to;
-  } windows[] = {{"first_10_percent", 0.0, 0.1 * t_end},
-                 {"last_50_percent", 0.5 * t_end, t_end},
-                 {"whole_run", 0.0, t_end}};
-  for (int c = 0; c < kComparedChannels; ++c) {
-    for (const auto& window : windows)
-      result.metrics.push_back(measureError(result, run, c, window.name, window.from, window.to));
-  }
+  for (int c = 0; c < kComparedChannels; ++c)
+    addWindowMetrics(result.metrics, result, result.simulation, "simulation", run, c);
 }
 
 }  // namespace
 
 ErrorMetric measureError(const ComparisonResult& result, const ModelRun& run, int channel,
                          const std::string& window, double from, double to) {
+  return measureError(result, result.simulation, "simulation", run, channel, window, from, to);
+}
+
+ErrorMetric measureError(const ComparisonResult& result, const std::vector<Vector3>& reference,
+                         const std::string& against, const ModelRun& run, int channel,
+                         const std::string& window, double from, double to) {
   ErrorMetric metric;
   metric.model = run.name;
+  metric.against = against;
   metric.channel = std::string(kChannelNames[channel]) + "_" + kChannelUnits[channel];
   metric.window = window;
   metric.t_start = from;
@@ -153,7 +151,8 @@ ErrorMetric measureError(const ComparisonResult& result, const ModelRun& run, in
   int count = 0;
   for (size_t i = 0; i < result.time.size(); ++i) {
     if (result.time[i] < from - 1e-9 || result.time[i] > to + 1e-9) continue;
-    const double sim = toOutputUnit(channel, result.simulation[i][channel]);
+    if (!std::isfinite(reference[i][channel])) continue;  // past the end of a stopped run
+    const double sim = toOutputUnit(channel, reference[i][channel]);
     const double diff = toOutputUnit(channel, run.motion[i][channel]) - sim;
     metric.max_abs = std::max(metric.max_abs, std::abs(diff));
     metric.sim_max_abs = std::max(metric.sim_max_abs, std::abs(sim));
@@ -162,6 +161,21 @@ ErrorMetric measureError(const ComparisonResult& result, const ModelRun& run, in
   }
   metric.rms = count > 0 ? std::sqrt(sum / count) : 0.0;
   return metric;
+}
+
+void addWindowMetrics(std::vector<ErrorMetric>& metrics, const ComparisonResult& result,
+                      const std::vector<Vector3>& reference, const std::string& against,
+                      const ModelRun& run, int channel) {
+  const double t_end = result.time.empty() ? 0.0 : result.time.back();
+  const struct {
+    const char* name;
+    double from, to;
+  } windows[] = {{"first_10_percent", 0.0, 0.1 * t_end},
+                 {"last_50_percent", 0.5 * t_end, t_end},
+                 {"whole_run", 0.0, t_end}};
+  for (const auto& window : windows)
+    metrics.push_back(measureError(result, reference, against, run, channel, window.name,
+                                   window.from, window.to));
 }
 
 PaperModelInput makePaperModelInput(const Scenario& scenario, const ScenarioModel& model) {
@@ -434,6 +448,24 @@ CsvTable makeComparisonTable(const ComparisonResult& comparison) {
   return table;
 }
 
+Json errorMetricsToJson(const std::vector<ErrorMetric>& metrics) {
+  Json out = Json::array();
+  for (const ErrorMetric& m : metrics) {
+    Json item = Json::object();
+    item["model"] = m.model;
+    item["against"] = m.against;
+    item["channel"] = m.channel;
+    item["window"] = m.window;
+    item["t_start_s"] = m.t_start;
+    item["t_end_s"] = m.t_end;
+    item["max_abs"] = m.max_abs;
+    item["rms"] = m.rms;
+    item["sim_max_abs"] = m.sim_max_abs;
+    out.push_back(item);
+  }
+  return out;
+}
+
 Json comparisonToJson(const ComparisonResult& comparison) {
   Json out = Json::object();
   Json models = Json::array();
@@ -451,20 +483,7 @@ Json comparisonToJson(const ComparisonResult& comparison) {
   out["motions"] =
       "roll, pitch, and heave of the hull point at G of t = 0, relative to the equilibrium "
       "at t = 0";
-  Json metrics = Json::array();
-  for (const ErrorMetric& m : comparison.metrics) {
-    Json item = Json::object();
-    item["model"] = m.model;
-    item["channel"] = m.channel;
-    item["window"] = m.window;
-    item["t_start_s"] = m.t_start;
-    item["t_end_s"] = m.t_end;
-    item["max_abs"] = m.max_abs;
-    item["rms"] = m.rms;
-    item["sim_max_abs"] = m.sim_max_abs;
-    metrics.push_back(item);
-  }
-  out["error_metrics"] = metrics;
+  out["error_metrics"] = errorMetricsToJson(comparison.metrics);
   if (comparison.control) out["control"] = controlComparisonToJson(*comparison.control);
   return out;
 }

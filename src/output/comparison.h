@@ -49,7 +49,10 @@ struct ModelRun {
 };
 
 struct ErrorMetric {
-  std::string model;                  // "paper", "linear"
+  std::string model;  // "paper", "linear"
+  // the run the model is measured against: "simulation" without controllers; with them
+  // "controlled_run" (the scenario as written) or "uncontrolled_run" (every controller off)
+  std::string against = "simulation";
   std::string channel;                // "roll_deg", "pitch_deg", "heave_m"
   std::string window;                 // "first_10_percent", "last_50_percent", "whole_run"
   double t_start = 0.0, t_end = 0.0;  // s
@@ -88,6 +91,10 @@ struct ControlComparison {
   ModelRun closed_loop;
   int closed_loop_channel = 0;  // 0 roll, 1 pitch
   std::vector<ControlFigures> figures;
+  // the open-loop models (ComparisonResult::models) against the uncontrolled run, every
+  // channel and window as ComparisonResult::metrics, and model B of the closed loop against
+  // the controlled run on its channel; rows past the end of a run that stopped early left out
+  std::vector<ErrorMetric> metrics;
 };
 
 struct ComparisonResult {
@@ -106,6 +113,16 @@ struct ComparisonResult {
 // over the rows with from <= t <= to (1e-9 s of slack), in the output units (deg, m)
 ErrorMetric measureError(const ComparisonResult& result, const ModelRun& run, int channel,
                          const std::string& window, double from, double to);
+// the same against another run's motions at result.time (reference, e.g. the uncontrolled
+// run's; rows where it is NaN are left out), recorded as measured against `against`
+ErrorMetric measureError(const ComparisonResult& result, const std::vector<Vector3>& reference,
+                         const std::string& against, const ModelRun& run, int channel,
+                         const std::string& window, double from, double to);
+// the errors of run against reference in one channel over the standard windows: the first
+// 10 % of the run, the last 50 % and the whole run
+void addWindowMetrics(std::vector<ErrorMetric>& metrics, const ComparisonResult& result,
+                      const std::vector<Vector3>& reference, const std::string& against,
+                      const ModelRun& run, int channel);
 
 // inputs of model A and B for the scenario (throw std::invalid_argument when a model does
 // not apply, e.g. a loading condition with GM_T <= 0 for model B).
@@ -157,8 +174,13 @@ CsvTable makeComparisonTable(const ComparisonResult& comparison);
 
 Json comparisonToJson(const ComparisonResult& comparison);
 
+// error_metrics: per metric model, against, channel, window, t_start_s, t_end_s, max_abs,
+// rms, sim_max_abs (the reference run's max |motion|)
+Json errorMetricsToJson(const std::vector<ErrorMetric>& metrics);
+
 // comparison.json's "control": model B of the closed loop's statement, the uncontrolled
-// run's stop and each controller's figures with and without control.
+// run's stop, each controller's figures with and without control, and error_metrics
+// (ControlComparison::metrics).
 Json controlComparisonToJson(const ControlComparison& control);
 
 }  // namespace shipmotion

@@ -140,6 +140,21 @@ ModelRun runClosedLoop(const ComparisonResult& comparison, const Scenario& scena
   return run;
 }
 
+// the open-loop models against the run that has no controller, the closed loop against the
+// controlled run; the metrics against the scenario's own run are against the controlled run
+void addControlMetrics(ComparisonResult& comparison, ControlComparison& control) {
+  for (ErrorMetric& m : comparison.metrics) m.against = "controlled_run";
+  for (const ModelRun& model : comparison.models) {
+    if (!model.error.empty() || model.name == "frequency_domain") continue;
+    for (int c = 0; c < kComparedChannels; ++c)
+      addWindowMetrics(control.metrics, comparison, control.uncontrolled, "uncontrolled_run", model,
+                       c);
+  }
+  if (control.closed_loop.error.empty())
+    addWindowMetrics(control.metrics, comparison, comparison.simulation, "controlled_run",
+                     control.closed_loop, control.closed_loop_channel);
+}
+
 Json controlRunToJson(const ControlRunFigures& f, bool pump) {
   Json out = Json::object();
   out["peak"] = f.peak.value;
@@ -173,6 +188,7 @@ Json controlComparisonToJson(const ControlComparison& control) {
     figures.push_back(item);
   }
   out["figures"] = figures;
+  out["error_metrics"] = errorMetricsToJson(control.metrics);
   return out;
 }
 
@@ -218,6 +234,7 @@ void addControlComparison(ComparisonResult& comparison, const Scenario& scenario
   control.closed_loop =
       runClosedLoop(comparison, scenario, controlled, controlled_run, uncontrolled_scenario,
                     uncontrolled, &control.closed_loop_channel);
+  addControlMetrics(comparison, control);
   const ControlSystem* system = controlled.vessel.control.get();
   for (size_t k = 0; k < scenario.controllers.size(); ++k) {
     const ControllerSpec& spec = scenario.controllers[k];

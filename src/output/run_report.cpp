@@ -137,16 +137,33 @@ ReportSection historySection(const RunRecord& run) {
   return {"Time histories", blocks};
 }
 
+// the run a metric is measured against, as the table names it
+const char* againstLabel(const std::string& against) {
+  if (against == "uncontrolled_run") return "run without control";
+  if (against == "controlled_run") return "run with control";
+  return "simulation (model C)";
+}
+
 ReportSection comparisonSection(const ComparisonResult& comparison) {
-  ReportTable errors{{"model", "channel (unit)", "window", "t (s)", "max |model - sim| (deg or m)",
-                      "RMS (deg or m)", "max |sim| (deg or m)"},
+  ReportTable errors{{"model", "compared with", "channel (unit)", "window", "t (s)",
+                      "max |model - run| (deg or m)", "RMS (deg or m)", "max |run| (deg or m)"},
                      {}};
+  // with controllers: the open-loop models against the run without control, which they
+  // model, the closed loop against the run with control (the frequency-domain model, open
+  // loop in waves, stays against the run as written)
+  std::vector<ErrorMetric> metrics;
   for (const ErrorMetric& m : comparison.metrics) {
+    if (!comparison.control || m.model == "frequency_domain") metrics.push_back(m);
+  }
+  if (comparison.control)
+    metrics.insert(metrics.end(), comparison.control->metrics.begin(),
+                   comparison.control->metrics.end());
+  for (const ErrorMetric& m : metrics) {
     // roll and pitch in deg, heave in m: the channel's name ends with its unit
     const bool metres =
         m.channel.size() > 2 && m.channel.compare(m.channel.size() - 2, 2, "_m") == 0;
     const auto value = [&](double v) { return metres ? formatLength(v) : formatAngle(v); };
-    errors.rows.push_back({m.model, m.channel, m.window,
+    errors.rows.push_back({m.model, againstLabel(m.against), m.channel, m.window,
                            formatTime(m.t_start) + " - " + formatTime(m.t_end), value(m.max_abs),
                            value(m.rms), value(m.sim_max_abs)});
   }
@@ -194,10 +211,11 @@ ReportSection controlSection(const ControlComparison& control) {
                  "control). The band (each controller's band key; by default the on/off "
                  "deadband): " +
                      bands +
-                     ". The comparison table above measures models A and B against the run "
-                     "with control, while both leave the controllers out: they model the run "
-                     "without control, and their errors there are mostly what the controllers "
-                     "change.",
+                     ". Models A and B leave the controllers out: the comparison table above "
+                     "measures them against the run without control, which they model, and "
+                     "model B of the closed loop against the run with control (comparison.json "
+                     "keeps the open-loop models' errors against the run with control too, "
+                     "mostly what the controllers change).",
                  false},
       table, ReportText{control.closed_loop.validity, false}};
   if (!control.closed_loop.error.empty())

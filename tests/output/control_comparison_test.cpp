@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -106,6 +107,17 @@ double heelDeg(const OutputRow& row) { return radToDeg(row.eta[kRoll]); }
 bool hasColumn(const CsvTable& table, const std::string& name) {
   const std::vector<std::string>& columns = table.getColumns();
   return std::find(columns.begin(), columns.end(), name) != columns.end();
+}
+
+// the metric of model against the run `against` in channel and window (null when missing)
+const ErrorMetric* findMetric(const std::vector<ErrorMetric>& metrics, const std::string& model,
+                              const std::string& against, const std::string& channel,
+                              const std::string& window) {
+  for (const ErrorMetric& m : metrics) {
+    if (m.model == model && m.against == against && m.channel == channel && m.window == window)
+      return &m;
+  }
+  return nullptr;
 }
 
 // time with |heel| > band counted row by row (each row stands for one output interval):
@@ -313,7 +325,7 @@ TEST(ControlComparison, CompareWritesTheUncontrolledRunAndTheTable) {
   const std::filesystem::path dir = testing::freshTestDir("compare_control");
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "on_off.yaml";
-  std::ofstream(file) << scenarioText(kOnOff, 30.0, 0.5);
+  std::ofstream(file) << scenarioText(kOnOff, 30.0, 0.5) << "compare: [linear]\n";
   const auto r = testing::cli({"compare", file.string(), "--out", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string csv = readText(dir / "out" / "comparison.csv");
@@ -324,8 +336,12 @@ TEST(ControlComparison, CompareWritesTheUncontrolledRunAndTheTable) {
   const std::string report = readText(dir / "out" / "report.html");
   EXPECT_NE(report.find("Control: with and without"), std::string::npos);
   EXPECT_NE(report.find("uncontrolled run (model C)"), std::string::npos);
-  // the report says that the open-loop models' errors are measured against the controlled run
-  EXPECT_NE(report.find("measures models A and B against the run with control"), std::string::npos);
+  // the report says which run each model is measured against: the open-loop models against
+  // the run without control, the closed loop against the run with control
+  EXPECT_NE(report.find("measures them against the run without control"), std::string::npos);
+  EXPECT_NE(report.find("<td>run without control</td>"), std::string::npos);
+  EXPECT_EQ(report.find("<td>simulation (model C)</td>"), std::string::npos);
+  EXPECT_NE(summary.find("\"against\": \"uncontrolled_run\""), std::string::npos);
 }
 
 // scenarios/paper_fig4_pi.yaml, the paper's Fig. 4 case with a PI anti-heeling pump: model
@@ -369,6 +385,15 @@ TEST(ControlComparison, PaperFig4WithPiStaysBoundedWhereModelAGrows) {
   for (size_t i = 0; i <= last; ++i)
     EXPECT_NEAR(c.control->closed_loop.motion[i][0], c.simulation[i][0], 0.05 * first_half)
         << "t = " << c.time[i];
+  // and its error metric is against the run with control, the one it models: the same bound
+  const ErrorMetric* loop =
+      findMetric(c.control->metrics, "closed_loop", "controlled_run", "roll_deg", "whole_run");
+  ASSERT_NE(loop, nullptr);
+  EXPECT_LT(loop->max_abs, radToDeg(0.05 * first_half));
+  EXPECT_NEAR(loop->sim_max_abs, radToDeg(first_half), 1e-9);
+  // model A, open loop, against the run without control
+  EXPECT_NE(findMetric(c.control->metrics, "paper", "uncontrolled_run", "roll_deg", "whole_run"),
+            nullptr);
 }
 
 // scenarios/anti_heeling.yaml, the README tour's control case: a 150 t module lifted onto the
@@ -416,6 +441,110 @@ TEST(ControlComparison, AntiHeelingScenarioOfTheReadmeTourEndsAtItsStaticHeels) 
   EXPECT_NEAR(200.0 - port, 1.5 * running, 1e-9);  // out of the port tank
   EXPECT_NEAR(f.controlled.final_value, heelDeg(rows.back()), 1e-12);
   EXPECT_LT(std::abs(f.controlled.final_value), 0.3);  // inside the band
+}
+
+// a point mass with its own roll inertia about its centroid (kg m^2), in B
+struct RollMass {
+  double mass, y, z, own;
+};
+
+// scenarios/anti_heeling.yaml: model B, open loop (the pump left out), against the run
+// without control, the run it models. The bounds from the box formulas (PHYSICS.md section
+// 4), with the lightship as the box's own mass at KG 5.5, the 200 m^3 of each wing tank at
+// y = +-8 m, z = 1.25 m, and the 150 t module at y = 7, z = 12 m, whose whole weight is on
+// the hull from the lift-off at 20 s (a step of moment M = m g 7 m):
+// - settled (the last 50 %): model B's static heel M / (g Delta' GM') against the exact
+//   static heel of the box (wall-sided, tests/support/box_equilibrium.h), plus the free
+//   surface of the tanks that the simulation's water has and the point weights have not
+//   (0.6 % of GM_T, the loading table's solid and fluid GM_T), plus what is left of the
+//   transient after 130 s, e^(-zeta w_n 130 s);
+// - the whole run: while the module is handed over (20 - 50 s) model B may hold the
+//   coefficients of t = 0 while the simulation carries the module's mass from the lift-off:
+//   to first order in the differences of the two damped oscillators after the step, the
+//   static heels differ by dphi (at most twice that with the transient) and the phases by
+//   (dw / w + dzeta / zeta) w t, whose largest effect phi_st t e^(-zeta w t) is phi_st /
+//   (e zeta); plus the wall-sided stiffening (BM' tan^2 / 2 + tan^2 / 3 of the heel, relative)
+//   and the free surface at the peak heel. Measured against the run with control instead, the
+//   error is the pump's work, about the whole static heel (1.4 deg), far outside both.
+TEST(ControlComparison, OpenLoopModelBOfTheAntiHeelingLiftFollowsTheUncontrolledRun) {
+  const Both both = runBothOf(readScenario(SHIPMOTION_SOURCE_DIR "/scenarios/anti_heeling.yaml"));
+  ASSERT_EQ(both.free_result.stop_reason, StopReason::kCompleted);
+  const ControlComparison& control = *both.comparison.control;
+  const ErrorMetric* settled =
+      findMetric(control.metrics, "linear", "uncontrolled_run", "roll_deg", "last_50_percent");
+  const ErrorMetric* whole =
+      findMetric(control.metrics, "linear", "uncontrolled_run", "roll_deg", "whole_run");
+  ASSERT_TRUE(settled && whole);
+  // the open-loop metrics against the scenario's own run say so
+  ASSERT_NE(
+      findMetric(both.comparison.metrics, "linear", "controlled_run", "roll_deg", "whole_run"),
+      nullptr);
+  EXPECT_EQ(findMetric(control.metrics, "closed_loop", "controlled_run", "roll_deg", "whole_run"),
+            nullptr);  // the on/off law: no closed-loop model
+
+  const double rho = 1025.0, g = 9.81, L = 100.0, B = 20.0, zeta = 0.1, A44 = 1.6e8;
+  const double m_tank = rho * 200.0, m_module = 150000.0, moment = m_module * g * 7.0;
+  const std::vector<RollMass> light_and_tanks = {
+      {9.0e6, 0.0, 5.5, 9.0e6 * 7.0 * 7.0},
+      {m_tank, 8.0, 1.25, m_tank * (4.0 * 4.0 + 2.5 * 2.5) / 12.0},
+      {m_tank, -8.0, 1.25, m_tank * (4.0 * 4.0 + 2.5 * 2.5) / 12.0}};
+  std::vector<RollMass> loaded = light_and_tanks;
+  loaded.push_back({m_module, 7.0, 12.0, m_module * (6.0 * 6.0 + 4.0 * 4.0) / 12.0});
+  struct Coefficients {
+    double mass, GM, BM, C44, I;
+  };
+  const auto coefficients = [&](const std::vector<RollMass>& masses) {
+    Coefficients c{0.0, 0.0, 0.0, 0.0, A44};
+    double my = 0.0, mz = 0.0;
+    for (const RollMass& m : masses) {
+      c.mass += m.mass;
+      my += m.mass * m.y;
+      mz += m.mass * m.z;
+    }
+    const double y_G = my / c.mass, KG = mz / c.mass, T = c.mass / (rho * L * B);
+    for (const RollMass& m : masses)
+      c.I += m.own + m.mass * ((m.y - y_G) * (m.y - y_G) + (m.z - KG) * (m.z - KG));
+    c.BM = B * B / (12.0 * T);
+    c.GM = T / 2.0 + c.BM - KG;
+    c.C44 = g * c.mass * c.GM;
+    return c;
+  };
+  const Coefficients start = coefficients(light_and_tanks), end = coefficients(loaded);
+  const double free_surface = 0.006;  // of GM_T
+  // settled
+  const double phi_b = moment / end.C44;  // model B after the module is fully on board, rad
+  testing::BoxBarge box;
+  box.KG = 5.5;
+  box.T = 9.0e6 / (rho * L * B);
+  const double phi_exact = -testing::boxEquilibrium(box, {{m_module, Vector3(0.0, 7.0, 12.0)},
+                                                          {m_tank, Vector3(0.0, 8.0, 1.25)},
+                                                          {m_tank, Vector3(0.0, -8.0, 1.25)}})
+                                .roll;
+  const double w_n = std::sqrt(end.C44 / end.I);
+  const double transient = phi_b * std::exp(-zeta * w_n * 130.0);
+  const double settled_bound =
+      radToDeg(std::abs(phi_b - phi_exact) + free_surface * phi_exact + transient);
+  EXPECT_LT(settled_bound, 0.02);  // the bound itself: model B holds there
+  EXPECT_LT(settled->max_abs, settled_bound);
+  // the whole run
+  const double b44 = 2.0 * zeta * std::sqrt(start.C44 * start.I);
+  const double zeta_end = b44 / (2.0 * std::sqrt(end.C44 * end.I));
+  const double phi_start = moment / start.C44;
+  const double dw = std::abs(std::sqrt(end.C44 / end.I) / std::sqrt(start.C44 / start.I) - 1.0);
+  const double dzeta = std::abs(zeta_end / zeta - 1.0);
+  const double peak = (1.0 + std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta))) * phi_b;
+  const double stiffening = end.BM * std::tan(peak) * std::tan(peak) / (2.0 * end.GM) +
+                            std::tan(peak) * std::tan(peak) / 3.0;
+  const double whole_bound = radToDeg(2.01 * std::abs(phi_start - phi_b) +
+                                      phi_start * (dw + dzeta) / (std::exp(1.0) * zeta) +
+                                      (stiffening + free_surface) * peak);
+  EXPECT_LT(whole_bound, 0.1 * radToDeg(peak));  // within 10 % of the peak heel
+  EXPECT_LT(whole->max_abs, whole_bound);
+  std::printf(
+      "model B against the run without control: settled %.5f deg (bound %.5f), whole "
+      "run %.4f deg (bound %.4f)\n",
+      settled->max_abs, settled_bound, whole->max_abs, whole_bound);
+  EXPECT_GT(whole->sim_max_abs, 0.9 * radToDeg(peak));  // measured against the run that heels
 }
 
 }  // namespace
