@@ -17,9 +17,9 @@ double calcMinimumSpan(const std::string& y_label, double magnitude) {
     if (close == std::string::npos) break;
     const std::string unit = y_label.substr(open + 1, close - open - 1);
     any_unit = true;
-    span = std::min(span, unit == "deg"  ? kMinimumSpanDeg
-                          : unit == "m"  ? kMinimumSpanMetres
-                                         : relative);
+    span = std::min(span, unit == "deg" ? kMinimumSpanDeg
+                          : unit == "m" ? kMinimumSpanMetres
+                                        : relative);
   }
   return any_unit ? span : relative;
 }

@@ -14,8 +14,8 @@
 
 namespace shipmotion {
 
-constexpr double kMinimumSpanDeg = 0.1;       // deg
-constexpr double kMinimumSpanMetres = 0.01;   // m
+constexpr double kMinimumSpanDeg = 0.1;        // deg
+constexpr double kMinimumSpanMetres = 0.01;    // m
 constexpr double kMinimumSpanRelative = 0.01;  // of the largest |value|, other units
 
 // the minimum y span of a plot whose axis label is y_label ("roll (deg)", "draft (m)",

@@ -59,12 +59,12 @@ TEST(AxisRange, MagnitudeIsTheLargestFiniteValue) {
 TEST(AxisRange, PlotSpecCarriesTheMinimumSpan) {
   PlotSeries flat{"pitch", {0.0, 1.0, 2.0}, {1e-5, -4e-5, 2e-5}};
   PlotSeries tension{"wire", {0.0, 1.0}, {1500.0, 1500.1}};
-  const std::string html = renderReport(
-      "t",
-      {{"s",
-        {ReportPlot{"Pitch", "time (s)", "pitch (deg)", {flat}},
-         ReportPlot{"Tension", "time (s)", "tension (kN)", {tension}}}}},
-      {}, nullptr);
+  const std::string html =
+      renderReport("t",
+                   {{"s",
+                     {ReportPlot{"Pitch", "time (s)", "pitch (deg)", {flat}},
+                      ReportPlot{"Tension", "time (s)", "tension (kN)", {tension}}}}},
+                   {}, nullptr);
   EXPECT_NE(html.find("\"min_y_span\":0.1,"), std::string::npos);
   EXPECT_NE(html.find("\"min_y_span\":15.001,"), std::string::npos);
 }
