@@ -10,9 +10,13 @@
 #include "src/scenario/lift_model.h"
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
+#include "tests/support/reader_scenario.h"
 
 namespace shipmotion {
 namespace {
+
+using ::shipmotion::testing::modelErrorOf;
+using ::shipmotion::testing::replaced;
 
 // the example of issue 12, keys verbatim, on the box barge
 const char* kIssueExample = R"(name: lift
@@ -36,23 +40,6 @@ cargo:
 simulation:
   duration: 400.0
 )";
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-// the message of the ScenarioError that reading (and building) the text throws
-std::string errorOf(const std::string& yaml) {
-  try {
-    buildScenarioModel(readScenarioFromString(yaml, "case.yaml"));
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 void expectMentions(const std::string& message, const std::vector<std::string>& words) {
   for (const std::string& word : words) {
@@ -142,7 +129,7 @@ class LiftBadInput : public ::testing::TestWithParam<BadLift> {};
 
 TEST_P(LiftBadInput, IsAnErrorNamingFileKeyAndValue) {
   const BadLift& bad = GetParam();
-  expectMentions(errorOf(replaced(kIssueExample, bad.from, bad.to)), bad.expected);
+  expectMentions(modelErrorOf(replaced(kIssueExample, bad.from, bad.to)), bad.expected);
 }
 
 const BadLift kBadLifts[] = {
@@ -219,14 +206,14 @@ TEST(LiftReader, ASlewingAndLuffingCraneCarriesALoad) {
                               "slew_deg: {type: ramp, start: 100, duration: 60, from: 0, to: 90}");
   yaml = replaced(yaml, "luff_deg: 45.0",
                   "luff_deg: {type: ramp, start: 100, duration: 60, from: 45, to: 60}");
-  EXPECT_EQ(errorOf(yaml), "(no error)");
+  EXPECT_EQ(modelErrorOf(yaml), "(no error)");
 }
 
 TEST(LiftReader, OverloadIsAllowedWhenSaid) {
   const std::string yaml = replaced(
       replaced(kIssueExample, "    mass: 40000.0\n", "    mass: 40000.0\n    capacity: 1.0e5\n"),
       "release: 300.0", "release: 300.0, allow_overload: true");
-  EXPECT_EQ(errorOf(yaml), "(no error)");
+  EXPECT_EQ(modelErrorOf(yaml), "(no error)");
 }
 
 }  // namespace

@@ -12,9 +12,13 @@
 
 #include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
+#include "tests/support/reader_scenario.h"
 
 namespace shipmotion {
 namespace {
+
+using ::shipmotion::testing::modelErrorOf;
+using ::shipmotion::testing::replaced;
 
 // the box barge at a quay to port: a bow line on a table, a breast line by pretension, a
 // fender with friction
@@ -45,22 +49,6 @@ fenders:
 simulation:
   duration: 10.0
 )";
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-std::string errorOf(const std::string& yaml) {
-  try {
-    buildScenarioModel(readScenarioFromString(yaml, "case.yaml"));
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(MooringReader, KeysReadIntoLinesAndFenders) {
   const Scenario s = readScenarioFromString(kMoored, "case.yaml");
@@ -108,7 +96,7 @@ class MooringBadInput : public ::testing::TestWithParam<BadMooring> {};
 
 TEST_P(MooringBadInput, IsAnErrorNamingFileKeyValueAndWhatIsAllowed) {
   const BadMooring& bad = GetParam();
-  const std::string message = errorOf(replaced(kMoored, bad.from, bad.to));
+  const std::string message = modelErrorOf(replaced(kMoored, bad.from, bad.to));
   for (const std::string& word : bad.expected) {
     EXPECT_NE(message.find(word), std::string::npos) << "'" << word << "' not in: " << message;
   }

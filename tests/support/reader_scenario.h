@@ -1,11 +1,13 @@
 // Test helpers of the scenario reader's tests: a small valid scenario to edit, a text
-// edit, and the message of the ScenarioError that reading a text throws.
+// edit, and the message of the ScenarioError that reading (or reading and building) a text
+// throws.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "src/scenario/scenario_model.h"
 #include "src/scenario/scenario_reader.h"
 
 namespace shipmotion::testing {
@@ -44,6 +46,17 @@ inline std::string replaced(std::string text, const std::string& from, const std
 inline std::string readerErrorOf(const std::string& yaml) {
   try {
     readScenarioFromString(yaml, "case.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// the same for reading and building the model, whose checks (lift_model.cpp,
+// mooring_model.cpp) need the whole vessel
+inline std::string modelErrorOf(const std::string& yaml) {
+  try {
+    buildScenarioModel(readScenarioFromString(yaml, "case.yaml"));
   } catch (const ScenarioError& e) {
     return e.what();
   }
