@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,13 @@
 #include "src/simulation/ship_system.h"
 
 namespace shipmotion {
+
+// ctest lists a case by its method's name, not by the enum's bytes (gtest finds PrintTo by
+// argument-dependent lookup, so it lives in RadiationModel's namespace)
+inline void PrintTo(RadiationModel::Method method, std::ostream* out) {
+  *out << (method == RadiationModel::Method::kConvolution ? "Convolution" : "StateSpace");
+}
+
 namespace {
 
 constexpr double kRho = 1025.0, kG = 9.81;
@@ -126,9 +134,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, RadiationMemoryTest,
                          ::testing::Values(RadiationModel::Method::kConvolution,
                                            RadiationModel::Method::kStateSpace),
                          [](const auto& param_info) {
-                           return param_info.param == RadiationModel::Method::kConvolution
-                                      ? std::string("Convolution")
-                                      : std::string("StateSpace");
+                           return ::testing::PrintToString(param_info.param);
                          });
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -147,6 +148,9 @@ struct RaoCase {
   const char* hydrostatics = "nonlinear";
 };
 
+// ctest lists a case by its name, not by the struct's bytes
+void PrintTo(const RaoCase& c, std::ostream* out) { *out << c.name; }
+
 class SphereRao : public ::testing::TestWithParam<RaoCase> {};
 
 // steady heave amplitude within 1 % and phase within 2 deg of the RAO. The run: a ramp of
@@ -252,6 +256,8 @@ struct DecayCase {
   const char* hydrostatics;
   const char* name;
 };
+
+void PrintTo(const DecayCase& c, std::ostream* out) { *out << c.name; }
 
 class SphereDecay : public ::testing::TestWithParam<DecayCase> {};
 

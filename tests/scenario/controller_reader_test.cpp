@@ -7,6 +7,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 #include "src/scenario/scenario_model.h"
@@ -78,6 +79,9 @@ struct BadCase {
   const char* says;  // a part of what is allowed
   int line;          // the line of the offending key or value in text
 };
+
+// ctest lists a case by its name, not by the struct's bytes
+void PrintTo(const BadCase& c, std::ostream* out) { *out << c.name; }
 
 class ControllerReaderBadInput : public ::testing::TestWithParam<BadCase> {};
 
