@@ -61,8 +61,9 @@ struct ShipCrane {
 //                          wire's static stretch m g / k, so the tension rises linearly to
 //                          the load's weight (the hand-over)
 //   start + duration <= t < release : the load hangs free on the wire and swings
-//   t >= release : landed: the item is on board at its centre_of_gravity (a weld slot of
-//                  the cargo plan), the wire carries nothing
+//   t >= release : landed: the item is on board at its centre_of_gravity (the cargo plan
+//                  attaches it; the ship system's weld slot of the item, frame at that
+//                  point, carries its mass), the wire carries nothing
 //   t >= load_drop (before release): the wire has broken; the load has left the system
 //                  (it falls away: in no mass of the vessel, never landed), the wire
 //                  carries nothing
