@@ -6,7 +6,8 @@ seeking to the end, and saves PNG screenshots in OUT_DIR. Then runs LIFT_SCENARI
 crane lifting a load in an irregular sea) and checks that its replay draws the crane, the
 wire and the hanging load (pixels of each alone), where the run's timeseries.csv puts them
 (the load's offset from the hook, the hook at the boom tip in B), and the sea's elevation
-at the hull as timeseries.csv's wave_elevation_m.
+at the hull as timeseries.csv's wave_elevation_m. Last, the compare report of
+scenarios/anti_heeling.yaml, whose flat pitch the page must draw in at least 0.1 deg.
 
 Each page checks itself (src/output/report_plots.js, replay.js) and writes the result as
 JSON into a hidden pre#shipmotion-selfcheck, which --dump-dom returns; its error list is
@@ -72,6 +73,34 @@ def row_at(rows, t):
     if abs(float(row["time_s"]) - t) > 1e-5 * max(1.0, abs(t)):
         fail(f"no row of timeseries.csv at t = {t} s")
     return row
+
+
+def check_minimum_spans(page, check):
+    # every y-axis at least its quantity's minimum span (src/output/axis_range.h), so that a
+    # flat series is drawn flat
+    for i, (span, least) in enumerate(zip(check["y_spans"], check["min_y_spans"])):
+        if not span >= least * (1 - 1e-9):
+            fail(f"{page}: plot {i} spans {span} on its y-axis, less than its minimum {least}")
+
+
+def check_flat_pitch_report():
+    # compare of scenarios/anti_heeling.yaml (beside LIFT_SCENARIO): its pitch, +-4e-5 deg of
+    # integrator noise in the run without control, autoscaled by the page (no model A): the
+    # page's own y-range must widen it to 0.1 deg about the data
+    scenario = os.path.join(os.path.dirname(LIFT), "anti_heeling.yaml")
+    out = os.path.join(OUT_DIR, "anti_heeling")
+    run = subprocess.run([SHIPMOTION, "compare", scenario, "--out", out],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if run.returncode != 0:
+        fail(f"shipmotion compare {scenario} exited {run.returncode}: {run.stderr}")
+    page = os.path.join(out, "report.html")
+    check = self_check(browser, page)
+    if check["errors"] or check["plots_drawn"] != check["plots_expected"]:
+        fail(f"{page}: errors {check['errors']} or plots {check['blank_plots']} blank")
+    check_minimum_spans(page, check)
+    # the pitch plot: the third time history, after GZ, roll and heave
+    if abs(check["y_spans"][3] - 0.1) > 1e-9:
+        fail(f"{page}: the pitch plot spans {check['y_spans'][3]} deg, expected 0.1")
 
 
 def check_lift_replay():
@@ -147,11 +176,7 @@ if check["plots_expected"] != EXPECTED_PLOTS:
     fail(f"report.html has {check['plots_expected']} plots, expected {EXPECTED_PLOTS}")
 if check["plots_drawn"] != EXPECTED_PLOTS:
     fail(f"report.html: plots {check['blank_plots']} drew nothing")
-# every y-axis at least its quantity's minimum span (src/output/axis_range.h), so that a flat
-# series (the demo's pitch) is drawn flat
-for i, (span, least) in enumerate(zip(check["y_spans"], check["min_y_spans"])):
-    if not span >= least * (1 - 1e-9):
-        fail(f"report.html: plot {i} spans {span} on its y-axis, less than its minimum {least}")
+check_minimum_spans("report.html", check)
 screenshot(browser, report, os.path.join(OUT_DIR, "report.png"), 5200)
 
 replay = os.path.join(demo, "replay.html")
@@ -169,4 +194,5 @@ if check["lifts"] != 0 or check["waves"]["type"] != "calm":
 # mid-way through the third crane hand-over (110-130 s): two items on board, one on the hook
 screenshot(browser, replay + "#t=121", os.path.join(OUT_DIR, "replay_demo.png"), 900)
 check_lift_replay()
+check_flat_pitch_report()
 print("screenshots in " + OUT_DIR)
