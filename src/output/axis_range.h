@@ -1,7 +1,8 @@
 // The y-range of a report plot: at least a minimum span, so that integrator noise on a flat
 // series (1e-5 deg of pitch) is drawn flat instead of filling the axis like an oscillation.
 // The span is per unit, the smallest change a naval architect reads on that quantity:
-//   deg: 0.1 deg (the heel read off an inclinometer, the IMO heel limits' resolution)
+//   deg: 0.01 deg (a precision inclinometer's resolution: the paper's figures, 0.005 to
+//        0.08 deg, keep their shape; noise of 1e-5 deg stays flat)
 //   m:   0.01 m (a draft mark read to the centimetre)
 //   any other unit (kN, t, ...): 1 % of the largest |value| of the plot, and at least 1 of
 //   the unit (a load cell's accuracy)
@@ -14,7 +15,7 @@
 
 namespace shipmotion {
 
-constexpr double kMinimumSpanDeg = 0.1;        // deg
+constexpr double kMinimumSpanDeg = 0.01;       // deg
 constexpr double kMinimumSpanMetres = 0.01;    // m
 constexpr double kMinimumSpanRelative = 0.01;  // of the largest |value|, other units
 

@@ -7,7 +7,7 @@ crane lifting a load in an irregular sea) and checks that its replay draws the c
 wire and the hanging load (pixels of each alone), where the run's timeseries.csv puts them
 (the load's offset from the hook, the hook at the boom tip in B), and the sea's elevation
 at the hull as timeseries.csv's wave_elevation_m. Last, the compare report of
-scenarios/anti_heeling.yaml, whose flat pitch the page must draw in at least 0.1 deg.
+scenarios/anti_heeling.yaml, whose flat pitch the page must draw in at least 0.01 deg.
 
 Each page checks itself (src/output/report_plots.js, replay.js) and writes the result as
 JSON into a hidden pre#shipmotion-selfcheck, which --dump-dom returns; its error list is
@@ -86,7 +86,7 @@ def check_minimum_spans(page, check):
 def check_flat_pitch_report():
     # compare of scenarios/anti_heeling.yaml (beside LIFT_SCENARIO): its pitch, +-4e-5 deg of
     # integrator noise in the run without control, autoscaled by the page (no model A): the
-    # page's own y-range must widen it to 0.1 deg about the data
+    # page's own y-range must widen it to 0.01 deg about the data
     scenario = os.path.join(os.path.dirname(LIFT), "anti_heeling.yaml")
     out = os.path.join(OUT_DIR, "anti_heeling")
     run = subprocess.run([SHIPMOTION, "compare", scenario, "--out", out],
@@ -99,8 +99,8 @@ def check_flat_pitch_report():
         fail(f"{page}: errors {check['errors']} or plots {check['blank_plots']} blank")
     check_minimum_spans(page, check)
     # the pitch plot: the third time history, after GZ, roll and heave
-    if abs(check["y_spans"][3] - 0.1) > 1e-9:
-        fail(f"{page}: the pitch plot spans {check['y_spans'][3]} deg, expected 0.1")
+    if abs(check["y_spans"][3] - 0.01) > 1e-9:
+        fail(f"{page}: the pitch plot spans {check['y_spans'][3]} deg, expected 0.01")
 
 
 def check_lift_replay():

@@ -13,7 +13,7 @@ namespace {
 
 // the spans of axis_range.h's table, written by hand
 TEST(AxisRange, MinimumSpanFollowsTheUnitOfTheLabel) {
-  EXPECT_DOUBLE_EQ(calcMinimumSpan("roll (deg)", 2.7), 0.1);
+  EXPECT_DOUBLE_EQ(calcMinimumSpan("roll (deg)", 2.7), 0.01);
   EXPECT_DOUBLE_EQ(calcMinimumSpan("heave (m)", 0.3), 0.01);
   EXPECT_DOUBLE_EQ(calcMinimumSpan("draft (m)", 5.0), 0.01);
   // other units: 1 % of the largest |value|, at least 1 of the unit
