@@ -1,0 +1,338 @@
+#include "src/simulation/run_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+namespace shipmotion {
+
+namespace {
+
+constexpr double kTimeTolerance = 1e-9;  // s: an event and an output this close coincide
+
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
+                                                  const SimTK::MultibodySystem& system) {
+  if (name == "cpodes") return std::make_unique<SimTK::CPodesIntegrator>(system);
+  if (name == "rk_merson") return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  if (name == "rk_feldberg") return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+  if (name == "rk3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
+  if (name == "verlet") return std::make_unique<SimTK::VerletIntegrator>(system);
+  return nullptr;
+}
+
+// one line from a (multi-line) Simbody message
+std::string oneLine(const std::string& text) {
+  std::string line;
+  for (const char c : text) {
+    if (c == '\n') {
+      if (!line.empty() && line.back() != ' ') line += ' ';
+    } else {
+      line += c;
+    }
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
+// cargo events, and folds of the ballast water while it flows
+std::vector<double> collectEventTimes(const VesselModel& model, const SimulationOptions& options) {
+  if (!model.cargo) return {};
+  std::vector<double> times = model.cargo->getEventTimes(options.duration);
+  if (model.lifts) {
+    const std::vector<double> lift_times = model.lifts->getEventTimes(options.duration);
+    times.insert(times.end(), lift_times.begin(), lift_times.end());
+  }
+  for (const auto& transfer : model.cargo->getTransfers()) {
+    for (double t = transfer.start + options.ballast_fold_interval; t < transfer.end();
+         t += options.ballast_fold_interval) {
+      if (t <= options.duration) times.push_back(t);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+}  // namespace
+
+std::string internalErrorMessage(const ShipSystem& ship, const std::string& what) {
+  std::ostringstream out;
+  const ForceFailure& failure = ship.getForceFailure();
+  if (failure.failed) {
+    out << "internal error: a force element threw at t = " << failure.time
+        << " s: " << failure.what;
+  } else {
+    out << "internal error in the simulation: " << oneLine(what);
+  }
+  return out.str();
+}
+
+RunLoop::RunLoop(ShipSystem& ship, const SimulationOptions& options)
+    : wall_start_(std::chrono::steady_clock::now()),
+      ship_(ship),
+      options_(options),
+      model_(ship.getModel()),
+      control_(model_.control.get()),
+      row_maker_(ship, options.record_energy),
+      step_check_(row_maker_, model_, options),
+      dense_(!options.record_energy),
+      output_count_(static_cast<long>(
+          std::ceil(options.duration / options.output_interval - kTimeTolerance))),
+      next_pause_(options.pause ? 0.0 : SimTK::Infinity) {}
+
+SimulationResult RunLoop::run() {
+  start();
+  while (running_) {
+    const Segment segment = nextSegment();
+    try {
+      integrate(segment);
+      if (running_) applyEvent(segment);
+    } catch (const std::exception& error) {
+      stopOnException(error);
+    }
+    if (!running_) break;
+    emitRowsBefore(previous_, segment.end + 2 * kTimeTolerance);
+    if (segment.end >= options_.duration) break;
+  }
+  return finish();
+}
+
+// the state at t = 0 (the plan applied, the controllers reset), the pause and the
+// controllers' first sample there, and its row
+void RunLoop::start() {
+  result_.event_times = collectEventTimes(model_, options_);
+  // the slots hold what the plan says at t = 0, whatever an earlier run left in them
+  SimTK::State state =
+      ship_.applyCargoPlan(ship_.makeState(options_.initial_pose, options_.initial_nu));
+  if (control_) {
+    sampler_.emplace(ship_, *control_, [this](const SimTK::State& s) {
+      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
+      const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
+      return row_maker_.make(ship_.getMotion(s), nullptr, &q, &u, control_->getSignalParts());
+    });
+    state = sampler_->reset(state);  // a fresh start: flows zero
+  }
+  if (options_.pause) pauseAt(state);
+  if (sampler_) sampler_->sample(state);
+  integrator_ = makeIntegrator(options_.integrator, ship_.getSystem());
+  integrator_->setAccuracy(options_.accuracy);
+  integrator_->setFinalTime(options_.duration);
+  // the integrator returns after every internal step, where the stops and the extremes are
+  // checked
+  integrator_->setReturnEveryInternalStep(true);
+  if (!dense_) integrator_->setAllowInterpolation(false);
+  integrator_->initialize(state);
+  // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
+  result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
+  recordAndCheck(currentMotion(), &integrator_->getState());
+  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
+  // from here on a force evaluation throws while the interrupt flag is up
+  ship_.setInterruptFlag(options_.interrupted);
+}
+
+RunLoop::Segment RunLoop::nextSegment() const {
+  Segment segment;
+  segment.t_cargo =
+      next_event_ < result_.event_times.size() ? result_.event_times[next_event_] : SimTK::Infinity;
+  segment.t_control =
+      control_ ? control_->getNextEventTime(integrator_->getTime()) : SimTK::Infinity;
+  segment.t_event = std::min({segment.t_cargo, segment.t_control, next_pause_});
+  segment.end = std::min(segment.t_event, options_.duration);
+  return segment;
+}
+
+void RunLoop::integrate(const Segment& segment) {
+  while (running_ && integrator_->getTime() < segment.end - kTimeTolerance) step(segment);
+}
+
+// one integrator step: its stops, then the rows due within it
+void RunLoop::step(const Segment& segment) {
+  const double target = dense_ ? segment.end : std::min(outputTime(next_output_), segment.end);
+  if (integrator_->stepTo(target, segment.t_event) == SimTK::Integrator::EndOfSimulation &&
+      integrator_->getTime() < segment.end - kTimeTolerance) {
+    std::ostringstream out;
+    out << "the integrator ended the simulation early at t = " << integrator_->getTime() << " s";
+    stop(StopReason::kIntegratorFailure, out.str());
+    return;
+  }
+  // an integrator that recovers from a throwing force element (cpodes retries with ever
+  // smaller steps) must not hide the bug
+  if (ship_.getForceFailure().failed) throw InternalError(internalErrorMessage(ship_, ""));
+  Knot current = makeKnot(ship_.getSystem(), integrator_->getState());
+  const long steps = result_.steps + integrator_->getNumStepsTaken();
+  const StepStop found = step_check_.check(previous_, current, steps, &result_.extremes);
+  const bool stopping = found.reason != StopReason::kCompleted;
+  emitRowsBefore(current, stopping ? found.time : segment.end);
+  if (running_ && stopping) recordStop(found, current);
+  previous_ = std::move(current);
+}
+
+// the event at the segment's end, applied before the row at its time is taken
+void RunLoop::applyEvent(const Segment& segment) {
+  const double t_event = segment.t_event;
+  if (t_event > options_.duration + kTimeTolerance) return;
+  const bool cargo = segment.t_cargo <= t_event + kTimeTolerance;
+  const bool refold = cargo || (control_ && control_->isFoldTime(t_event));
+  const bool pausing = next_pause_ <= t_event + kTimeTolerance;
+  const bool sampling = sampler_ && (cargo || segment.t_control <= t_event + kTimeTolerance);
+  // only discrete variables change at a sample or a pause (a pump's water is continuous in
+  // time): the integrator goes on in place (control_sampling.h)
+  if (!refold && std::abs(integrator_->getAdvancedTime() - t_event) <= kTimeTolerance) {
+    if (pausing && !pauseAt(integrator_->updAdvancedState())) return;
+    if (sampling) sampler_->sampleInPlace(*integrator_);
+  } else if (!restartAt(refold, pausing, sampling)) {
+    return;
+  }
+  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
+  if (cargo) ++next_event_;
+}
+
+// the integrator restarted from its state at the event, with the cargo plan applied anew
+// (refold) or the state carried over; false when a pause there stops the run
+bool RunLoop::restartAt(bool refold, bool pausing, bool sampling) {
+  // initialize() restarts the step count but not the realization count: reset both after
+  // taking them, so that each restart adds only its own segment's
+  takeStatistics();
+  integrator_->resetAllStatistics();
+  SimTK::State at_event = integrator_->getState();
+  at_event = refold ? ship_.applyCargoPlan(at_event) : ship_.carryState(at_event);
+  if (pausing && !pauseAt(at_event)) return false;
+  if (sampling) sampler_->sample(at_event);
+  integrator_->initialize(at_event);
+  return true;
+}
+
+SimulationResult RunLoop::finish() {
+  takeStatistics();
+  if (control_) result_.control_events = control_->getEvents();
+  if (sampler_) result_.control_samples = sampler_->getSampleCount();
+  result_.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  return std::move(result_);
+}
+
+// rows at the output times in (previous_.t, current.t] that lie before `limit`
+void RunLoop::emitRowsBefore(const Knot& current, double limit) {
+  while (running_ && next_output_ <= output_count_) {
+    const double t = outputTime(next_output_);
+    if (t > current.t + kTimeTolerance || t >= limit - kTimeTolerance) break;
+    if (std::abs(t - current.t) <= kTimeTolerance) {
+      recordAndCheck(currentMotion(), &integrator_->getState());
+    } else {
+      Eigen::VectorXd q, u;
+      interpolateCoordinates(previous_, current, t, &q, &u);
+      recordAndCheck(interpolateMotion(previous_, current, t), nullptr, &q, &u);
+    }
+    ++next_output_;
+  }
+}
+
+// a row is kept, then checked: the row that shows the failure is part of the record. True
+// while the run goes on.
+bool RunLoop::recordAndCheck(const HullMotion& motion, const SimTK::State* exact,
+                             const Eigen::VectorXd* q, const Eigen::VectorXd* u) {
+  const OutputRow row = row_maker_.make(motion, exact, q, u);
+  pushRow(row);
+  // the message's stream only when a row stops the run (its construction was 2 % of a
+  // row's cost, callgrind)
+  const auto stopAt = [&](StopReason reason, const auto& write) {
+    std::ostringstream out;
+    write(out);
+    stop(reason, out.str());
+  };
+  if (!row.eta.allFinite() || !row.nu.allFinite()) {
+    stopAt(StopReason::kNotFinite, [&](std::ostream& out) {
+      out << "the state became non-finite (NaN or infinite) at t = " << row.time << " s";
+    });
+  } else if (row.submerged_volume >= step_check_.getHullVolume() * (1.0 - 1e-9)) {
+    stopAt(StopReason::kSinking, [&](std::ostream& out) {
+      out << "the vessel sank at t = " << row.time << " s: the whole hull ("
+          << step_check_.getHullVolume() << " m^3) is under water";
+    });
+  } else if (std::abs(row.eta[kRoll]) > options_.capsize_heel) {
+    stopAt(StopReason::kCapsize, [&](std::ostream& out) {
+      out << "the vessel capsized at t = " << row.time << " s: heel " << radToDeg(row.eta[kRoll])
+          << " deg exceeds the capsize limit " << radToDeg(options_.capsize_heel) << " deg";
+    });
+  }
+  if (result_.stop_reason == StopReason::kCompleted && options_.observer &&
+      !options_.observer(row)) {
+    stopAt(StopReason::kStoppedByCaller,
+           [&](std::ostream& out) { out << "stopped by the caller at t = " << row.time << " s"; });
+  }
+  return result_.stop_reason == StopReason::kCompleted;
+}
+
+void RunLoop::pushRow(const OutputRow& row) {
+  result_.rows.push_back(row);
+  MotionExtremes& extremes = result_.extremes;
+  extremes.heel.update(row.eta[kRoll], row.time);
+  extremes.trim.update(row.eta[kPitch], row.time);
+  extremes.draft.update(std::max({row.draft_mid, row.draft_fwd, row.draft_aft}), row.time);
+  extremes.hook_load.update(row.hook_load, row.time);
+}
+
+// the stop row (at the crossing, for a capsize) and the reason
+void RunLoop::recordStop(const StepStop& found, const Knot& current) {
+  if (found.record_row) {
+    Eigen::VectorXd q, u;
+    if (!found.exact) interpolateCoordinates(previous_, current, found.time, &q, &u);
+    pushRow(
+        row_maker_.make(found.motion, found.exact ? &integrator_->getState() : nullptr, &q, &u));
+  }
+  stop(found.reason, found.message);
+}
+
+// a pause (options_.pause) at the exact state, before the controllers sample there: false
+// when the caller stops the run
+bool RunLoop::pauseAt(SimTK::State& state) {
+  ship_.getSystem().realize(state, SimTK::Stage::Velocity);
+  next_pause_ = options_.pause(row_maker_.make(ship_.getMotion(state), &state));
+  if (!std::isnan(next_pause_)) return true;
+  std::ostringstream out;
+  out << "stopped by the caller at t = " << state.getTime() << " s";
+  stop(StopReason::kStoppedByCaller, out.str());
+  return false;
+}
+
+// Simbody turns every exception inside a step into Integrator::StepFailed: a force
+// element's own exception is a bug, a collapsing step is the integrator's verdict
+void RunLoop::stopOnException(const std::exception& error) {
+  if (ship_.getForceFailure().failed)
+    throw InternalError(internalErrorMessage(ship_, error.what()));
+  std::ostringstream out;
+  if (isInterrupted(options_)) {
+    out << "stopped by the caller at t = " << integrator_->getTime() << " s";
+    stop(StopReason::kStoppedByCaller, out.str());
+    return;
+  }
+  if (dynamic_cast<const SimTK::Exception::Base*>(&error) == nullptr) {
+    throw InternalError(internalErrorMessage(ship_, error.what()));
+  }
+  // the hull after the failed step: the integrator's state may be realized below Position
+  // (after an event's restart), so a realized copy is read, not the state itself
+  SimTK::State failed = integrator_->getState();
+  ship_.getSystem().realize(failed, SimTK::Stage::Position);
+  out << "the integrator failed at t = " << integrator_->getTime()
+      << " s: " << oneLine(error.what()) << step_check_.collapseHint(ship_.getMotion(failed));
+  stop(StopReason::kIntegratorFailure, out.str());
+}
+
+// every stop ends the run
+void RunLoop::stop(StopReason reason, const std::string& message) {
+  result_.stop_reason = reason;
+  result_.stop_message = message;
+  running_ = false;
+}
+
+void RunLoop::takeStatistics() {
+  result_.steps += integrator_->getNumStepsTaken();
+  result_.force_evaluations += integrator_->getNumRealizations();
+}
+
+double RunLoop::outputTime(long k) const {
+  return std::min(k * options_.output_interval, options_.duration);
+}
+
+}  // namespace shipmotion

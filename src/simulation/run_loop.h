@@ -1,0 +1,88 @@
+// One run of a ShipSystem in time (simulate(), simulator.h): the run's state as members and
+// its steps as methods. A run starts (the state at t = 0, its row), then goes segment by
+// segment: it integrates up to the next event (a cargo event, a fold of the ballast water,
+// a control sample, a pause), checking the stops at every integrator step and writing the
+// rows due in it; it applies the event; it ends at the duration or at the first stop.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Simbody.h>
+
+#include "src/simulation/control_sampling.h"
+#include "src/simulation/row_maker.h"
+#include "src/simulation/simulator.h"
+#include "src/simulation/step_knots.h"
+#include "src/simulation/step_stops.h"
+
+namespace shipmotion {
+
+class RunLoop {
+ public:
+  RunLoop(ShipSystem& ship, const SimulationOptions& options);
+  RunLoop(const RunLoop&) = delete;  // the sampler's row function points back here
+  RunLoop& operator=(const RunLoop&) = delete;
+
+  // the whole run, once
+  SimulationResult run();
+
+ private:
+  // the continuous interval from the integrator's time to `end` = min(t_event, duration)
+  struct Segment {
+    double t_cargo;    // s, the next cargo (or ballast fold) event; +inf: none
+    double t_control;  // s, the controllers' next sample or fold; +inf: none
+    double t_event;    // s, the earliest of these and the next pause
+    double end;        // s
+  };
+
+  const std::chrono::steady_clock::time_point wall_start_;
+  ShipSystem& ship_;
+  const SimulationOptions& options_;
+  const VesselModel& model_;
+  ControlSystem* control_;  // null without controllers
+  const RowMaker row_maker_;
+  StepStopCheck step_check_;
+  // rows come from our own interpolation between steps (dense output); with record_energy
+  // the integrator lands on every output time instead, so the energy is that of an exact
+  // state
+  const bool dense_;
+  const long output_count_;  // output k is at min(k dt, duration), k = 0 .. output_count_
+
+  SimulationResult result_;
+  std::optional<ControlSampler> sampler_;
+  std::unique_ptr<SimTK::Integrator> integrator_;
+  Knot previous_;  // the state at the last step's end (or after the last event)
+  long next_output_ = 1;
+  size_t next_event_ = 0;  // into result_.event_times
+  double next_pause_;      // s, +inf: none
+  bool running_ = true;
+
+  void start();
+  Segment nextSegment() const;
+  void integrate(const Segment& segment);
+  void step(const Segment& segment);
+  void applyEvent(const Segment& segment);
+  bool restartAt(bool refold, bool pausing, bool sampling);
+  SimulationResult finish();
+
+  void emitRowsBefore(const Knot& current, double limit);
+  bool recordAndCheck(const HullMotion& motion, const SimTK::State* exact,
+                      const Eigen::VectorXd* q = nullptr, const Eigen::VectorXd* u = nullptr);
+  void pushRow(const OutputRow& row);
+  void recordStop(const StepStop& found, const Knot& current);
+  bool pauseAt(SimTK::State& state);
+  void stopOnException(const std::exception& error);
+  void stop(StopReason reason, const std::string& message);
+  void takeStatistics();
+  double outputTime(long k) const;
+  HullMotion currentMotion() const { return ship_.getMotion(integrator_->getState()); }
+};
+
+// the message of an InternalError: the force element's exception when one threw, else
+// `what` on one line
+std::string internalErrorMessage(const ShipSystem& ship, const std::string& what);
+
+}  // namespace shipmotion
