@@ -102,19 +102,36 @@ SimulationResult RunLoop::run() {
 // controllers' first sample there, and its row
 void RunLoop::start() {
   result_.event_times = collectEventTimes(model_, options_);
-  // the slots hold what the plan says at t = 0, whatever an earlier run left in them
-  SimTK::State state =
-      ship_.applyCargoPlan(ship_.makeState(options_.initial_pose, options_.initial_nu));
-  if (control_) {
-    sampler_.emplace(ship_, *control_, [this](const SimTK::State& s) {
-      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
-      const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
-      return row_maker_.make(ship_.getMotion(s), nullptr, &q, &u, control_->getSignalParts());
-    });
-    state = sampler_->reset(state);  // a fresh start: flows zero
-  }
+  SimTK::State state = makeStartState();
   if (options_.pause) pauseAt(state);
   if (sampler_) sampler_->sample(state);
+  startIntegrator(state);
+  // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
+  result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
+  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
+  const OutputRow row = row_maker_.make(currentMotion(), &integrator_->getState());
+  pushRow(row);
+  const StepStop found = step_check_.checkStart(previous_);
+  if (found.reason != StopReason::kCompleted) stop(found.reason, found.message);
+  observe(row);
+  // from here on a force evaluation throws while the interrupt flag is up
+  ship_.setInterruptFlag(options_.interrupted);
+}
+
+SimTK::State RunLoop::makeStartState() {
+  // the slots hold what the plan says at t = 0, whatever an earlier run left in them
+  const SimTK::State state =
+      ship_.applyCargoPlan(ship_.makeState(options_.initial_pose, options_.initial_nu));
+  if (!control_) return state;
+  sampler_.emplace(ship_, *control_, [this](const SimTK::State& s) {
+    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(&s.getQ()[0], s.getNQ());
+    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(&s.getU()[0], s.getNU());
+    return row_maker_.make(ship_.getMotion(s), nullptr, &q, &u, control_->getSignalParts());
+  });
+  return sampler_->reset(state);  // a fresh start: flows zero
+}
+
+void RunLoop::startIntegrator(const SimTK::State& state) {
   integrator_ = makeIntegrator(options_.integrator, ship_.getSystem());
   integrator_->setAccuracy(options_.accuracy);
   integrator_->setFinalTime(options_.duration);
@@ -123,12 +140,6 @@ void RunLoop::start() {
   integrator_->setReturnEveryInternalStep(true);
   if (!dense_) integrator_->setAllowInterpolation(false);
   integrator_->initialize(state);
-  // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
-  result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
-  recordAndCheck(currentMotion(), &integrator_->getState());
-  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
-  // from here on a force evaluation throws while the interrupt flag is up
-  ship_.setInterruptFlag(options_.interrupted);
 }
 
 RunLoop::Segment RunLoop::nextSegment() const {
@@ -163,7 +174,7 @@ void RunLoop::step(const Segment& segment) {
   const long steps = result_.steps + integrator_->getNumStepsTaken();
   const StepStop found = step_check_.check(previous_, current, steps, &result_.extremes);
   const bool stopping = found.reason != StopReason::kCompleted;
-  emitRowsBefore(current, stopping ? found.time : segment.end);
+  emitRowsBefore(current, stopping ? found.rows_until : segment.end);
   if (running_ && stopping) recordStop(found, current);
   previous_ = std::move(current);
 }
@@ -218,50 +229,24 @@ void RunLoop::emitRowsBefore(const Knot& current, double limit) {
     const double t = outputTime(next_output_);
     if (t > current.t + kTimeTolerance || t >= limit - kTimeTolerance) break;
     if (std::abs(t - current.t) <= kTimeTolerance) {
-      recordAndCheck(currentMotion(), &integrator_->getState());
+      pushRow(row_maker_.make(currentMotion(), &integrator_->getState()));
     } else {
       Eigen::VectorXd q, u;
       interpolateCoordinates(previous_, current, t, &q, &u);
-      recordAndCheck(interpolateMotion(previous_, current, t), nullptr, &q, &u);
+      pushRow(row_maker_.make(interpolateMotion(previous_, current, t), nullptr, &q, &u));
     }
+    observe(result_.rows.back());
     ++next_output_;
   }
 }
 
-// a row is kept, then checked: the row that shows the failure is part of the record. True
-// while the run goes on.
-bool RunLoop::recordAndCheck(const HullMotion& motion, const SimTK::State* exact,
-                             const Eigen::VectorXd* q, const Eigen::VectorXd* u) {
-  const OutputRow row = row_maker_.make(motion, exact, q, u);
-  pushRow(row);
-  // the message's stream only when a row stops the run (its construction was 2 % of a
-  // row's cost, callgrind)
-  const auto stopAt = [&](StopReason reason, const auto& write) {
-    std::ostringstream out;
-    write(out);
-    stop(reason, out.str());
-  };
-  if (!row.eta.allFinite() || !row.nu.allFinite()) {
-    stopAt(StopReason::kNotFinite, [&](std::ostream& out) {
-      out << "the state became non-finite (NaN or infinite) at t = " << row.time << " s";
-    });
-  } else if (row.submerged_volume >= step_check_.getHullVolume() * (1.0 - 1e-9)) {
-    stopAt(StopReason::kSinking, [&](std::ostream& out) {
-      out << "the vessel sank at t = " << row.time << " s: the whole hull ("
-          << step_check_.getHullVolume() << " m^3) is under water";
-    });
-  } else if (std::abs(row.eta[kRoll]) > options_.capsize_heel) {
-    stopAt(StopReason::kCapsize, [&](std::ostream& out) {
-      out << "the vessel capsized at t = " << row.time << " s: heel " << radToDeg(row.eta[kRoll])
-          << " deg exceeds the capsize limit " << radToDeg(options_.capsize_heel) << " deg";
-    });
-  }
-  if (result_.stop_reason == StopReason::kCompleted && options_.observer &&
-      !options_.observer(row)) {
-    stopAt(StopReason::kStoppedByCaller,
-           [&](std::ostream& out) { out << "stopped by the caller at t = " << row.time << " s"; });
-  }
-  return result_.stop_reason == StopReason::kCompleted;
+// the caller's observer sees each row once it is kept; false from it stops the run
+void RunLoop::observe(const OutputRow& row) {
+  if (result_.stop_reason != StopReason::kCompleted || !options_.observer) return;
+  if (options_.observer(row)) return;
+  std::ostringstream out;
+  out << "stopped by the caller at t = " << row.time << " s";
+  stop(StopReason::kStoppedByCaller, out.str());
 }
 
 void RunLoop::pushRow(const OutputRow& row) {

@@ -61,6 +61,8 @@ class RunLoop {
   bool running_ = true;
 
   void start();
+  SimTK::State makeStartState();
+  void startIntegrator(const SimTK::State& state);
   Segment nextSegment() const;
   void integrate(const Segment& segment);
   void step(const Segment& segment);
@@ -69,8 +71,7 @@ class RunLoop {
   SimulationResult finish();
 
   void emitRowsBefore(const Knot& current, double limit);
-  bool recordAndCheck(const HullMotion& motion, const SimTK::State* exact,
-                      const Eigen::VectorXd* q = nullptr, const Eigen::VectorXd* u = nullptr);
+  void observe(const OutputRow& row);
   void pushRow(const OutputRow& row);
   void recordStop(const StepStop& found, const Knot& current);
   bool pauseAt(SimTK::State& state);

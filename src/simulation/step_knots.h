@@ -20,6 +20,11 @@ struct Knot {
   Eigen::VectorXd u, udot;
 };
 
+// every coordinate and rate is finite (a row interpolated from the knot then is)
+inline bool isFinite(const Knot& knot) {
+  return knot.q.allFinite() && knot.qdot.allFinite() && knot.u.allFinite() && knot.udot.allFinite();
+}
+
 // realizes `state` to Acceleration (for the rates) and copies it
 Knot makeKnot(const SimTK::MultibodySystem& system, const SimTK::State& state);
 

@@ -20,15 +20,9 @@ StepStopCheck::StepStopCheck(const RowMaker& row_maker, const VesselModel& model
 
 StepStop StepStopCheck::check(const Knot& previous, const Knot& current, long steps,
                               MotionExtremes* extremes) {
-  StepStop found;
-  found.time = current.t;
-  found.exact = true;
-  found.motion = knotMotion(current);
-  if (!current.q.allFinite() || !current.u.allFinite()) {
-    std::ostringstream out;
-    out << "the state became non-finite (NaN or infinite) at t = " << current.t << " s";
-    found.reason = StopReason::kNotFinite;
-    found.message = out.str();
+  StepStop found = noStopAt(current);
+  if (!isFinite(current)) {
+    setNotFinite(previous, &found);
     return found;
   }
   const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(found.motion.R_WB));
@@ -37,11 +31,7 @@ StepStop StepStopCheck::check(const Knot& previous, const Knot& current, long st
   if (capsized) {
     findCapsize(previous, current, &found);
   } else if (isSubmerged(found.motion)) {
-    std::ostringstream out;
-    out << "the vessel sank at t = " << current.t << " s: the whole hull (" << hull_volume_
-        << " m^3) is under water";
-    found.reason = StopReason::kSinking;
-    found.message = out.str();
+    setSinking(&found);
   } else {
     checkCollapse(current, steps, &found);
   }
@@ -55,11 +45,51 @@ StepStop StepStopCheck::check(const Knot& previous, const Knot& current, long st
   return found;
 }
 
+StepStop StepStopCheck::checkStart(const Knot& start) const {
+  StepStop found = noStopAt(start);
+  if (!isFinite(start)) {
+    setNotFinite(start, &found);
+  } else if (std::abs(heelOf(found.motion)) > options_.capsize_heel) {
+    findCapsize(start, start, &found);
+  } else if (isSubmerged(found.motion)) {
+    setSinking(&found);
+  }
+  return found;
+}
+
 std::string StepStopCheck::collapseHint(const HullMotion& motion) const {
   if (!motion.p_WBo.allFinite()) return "";
   return row_maker_.getHydrostatics().calcSubmerged(motion).volume > 0.0
              ? ""
              : " (the hull is out of the water)";
+}
+
+// no stop yet: the state at the knot (a step's end)
+StepStop StepStopCheck::noStopAt(const Knot& knot) const {
+  StepStop found;
+  found.time = knot.t;
+  found.exact = true;
+  found.rows_until = knot.t;
+  found.motion = knotMotion(knot);
+  return found;
+}
+
+// the state or its rates (the interpolant's slopes) became non-finite within the step
+// previous -> current: none of its rows can be interpolated
+void StepStopCheck::setNotFinite(const Knot& previous, StepStop* found) const {
+  std::ostringstream out;
+  out << "the state became non-finite (NaN or infinite) at t = " << found->time << " s";
+  found->reason = StopReason::kNotFinite;
+  found->rows_until = previous.t;
+  found->message = out.str();
+}
+
+void StepStopCheck::setSinking(StepStop* found) const {
+  std::ostringstream out;
+  out << "the vessel sank at t = " << found->time << " s: the whole hull (" << hull_volume_
+      << " m^3) is under water";
+  found->reason = StopReason::kSinking;
+  found->message = out.str();
 }
 
 // every vertex of the hull below the calm water plane (z_W < 0)
@@ -85,6 +115,7 @@ void StepStopCheck::findCapsize(const Knot& previous, const Knot& current, StepS
   found->time = current.t > previous.t ? findHeelCrossing(previous, current, options_.capsize_heel)
                                        : current.t;
   found->exact = found->time >= current.t;
+  found->rows_until = found->time;
   if (!found->exact) found->motion = interpolateMotion(previous, current, found->time);
   std::ostringstream out;
   out << "the vessel capsized at t = " << found->time << " s: heel "

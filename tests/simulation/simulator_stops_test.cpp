@@ -2,17 +2,20 @@
 // The simulator's stops and extremes at every integrator step, not only at the output rows
 // (issue 10, item 4): a capsize whatever the output interval, the max heel between rows,
 // the step-collapse guard on absurd loads, Ctrl-C within a step, and a force element's
-// exception as an internal error rather than a physical stop.
+// exception as an internal error rather than a physical stop; a run that starts beyond a
+// limit, and a non-finite step.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 #include <memory>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "forces/external_load.h"
+#include "src/core/conventions.h"
 #include "src/core/time_function.h"
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
@@ -262,5 +265,93 @@ TEST(SimulatorStops, TheInterruptFlagBelongsToOneRun) {
   EXPECT_EQ(simulate(ship, options).stop_reason, StopReason::kCompleted);
 }
 
+// a run that starts beyond a limit stops at t = 0 on its one row: no step is taken, and the
+// row is not recorded twice (once as the first row, once as the stop row)
+SimulationResult runFrom(const HullPose& pose) {
+  const testing::BoxBarge box;
+  ShipSystem ship(box.model());
+  SimulationOptions options = uprightRun(box, 5, 1);
+  options.initial_pose = pose;
+  return simulate(ship, options);
+}
+
+TEST(SimulatorStops, ARunThatStartsCapsizedStopsAtItsFirstRow) {
+  // 100 deg of heel against the default limit of 90 deg
+  const testing::BoxBarge box;
+  HullPose pose = box.equilibrium();
+  pose.R_WB = toEigen(rotationFromRollPitchYaw(degToRad(100.0), 0, 0));
+  const SimulationResult result = runFrom(pose);
+  EXPECT_EQ(result.stop_reason, StopReason::kCapsize) << result.stop_message;
+  EXPECT_NE(result.stop_message.find("capsized at t = 0 s"), std::string::npos)
+      << result.stop_message;
+  ASSERT_EQ(result.rows.size(), 1u);
+  EXPECT_EQ(result.rows[0].time, 0.0);
+  EXPECT_NEAR(result.rows[0].eta[kRoll], degToRad(100.0), 1e-12);
+  EXPECT_EQ(result.steps, 0);
+}
+
+TEST(SimulatorStops, ARunThatStartsUnderWaterStopsAtItsFirstRow) {
+  // the deck (z_B = D = 10 m) 20 m below the surface: the whole hull is under water
+  const testing::BoxBarge box;
+  HullPose pose = box.equilibrium();
+  pose.p_WBo.z() = -(box.D + 20.0);
+  const SimulationResult result = runFrom(pose);
+  EXPECT_EQ(result.stop_reason, StopReason::kSinking) << result.stop_message;
+  EXPECT_NE(result.stop_message.find("sank at t = 0 s"), std::string::npos) << result.stop_message;
+  ASSERT_EQ(result.rows.size(), 1u);
+  EXPECT_EQ(result.rows[0].time, 0.0);
+  EXPECT_NEAR(result.rows[0].submerged_volume, box.L * box.B * box.D, 1e-9 * box.L * box.B * box.D);
+  EXPECT_EQ(result.steps, 0);
+}
+
+// a heeling moment that becomes NaN from t_nan on (a force element with a bug that does not
+// throw)
+class NanAfterLoad : public HullLoad {
+ public:
+  explicit NanAfterLoad(double t_nan) : t_nan_(t_nan) {}
+  Vector6 calcLoad(const HullMotion& motion) const override {
+    Vector6 load = Vector6::Zero();
+    if (motion.time >= t_nan_) load[3] = std::nan("");
+    return load;
+  }
+  std::string name() const override { return "nan after"; }
+
+ private:
+  double t_nan_;
+};
+
+TEST(SimulatorStops, ANonFiniteStepStopsAtItsEndWithTheRowsBeforeItFinite) {
+  // RK-Merson accepts the step whose stages meet the NaN (its error estimate is NaN, which
+  // no comparison rejects): the step's end, at or after t_nan, is non-finite. Its rows would
+  // be interpolated towards that end (NaN from the first one on): none is kept, the stop row
+  // is the step's end, and every row before it is finite and before t_nan.
+  const testing::BoxBarge box;
+  const double t_nan = 1.0;
+  ShipSystem ship(withLoad(box, std::make_shared<NanAfterLoad>(t_nan)));
+  const SimulationResult result = simulate(ship, uprightRun(box, 5, 0.01));
+  ASSERT_EQ(result.stop_reason, StopReason::kNotFinite) << result.stop_message;
+  ASSERT_GE(result.rows.size(), 2u);
+  const OutputRow& last = result.rows.back();
+  EXPECT_GE(last.time, t_nan);
+  EXPECT_FALSE(last.eta.allFinite() && last.nu.allFinite());
+  std::ostringstream when;
+  when << "at t = " << last.time << " s";
+  EXPECT_NE(result.stop_message.find(when.str()), std::string::npos) << result.stop_message;
+  for (size_t i = 0; i + 1 < result.rows.size(); ++i) {
+    EXPECT_TRUE(result.rows[i].eta.allFinite() && result.rows[i].nu.allFinite())
+        << "row at t = " << result.rows[i].time;
+    EXPECT_LT(result.rows[i].time, t_nan);
+  }
+}
+
+TEST(SimulatorStops, ANonFiniteForceAtTheStartStopsAtTheFirstRow) {
+  const testing::BoxBarge box;
+  ShipSystem ship(withLoad(box, std::make_shared<NanAfterLoad>(0.0)));
+  const SimulationResult result = simulate(ship, uprightRun(box, 5, 1));
+  EXPECT_EQ(result.stop_reason, StopReason::kNotFinite) << result.stop_message;
+  EXPECT_NE(result.stop_message.find("at t = 0 s"), std::string::npos) << result.stop_message;
+  ASSERT_EQ(result.rows.size(), 1u);
+  EXPECT_EQ(result.steps, 0);
+}
 }  // namespace
 }  // namespace shipmotion
