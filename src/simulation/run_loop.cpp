@@ -192,7 +192,7 @@ void RunLoop::applyEvent(const Segment& segment) {
   if (!refold && std::abs(integrator_->getAdvancedTime() - t_event) <= kTimeTolerance) {
     if (pausing && !pauseAt(integrator_->updAdvancedState())) return;
     if (sampling) sampler_->sampleInPlace(*integrator_);
-  } else if (!restartAt(refold, pausing, sampling)) {
+  } else if (!restartAt(t_event, refold, pausing, sampling)) {
     return;
   }
   previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
@@ -201,12 +201,17 @@ void RunLoop::applyEvent(const Segment& segment) {
 
 // the integrator restarted from its state at the event, with the cargo plan applied anew
 // (refold) or the state carried over; false when a pause there stops the run
-bool RunLoop::restartAt(bool refold, bool pausing, bool sampling) {
+bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling) {
   // initialize() restarts the step count but not the realization count: reset both after
   // taking them, so that each restart adds only its own segment's
   takeStatistics();
   integrator_->resetAllStatistics();
   SimTK::State at_event = integrator_->getState();
+  // the integrator may return a hair before the event, within kTimeTolerance of the
+  // segment's end (9.7e-10 s at accuracy 1e-11): the event happens at its own time, where
+  // the plan is read (an item due then would otherwise stay off the hull's bodies until the
+  // next event, while its hook load already holds it up: event_time_test.cpp)
+  at_event.setTime(t_event);
   at_event = refold ? ship_.applyCargoPlan(at_event) : ship_.carryState(at_event);
   if (pausing && !pauseAt(at_event)) return false;
   if (sampling) sampler_->sample(at_event);

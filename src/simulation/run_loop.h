@@ -67,7 +67,7 @@ class RunLoop {
   void integrate(const Segment& segment);
   void step(const Segment& segment);
   void applyEvent(const Segment& segment);
-  bool restartAt(bool refold, bool pausing, bool sampling);
+  bool restartAt(double t_event, bool refold, bool pausing, bool sampling);
   SimulationResult finish();
 
   void emitRowsBefore(const Knot& current, double limit);
