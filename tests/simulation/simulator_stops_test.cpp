@@ -52,13 +52,19 @@ SimulationResult runCapsize(double duration, double interval) {
 
 TEST(SimulatorStops, CapsizeTimeDoesNotDependOnTheOutputInterval) {
   const SimulationResult fine = runCapsize(60, 0.5);
+  const SimulationResult dense = runCapsize(60, 0.01);
   const SimulationResult coarse = runCapsize(60, 10);
   const SimulationResult one_row = runCapsize(30, 30);
-  for (const SimulationResult* result : {&fine, &coarse, &one_row}) {
+  for (const SimulationResult* result : {&dense, &fine, &coarse, &one_row}) {
     ASSERT_EQ(result->stop_reason, StopReason::kCapsize) << result->stop_message;
     // the stop row is at the crossing of the limit (bisection of the step's interpolant)
     EXPECT_NEAR(std::abs(result->rows.back().eta[kRoll]), kPi / 2, 1e-6);
     EXPECT_NEAR(std::abs(result->extremes.heel.value), kPi / 2, 1e-6);
+    // no row after the crossing: the rows run forward in time, all within the limit
+    for (size_t i = 0; i + 1 < result->rows.size(); ++i) {
+      EXPECT_LT(result->rows[i].time, result->rows[i + 1].time);
+      EXPECT_LE(std::abs(result->rows[i].eta[kRoll]), kPi / 2) << "t = " << result->rows[i].time;
+    }
   }
   const double t_capsize = fine.rows.back().time;
   EXPECT_LT(t_capsize, 30.0);
