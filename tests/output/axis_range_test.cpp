@@ -65,7 +65,7 @@ TEST(AxisRange, PlotSpecCarriesTheMinimumSpan) {
                      {ReportPlot{"Pitch", "time (s)", "pitch (deg)", {flat}},
                       ReportPlot{"Tension", "time (s)", "tension (kN)", {tension}}}}},
                    {}, nullptr);
-  EXPECT_NE(html.find("\"min_y_span\":0.1,"), std::string::npos);
+  EXPECT_NE(html.find("\"min_y_span\":0.01,"), std::string::npos);
   EXPECT_NE(html.find("\"min_y_span\":15.001,"), std::string::npos);
 }
 
@@ -77,8 +77,8 @@ TEST(AxisRange, MotionPlotWithModelAHasTheMinimumSpan) {
                                            {"model A (paper)", {0.0, 1.0, 4.0, 9.0}, true}};
   const ReportPlot flat = makeMotionPlot("Pitch", "pitch (deg)", time, curves, 3.0, "");
   ASSERT_TRUE(flat.y_range);
-  EXPECT_NEAR(flat.y_range->first, -0.5e-5 - 0.05, 1e-12);
-  EXPECT_NEAR(flat.y_range->second, -0.5e-5 + 0.05, 1e-12);
+  EXPECT_NEAR(flat.y_range->first, -0.5e-5 - 0.005, 1e-12);
+  EXPECT_NEAR(flat.y_range->second, -0.5e-5 + 0.005, 1e-12);
   const std::vector<MotionCurve> rolling = {{"simulation (model C)", {0.0, -1.0, -2.0, -1.5}},
                                             {"model A (paper)", {0.0, -1.0, -4.0, -9.0}, true}};
   const ReportPlot roll = makeMotionPlot("Roll", "roll (deg)", time, rolling, 3.0, "");
