@@ -179,7 +179,7 @@ CellGrid makeCellGrid(const Vector3 q[3], double cell_size) {
   CellGrid g;
   const Vector3 n = (q[1] - q[0]).cross(q[2] - q[0]);
   g.u1x = -n.y(), g.u1y = n.x();
-  const double un = std::hypot(g.u1x, g.u1y);
+  const double un = std::sqrt(g.u1x * g.u1x + g.u1y * g.u1y);  // not std::hypot: a library call
   if (un <= 1e-9 * n.norm()) {
     g.u1x = 1.0, g.u1y = 0.0;  // horizontal triangle: any horizontal axis
   } else {

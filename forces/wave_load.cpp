@@ -333,18 +333,21 @@ void sumTriangles(Part& part, const Setup& setup, size_t begin, size_t end, Load
 
 // the chunks of an evaluation: runs of the triangles with about equal numbers of triangles
 // that reach below the crests (those with work to do); a function of the pose alone
-constexpr size_t kChunks = 16;
+constexpr size_t kChunks = 64;  // the threads meet within 1/64 of the work
 using ChunkBounds = std::array<size_t, kChunks + 1>;
 
 ChunkBounds splitTriangles(const HullMesh& mesh, const HullMotion& motion, double bound) {
+  // each vertex's height once (a vertex serves about six triangles)
   const Vector3 r_z = motion.R_WB.row(2).transpose();
+  thread_local std::vector<double> z;
+  z.resize(mesh.vertices.size());
+  for (size_t v = 0; v < z.size(); ++v) z[v] = r_z.dot(mesh.vertices[v]);
   thread_local std::vector<char> working;
   working.resize(mesh.triangles.size());
   size_t count = 0;
   for (size_t i = 0; i < mesh.triangles.size(); ++i) {
-    double z_min = std::numeric_limits<double>::infinity();
-    for (int v : mesh.triangles[i]) z_min = std::min(z_min, r_z.dot(mesh.vertices[v]));
-    working[i] = z_min + motion.p_WBo.z() < bound ? 1 : 0;
+    const auto& t = mesh.triangles[i];
+    working[i] = std::min({z[t[0]], z[t[1]], z[t[2]]}) + motion.p_WBo.z() < bound ? 1 : 0;
     count += size_t(working[i]);
   }
   ChunkBounds bounds{};
@@ -453,28 +456,35 @@ bool samePose(const HullMotion& a, const HullMotion& b) {
 // evaluation it shares at a time, between prepareLoad and calcLoad (of its owner thread)
 class FroudeKrylovLoad::Helper : public HelperThread {
  public:
+  explicit Helper(const FroudeKrylovLoad& load) : load_(load) {}
   ~Helper() {
-    if (evaluation_) finish();  // the helper's job done before its memory goes
+    if (owner_.load() != std::thread::id()) finish();  // the job done before its memory goes
   }
-  // the evaluation of `motion` started here, the helper summing from the back; false if
-  // another thread's evaluation holds the helper
-  bool start(const FroudeKrylovLoad& load, const HullMotion& motion) {
+  // the evaluation of `motion` started here: the helper builds it (while the caller computes
+  // its other loads) and sums chunks from the back; false if another thread's evaluation
+  // holds the helper
+  bool start(const HullMotion& motion) {
     if (isOwnedHere()) complete();  // a prepareLoad this thread did not collect
     std::thread::id free;
     if (!owner_.compare_exchange_strong(free, std::this_thread::get_id())) return false;
-    evaluation_.emplace(*load.mesh_, *load.field_, motion, load.rho_g_, load.panel_size_, closed_);
-    post([this] { evaluation_->run(part_, false); });
+    motion_ = motion;
+    state_.store(kUnbuilt);
+    post([this] {
+      build();
+      evaluation_->run(part_, false);
+    });
     return true;
   }
-  // the started evaluation of this thread, if it is of `motion`
-  FastEvaluation* find(const HullMotion& motion) {
-    if (!isOwnedHere() || !samePose(evaluation_->getMotion(), motion)) return nullptr;
+  // the started evaluation of this thread, if it is of `motion`, built
+  const FastEvaluation* find(const HullMotion& motion) {
+    if (!isOwnedHere() || !samePose(motion_, motion)) return nullptr;
+    build();
     return &*evaluation_;
   }
   // the started evaluation's load, once the helper's chunks are done (or done here, if the
   // helper has not begun them); the helper is then free for the next evaluation
   LoadSum complete() {
-    finish();
+    finish();  // the job has run: the evaluation is built
     const LoadSum total = evaluation_->getTotal();
     evaluation_.reset();
     owner_.store(std::thread::id());
@@ -482,11 +492,28 @@ class FroudeKrylovLoad::Helper : public HelperThread {
   }
 
  private:
+  enum : int { kUnbuilt, kBuilding, kBuilt };
+  // builds the evaluation once, on whichever thread comes first; the other waits for the
+  // build (the sea's snapshot and order and the chunks: some 10 us)
+  void build() {
+    int state = kUnbuilt;
+    if (state_.compare_exchange_strong(state, kBuilding)) {
+      evaluation_.emplace(*load_.mesh_, *load_.field_, motion_, load_.rho_g_, load_.panel_size_,
+                          closed_);
+      state_.store(kBuilt, std::memory_order_release);
+      return;
+    }
+    while (state_.load(std::memory_order_acquire) != kBuilt) std::this_thread::yield();
+  }
   bool isOwnedHere() const { return owner_.load() == std::this_thread::get_id(); }
+
+  const FroudeKrylovLoad& load_;
   std::atomic<std::thread::id> owner_{};  // the thread whose evaluation is in flight
-  std::optional<FastEvaluation> evaluation_;
-  ClosedOrder closed_;  // its sea in closed-form order
-  Part part_;           // the helper's working memory (or the caller's, if it runs the job)
+  HullMotion motion_;                     // its motion
+  std::atomic<int> state_{kUnbuilt};
+  std::optional<FastEvaluation> evaluation_;  // built by build()
+  ClosedOrder closed_;                        // its sea in closed-form order
+  Part part_;  // the helper's working memory (or the caller's, if it runs the job)
 };
 
 DynamicHeadIntegral integrateDynamicHead(const WaveSnapshot& sea, const Vector3 q[3]) {
@@ -551,20 +578,20 @@ FroudeKrylovLoad::FroudeKrylovLoad(std::shared_ptr<const HullMesh> mesh,
                     ? options.panel_size
                     : field_->calcShortestWavelength() / options.panels_per_wavelength;
   if (resolveThreads(options.threads, mesh_->triangles.size()) == 2) {
-    helper_ = std::make_unique<Helper>();
+    helper_ = std::make_unique<Helper>(*this);
   }
 }
 
 FroudeKrylovLoad::~FroudeKrylovLoad() = default;
 
 void FroudeKrylovLoad::prepareLoad(const HullMotion& motion) const {
-  if (helper_) helper_->start(*this, motion);
+  if (helper_) helper_->start(motion);
 }
 
 Vector6 FroudeKrylovLoad::calcLoad(const HullMotion& motion) const {
   LoadSum sum;
-  FastEvaluation* shared = helper_ ? helper_->find(motion) : nullptr;
-  if (!shared && helper_ && helper_->start(*this, motion)) shared = helper_->find(motion);
+  const FastEvaluation* shared = helper_ ? helper_->find(motion) : nullptr;
+  if (!shared && helper_ && helper_->start(motion)) shared = helper_->find(motion);
   thread_local Part part;
   if (shared) {
     shared->run(part, true);

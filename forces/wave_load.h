@@ -72,7 +72,7 @@ struct WaveLoadOptions {
   double panel_size = 0.0;
   double panels_per_wavelength = 8.0;  // > 0
   // threads of the fast path: 1 one; 2 the calling thread and a helper thread of this load
-  // (created once with it) that share 16 chunks of the triangles, the chunks' sums added in a
+  // (created once with it) that share 64 chunks of the triangles, the chunks' sums added in a
   // fixed order, so the load is the same bit for bit with 1 or 2; 0 from the environment variable
   // SHIPMOTION_FK_THREADS (1 or 2) or, unset, 2 for a hull of kFroudeKrylovThreadTriangles
   // triangles or more on a machine with two cores or more
