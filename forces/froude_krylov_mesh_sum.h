@@ -114,7 +114,6 @@ struct Part {
   PointSumTable table;
 
   void reset(const Setup& setup);
-
 };
 
 // adds the load of the triangles [begin, end) of the mesh to sum (zeroed first)

@@ -110,10 +110,8 @@ SurfaceSums sumSubmerged(const HullMesh& mesh, const HullPose& pose) {
   return s;
 }
 
-}  // namespace
-
-SubmergedVolume computeSubmergedVolume(const HullMesh& mesh, const HullPose& pose) {
-  const SurfaceSums s = sumSubmerged<false>(mesh, pose);
+// the volume, centre of buoyancy and wetted area from the sums
+SubmergedVolume volumeFromSums(const SurfaceSums& s) {
   SubmergedVolume out;
   if (s.vol > 0.0) {
     out.volume = s.vol;
@@ -123,13 +121,19 @@ SubmergedVolume computeSubmergedVolume(const HullMesh& mesh, const HullPose& pos
   return out;
 }
 
+}  // namespace
+
+SubmergedVolume computeSubmergedVolume(const HullMesh& mesh, const HullPose& pose) {
+  return volumeFromSums(sumSubmerged<false>(mesh, pose));
+}
+
 SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose) {
   const SurfaceSums s = sumSubmerged<true>(mesh, pose);
   SubmergedProperties out;
-  if (s.vol > 0.0) {
-    out.volume = s.vol;
-    out.p_WC = Vector3(s.mx, s.my, s.mz) / s.vol;
-  }
+  const SubmergedVolume volume = volumeFromSums(s);
+  out.volume = volume.volume;
+  out.p_WC = volume.p_WC;
+  out.wetted_area = volume.wetted_area;
   // the lid closes the submerged surface with normal +z_W: for a field (0, 0, g(x, y)),
   // div = 0 gives int_lid g dA = -sum int g n_z dA over the wetted triangles
   const double A = -s.a;
@@ -143,7 +147,6 @@ SubmergedProperties computeSubmerged(const HullMesh& mesh, const HullPose& pose)
     out.waterplane_Iyy = -s.axx - A * x_F * x_F;
     out.waterplane_Ixy = -s.axy - A * x_F * y_F;
   }
-  out.wetted_area = s.wetted;
   return out;
 }
 
