@@ -7,7 +7,6 @@
 #include <complex>
 #include <cstdint>
 #include <cstdlib>
-#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -98,7 +97,6 @@ class FastEvaluation {
   FastEvaluation(const FastEvaluation&) = delete;
   FastEvaluation& operator=(const FastEvaluation&) = delete;
 
-  const HullMotion& getMotion() const { return motion_; }
   // sums chunks with `part` until none is left: from the front or from the back
   void run(Part& part, bool from_front) const {
     bool ready = false;

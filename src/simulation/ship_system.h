@@ -5,8 +5,10 @@
 // Cargo items and ballast water are bodies of their own: one MobilizedBody::Weld slot on
 // the hull per item (frame at its centre of gravity) and per tank (frame at the tank
 // centre). Simbody fixes mass properties at Topology stage, so the cargo plan is applied
-// at events: the slots' masses are set (zero when an item is not on board), the topology
-// realized again and the state (t, q, u, z) carried over. Velocities are unchanged, as the
+// at events: the slots' masses are set (an item's whole mass from the start of its load
+// hand-over to the end of its unload hand-over, CargoPlan::isAttached, CargoLoad carrying the
+// crane's share meanwhile; zero otherwise), the topology realized again and the state
+// (t, q, u, z) carried over. Velocities are unchanged, as the
 // item arrives moving with the hull (m dv/dt = F).
 #pragma once
 
