@@ -23,55 +23,32 @@
 #include "src/simulation/ship_system.h"
 #include "tests/support/box_equilibrium.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/control_barge.h"
 #include "tests/support/temp_dir.h"
 
 namespace shipmotion {
 namespace {
 
-constexpr double kRho = 1025.0, kG = 9.81;
-constexpr double kL = 100.0, kB = 20.0, kDraft = 5.0;
-constexpr double kTankFill = 120.0;  // m^3 per wing tank, 20 x 3 m plan: 2 m of water
-constexpr double kLever = 12.0;      // m between the tank centres
-constexpr double kLightKG = 6.2;     // m
-constexpr double kRxx = 7.0;         // m
-constexpr double kB44 = 8.0e7;       // N m s/rad
-constexpr double kMoment = 2.0e6;    // N m, from t = kStepTime on
-constexpr double kStepTime = 5.0;    // s
-
-// the barge from the box formulas, independent of the code
-struct Barge {
-  double mass_total = kRho * kL * kB * kDraft;
-  double m_water = kRho * kTankFill;
-  double m_light = mass_total - 2 * m_water;
-  double KG = (m_light * kLightKG + 2 * m_water * 1.0) / mass_total;  // water centroid 1 m
-  double GM = kDraft / 2 + kB * kB / (12 * kDraft) - KG;
-  double C44 = kRho * kG * kL * kB * kDraft * GM;
-  double I = m_light * kRxx * kRxx + m_light * (kLightKG - KG) * (kLightKG - KG) +
-             2 * (m_water * (9.0 + 4.0) / 12.0 + m_water * (36.0 + (1.0 - KG) * (1.0 - KG)));
-};
+// the barge of tests/support/control_barge.h: its constants and box formulas
+using control_barge::Barge;
+using control_barge::kB;
+using control_barge::kB44;
+using control_barge::kDraft;
+using control_barge::kG;
+using control_barge::kL;
+using control_barge::kLever;
+using control_barge::kLightKG;
+using control_barge::kMoment;
+using control_barge::kRho;
+using control_barge::kRxx;
+using control_barge::kTankFill;
+constexpr double kStepTime = 5.0;  // s: the step heeling moment kMoment from then on
 
 std::string scenarioText(const std::string& controller, double duration, double output,
                          const std::string& cargo = "") {
-  const Barge b;
-  return "name: compare-control\n"
-         "vessel:\n"
-         "  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}\n"
-         "  mass: " +
-         std::to_string(b.m_light) + "\n  centre_of_gravity: [0.0, 0.0, " +
-         std::to_string(kLightKG) + "]\n  radii_of_gyration: [" + std::to_string(kRxx) +
-         ", 25.0, 25.0]\n  damping: {linear: {roll: " + std::to_string(kB44) +
-         "}}\n"
-         "tanks:\n"
-         "  - {name: wing_port, centre: [0.0, 6.0, 2.0], size: [20.0, 3.0, 4.0], "
-         "initial_volume: 120.0}\n"
-         "  - {name: wing_stbd, centre: [0.0, -6.0, 2.0], size: [20.0, 3.0, 4.0], "
-         "initial_volume: 120.0}\n" +
-         cargo +
-         "loads:\n"
-         "  - {type: heeling_moment, value: {type: step, time: 5.0, value: 2.0e6}}\n"
-         "controllers:\n" +
-         controller + "simulation: {duration: " + std::to_string(duration) +
-         ", output_interval: " + std::to_string(output) + ", accuracy: 1e-8}\n";
+  return control_barge::bargeScenario(
+      "  - {type: heeling_moment, value: {type: step, time: 5.0, value: 2.0e6}}\n", controller,
+      duration, output, cargo);
 }
 
 // the controlled run, the one with every controller off, and compare's result
