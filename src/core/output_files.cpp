@@ -1,8 +1,9 @@
 #include "src/core/output_files.h"
 
+#include "src/core/csv_number_line.h"
+
 #include <cassert>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -173,18 +174,8 @@ std::string formatNumber(double value) {
 }
 
 void appendCsvNumber(std::string& out, double value) {
-  if (std::isnan(value)) {
-    out += "nan";
-  } else if (std::isinf(value)) {
-    out += value > 0 ? "inf" : "-inf";
-  } else if (value == 0.0) {
-    out += '0';
-  } else {
-    char buffer[32];  // the shortest round-trip form of a double has at most 24 characters
-    const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, value);
-    assert(end.ec == std::errc());
-    out.append(buffer, end.ptr);
-  }
+  char buffer[kCsvNumberMaxSize];
+  out.append(buffer, writeCsvNumber(buffer, value));
 }
 
 std::string formatCsvNumber(double value) {

@@ -38,12 +38,14 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const ScenarioModel& model, const std::string& path)
-    : columns_(makeTimeSeriesColumns(model)), file_(path) {
+    : columns_(makeTimeSeriesColumns(model)), line_(columns_.size()), file_(path) {
   file_.write(csvLine(namesOf(columns_)));
 }
 
 void TimeSeriesWriter::addRow(const OutputRow& row) {
-  file_.write(csvLine(valuesOf(columns_, row)));
+  line_.clear();
+  for (const TimeSeriesColumn& column : columns_) line_.add(column.value(row));
+  file_.write(line_.finish());
   ++row_count_;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "src/core/csv_number_line.h"
 #include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/hydrostatics/hydrostatic_table.h"
@@ -36,7 +37,8 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
 // timeseries.csv written row by row while the run produces them, so that no formatted table
 // is held in memory (a CsvTable of text cells costs about 2 KB a row): the header at once,
 // each row as it comes, all under a temporary name until commit() (an AtomicFile). The
-// bytes are those of makeTimeSeriesTable(model, rows).toString().
+// bytes are those of makeTimeSeriesTable(model, rows).toString(); each row is formatted in
+// one reused line (CsvNumberLine), without a vector of values or of cells.
 class TimeSeriesWriter {
  public:
   TimeSeriesWriter(const ScenarioModel& model, const std::string& path);
@@ -46,6 +48,7 @@ class TimeSeriesWriter {
 
  private:
   std::vector<TimeSeriesColumn> columns_;
+  CsvNumberLine line_;
   AtomicFile file_;
   size_t row_count_ = 0;
 };
