@@ -1,7 +1,7 @@
 // Real-time factor of the Simbody vessel (issues 2 and 4): 1 h of simulated time of the
 // box barge, (a) roll decay for each integrator, (b) three containers loaded by crane and
-// a ballast transfer. Counters: rtf = simulated / wall time, steps, force evaluations,
-// and us per evaluation.
+// a ballast transfer, with RK-Merson, RK-Feldberg, CPodes and "auto" (RK-Merson and BDF2).
+// Counters: rtf = simulated / wall time, steps, force evaluations, and us per evaluation.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -68,12 +68,15 @@ BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_merson, std::string("rk_merson"))
 BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk_feldberg, std::string("rk_feldberg"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RollDecayOneHour, rk3, std::string("rk3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RollDecayOneHour, auto, std::string("auto")) -> Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, cpodes, std::string("cpodes"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_merson, std::string("rk_merson"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, rk_feldberg, std::string("rk_feldberg"))
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CraneLoadingAndBallastOneHour, auto, std::string("auto"))
+    -> Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shipmotion

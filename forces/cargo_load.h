@@ -21,6 +21,8 @@ class CargoLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return "cargo"; }
+  // while a hand-over or a transfer runs
+  bool variesWithTime(double t0, double t1) const override { return plan_->changesBetween(t0, t1); }
 
   // the water each tank's slot carries from now on (mass properties in B).
   void setFoldedWater(std::vector<MassProperties> folded) { folded_water_ = std::move(folded); }

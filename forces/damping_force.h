@@ -24,6 +24,7 @@ class DampingLoad : public HullLoad {
   // throws std::invalid_argument for a negative or non-finite coefficient.
   explicit DampingLoad(const DampingCoefficients& coefficients);
   Vector6 calcLoad(const HullMotion& motion) const override;
+  bool variesWithTime(double /*t0*/, double /*t1*/) const override { return false; }
   std::string name() const override { return "damping"; }
   const DampingCoefficients& getCoefficients() const { return coefficients_; }
 

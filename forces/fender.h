@@ -53,6 +53,7 @@ class Fender : public HullLoad {
   Vector6 calcLoad(const HullMotion& motion) const override;
   double calcPotentialEnergy(const HullMotion& motion) const override;
   bool dependsOnlyOnPose() const override { return parameters_.friction == 0.0; }
+  bool variesWithTime(double /*t0*/, double /*t1*/) const override { return false; }
   std::string name() const override { return parameters_.name; }
   const FenderParameters& getParameters() const { return parameters_; }
 

@@ -48,6 +48,11 @@ class HullLoad {
   virtual double calcPotentialEnergy(const HullMotion& /*motion*/) const { return 0.0; }
   // true for loads that read only the pose (no velocity, time or state variables).
   virtual bool dependsOnlyOnPose() const { return false; }
+  // false when the load is the same function of the hull's motion and state variables at
+  // every time in [t0, t1] (it reads no clock: no waves, schedule or time series there);
+  // the integrator "auto" tries its implicit method only where no load varies
+  // (src/simulation/integrator_switch.h). The safe default: true.
+  virtual bool variesWithTime(double /*t0*/, double /*t1*/) const { return true; }
   // short name for output columns and messages.
   virtual std::string name() const = 0;
 };

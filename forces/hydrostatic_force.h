@@ -27,6 +27,7 @@ class HydrostaticLoad : public HullLoad {
   Vector6 calcLoad(const HullMotion& motion) const override;
   double calcPotentialEnergy(const HullMotion& motion) const override;
   bool dependsOnlyOnPose() const override { return true; }
+  bool variesWithTime(double /*t0*/, double /*t1*/) const override { return false; }
   std::string name() const override { return "hydrostatics"; }
 
   SubmergedProperties calcSubmerged(const HullMotion& motion) const;

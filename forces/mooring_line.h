@@ -57,6 +57,7 @@ class MooringLine : public HullLoad {
   Vector6 calcLoad(const HullMotion& motion) const override;
   double calcPotentialEnergy(const HullMotion& motion) const override;
   bool dependsOnlyOnPose() const override { return parameters_.damping == 0.0; }
+  bool variesWithTime(double /*t0*/, double /*t1*/) const override { return false; }
   std::string name() const override { return parameters_.name; }
   const MooringLineParameters& getParameters() const { return parameters_; }
 

@@ -58,6 +58,7 @@ class RadiationLoad : public HullLoad {
   Vector6 calcLoad(const HullMotion& motion) const override {
     return motion.state ? memory_->calcMemoryLoad(*motion.state) : Vector6::Zero();
   }
+  bool variesWithTime(double /*t0*/, double /*t1*/) const override { return false; }
   std::string name() const override { return "radiation"; }
 
  private:

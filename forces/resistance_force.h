@@ -49,6 +49,7 @@ class ResistanceLoad : public HullLoad {
   ResistanceLoad(std::shared_ptr<const HullMesh> mesh, const ResistanceParameters& parameters);
 
   Vector6 calcLoad(const HullMotion& motion) const override;
+  bool variesWithTime(double /*t0*/, double /*t1*/) const override { return false; }
   std::string name() const override { return "resistance"; }
   // R (N, >= 0 for u >= 0) at surge speed u (m/s) with wetted surface S (m^2) and the
   // length L (m) of the Reynolds number (default: parameters' length).

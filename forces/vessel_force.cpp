@@ -1,5 +1,6 @@
 #include "forces/vessel_force.h"
 
+#include <algorithm>
 #include <utility>
 
 #include <Eigen/LU>
@@ -11,6 +12,11 @@ namespace shipmotion {
 VesselForce::VesselForce(const SimTK::MobilizedBody& hull, const Matrix6& A_Bo, double gravity)
     : hull_(hull), A_Bo_(A_Bo), has_added_mass_(!A_Bo.isZero(0.0)), gravity_(gravity) {
   validateAddedMass(A_Bo_);
+}
+
+bool VesselForce::variesWithTime(double t0, double t1) const {
+  return std::any_of(loads_.begin(), loads_.end(),
+                     [&](const auto& load) { return load->variesWithTime(t0, t1); });
 }
 
 void VesselForce::addLoad(std::shared_ptr<const HullLoad> load) {

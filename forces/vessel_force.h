@@ -34,6 +34,8 @@ class VesselForce : public SimTK::Force::Custom::Implementation {
 
   void addLoad(std::shared_ptr<const HullLoad> load);
   const std::vector<std::shared_ptr<const HullLoad>>& getLoads() const { return loads_; }
+  // whether any load varies with time in [t0, t1] (HullLoad::variesWithTime)
+  bool variesWithTime(double t0, double t1) const;
 
   // mass properties (in B) of the rigid composite that moves with the hull.
   void setRigidMassProperties(const MassProperties& composite);

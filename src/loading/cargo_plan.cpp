@@ -179,6 +179,22 @@ double CargoPlan::calcHookLoad(double t, double gravity) const {
   return load;
 }
 
+bool CargoPlan::changesBetween(double t0, double t1) const {
+  const auto overlaps = [&](double start, double end) { return start < t1 && end > t0; };
+  // an item placed or lifted off at once is an event, not a change in between
+  const auto handing = [&](const HandOver& hand_over) {
+    return hand_over.duration > 0.0 && overlaps(hand_over.time, hand_over.end());
+  };
+  return pumps_ != nullptr ||
+         std::any_of(items_.begin(), items_.end(),
+                     [&](const CargoItem& item) {
+                       return handing(item.load) || (item.unload && handing(*item.unload));
+                     }) ||
+         std::any_of(transfers_.begin(), transfers_.end(), [&](const BallastTransfer& transfer) {
+           return overlaps(transfer.start, transfer.end());
+         });
+}
+
 std::vector<double> CargoPlan::getEventTimes(double duration) const {
   std::vector<double> times;
   for (const auto& item : items_) {

@@ -98,6 +98,10 @@ class CargoPlan {
   // weight (N) that the hooks carry at t.
   double calcHookLoad(double t, double gravity) const;
 
+  // true when a hand-over, a transfer or a controlled pump (any pump schedule) runs somewhere
+  // in (t0, t1), i.e. the hook loads or the water change there.
+  bool changesBetween(double t0, double t1) const;
+
   // times at which the mass changes discontinuously (attach, detach) or a law has a kink
   // (hand-over and transfer ends), sorted, unique, in (0, duration].
   std::vector<double> getEventTimes(double duration) const;

@@ -142,6 +142,7 @@ Json runInfoJson(const RunRecord& run) {
   run_info["event_times_handled"] = static_cast<long>(run.result.event_times.size());
   run_info["steps"] = run.result.steps;
   run_info["force_evaluations"] = run.result.force_evaluations;
+  run_info["integrator_switches"] = run.result.integrator_switches;
   run_info["wall_time_s"] = run.result.wall_time;
   return run_info;
 }

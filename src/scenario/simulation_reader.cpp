@@ -12,8 +12,8 @@ namespace shipmotion::scenario_input {
 
 namespace {
 
-const std::vector<std::string> kIntegrators = {"cpodes", "rk_merson", "rk_feldberg", "rk3",
-                                               "verlet"};
+const std::vector<std::string> kIntegrators = {"auto",        "cpodes", "rk_merson",
+                                               "rk_feldberg", "rk3",    "verlet"};
 
 // the output interval: at most the duration, and at most 1e7 rows
 double readOutputInterval(const InputNode& node, const SimulationSpec& sim) {

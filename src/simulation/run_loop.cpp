@@ -21,6 +21,17 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
   return nullptr;
 }
 
+// integrator "auto"'s two methods (integrator_switch.h)
+std::unique_ptr<SimTK::Integrator> makeIntegrator(IntegratorSwitch::Method method,
+                                                  const SimTK::MultibodySystem& system) {
+  if (method == IntegratorSwitch::Method::kExplicit) {
+    return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  }
+  auto bdf = std::make_unique<SimTK::CPodesIntegrator>(system);
+  bdf->setOrderLimit(2);  // A-stable
+  return bdf;
+}
+
 // one line from a (multi-line) Simbody message
 std::string oneLine(const std::string& text) {
   std::string line;
@@ -79,7 +90,9 @@ RunLoop::RunLoop(ShipSystem& ship, const SimulationOptions& options)
       dense_(!options.record_energy),
       output_count_(static_cast<long>(
           std::ceil(options.duration / options.output_interval - kTimeTolerance))),
-      next_pause_(options.pause ? 0.0 : SimTK::Infinity) {}
+      next_pause_(options.pause ? 0.0 : SimTK::Infinity) {
+  if (options.integrator == "auto") switch_.emplace();
+}
 
 SimulationResult RunLoop::run() {
   start();
@@ -132,7 +145,8 @@ SimTK::State RunLoop::makeStartState() {
 }
 
 void RunLoop::startIntegrator(const SimTK::State& state) {
-  integrator_ = makeIntegrator(options_.integrator, ship_.getSystem());
+  integrator_ = switch_ ? makeIntegrator(switch_->getMethod(), ship_.getSystem())
+                        : makeIntegrator(options_.integrator, ship_.getSystem());
   integrator_->setAccuracy(options_.accuracy);
   integrator_->setFinalTime(options_.duration);
   // the integrator returns after every internal step, where the stops and the extremes are
@@ -177,6 +191,29 @@ void RunLoop::step(const Segment& segment) {
   emitRowsBefore(current, stopping ? found.rows_until : segment.end);
   if (running_ && stopping) recordStop(found, current);
   previous_ = std::move(current);
+  if (switch_ && running_) considerSwitch(segment);
+}
+
+// integrator "auto": the other method from here when the switch says so
+void RunLoop::considerSwitch(const Segment& segment) {
+  const IntegratorSwitch::Method before = switch_->getMethod();
+  const double t = integrator_->getTime();
+  const bool steady =
+      !control_ && !model_.lifts && !ship_.getVesselForce().variesWithTime(t, segment.end);
+  const auto spectral_radius = [this] {
+    result_.force_evaluations += IntegratorSwitch::kRadiusIterations;
+    return estimateSpectralRadius(ship_.getSystem(), integrator_->getState(),
+                                  IntegratorSwitch::kRadiusIterations);
+  };
+  const IntegratorSwitch::Method after = switch_->afterStep(
+      {t, integrator_->getPreviousStepSizeTaken(), integrator_->getNumErrorTestFailures(),
+       integrator_->getNumRealizations(), segment.end - t, steady},
+      spectral_radius);
+  if (after == before) return;
+  takeStatistics();
+  startIntegrator(ship_.carryState(integrator_->getState()));
+  ++result_.integrator_switches;
+  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
 }
 
 // the event at the segment's end, applied before the row at its time is taken
@@ -215,7 +252,12 @@ bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling
   at_event = refold ? ship_.applyCargoPlan(at_event) : ship_.carryState(at_event);
   if (pausing && !pauseAt(at_event)) return false;
   if (sampling) sampler_->sample(at_event);
-  integrator_->initialize(at_event);
+  if (switch_ && switch_->restart()) {
+    startIntegrator(at_event);
+    ++result_.integrator_switches;
+  } else {
+    integrator_->initialize(at_event);
+  }
   return true;
 }
 

@@ -13,6 +13,7 @@
 #include <Simbody.h>
 
 #include "src/simulation/control_sampling.h"
+#include "src/simulation/integrator_switch.h"
 #include "src/simulation/row_maker.h"
 #include "src/simulation/simulator.h"
 #include "src/simulation/step_knots.h"
@@ -54,6 +55,7 @@ class RunLoop {
   SimulationResult result_;
   std::optional<ControlSampler> sampler_;
   std::unique_ptr<SimTK::Integrator> integrator_;
+  std::optional<IntegratorSwitch> switch_;  // integrator "auto" only
   Knot previous_;  // the state at the last step's end (or after the last event)
   long next_output_ = 1;
   size_t next_event_ = 0;  // into result_.event_times
@@ -66,6 +68,7 @@ class RunLoop {
   Segment nextSegment() const;
   void integrate(const Segment& segment);
   void step(const Segment& segment);
+  void considerSwitch(const Segment& segment);
   void applyEvent(const Segment& segment);
   bool restartAt(double t_event, bool refold, bool pausing, bool sampling);
   SimulationResult finish();

@@ -9,7 +9,7 @@
 namespace shipmotion {
 
 std::vector<std::string> integratorNames() {
-  return {"cpodes", "rk_merson", "rk_feldberg", "rk3", "verlet"};
+  return {"auto", "cpodes", "rk_merson", "rk_feldberg", "rk3", "verlet"};
 }
 
 void validateSimulationOptions(const SimulationOptions& options) {

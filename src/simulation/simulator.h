@@ -122,6 +122,7 @@ struct SimulationResult {
   long control_samples = 0;                  // events handled for the controllers
   long steps = 0;                            // integrator steps taken
   long force_evaluations = 0;                // realizations of the derivatives
+  long integrator_switches = 0;              // integrator "auto" between its methods
   double wall_time = 0.0;                    // s
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/wave_load.h"
 #include "src/simulation/ship_system.h"
 #include "tests/support/box_barge.h"
 
@@ -48,6 +49,38 @@ TEST(VesselForce, PreparesEveryLoadBeforeItEvaluatesAny) {
   const std::vector<std::string> expected = {"prepare first 2.500000", "prepare second 2.500000",
                                              "calc first 2.500000", "calc second 2.500000"};
   EXPECT_EQ(log, expected);
+}
+
+TEST(VesselForce, VariesWithTimeOnlyThroughALoadThatReadsTheClock) {
+  // integrator "auto" goes implicit only where this is false (integrator_switch.h)
+  const testing::BoxBarge box;
+  VesselModel model = box.model();
+  model.damping.linear[kRoll] = 1e8;
+  CargoItem item;
+  item.name = "c1";
+  item.properties.mass = 5e4;
+  item.properties.p_BG = Vector3(0, 5, 11.3);
+  item.properties.I_G_B = blockInertia(5e4, Vector3(12.2, 2.44, 2.59));
+  item.load = {100.0, 30.0};  // a crane hand-over from 100 to 130 s
+  model.cargo = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{item}, std::vector<BallastTank>{}, std::vector<BallastTransfer>{});
+  const ShipSystem still(model);  // hydrostatics, damping, resistance and the cargo's hoist
+  EXPECT_FALSE(still.getVesselForce().variesWithTime(0.0, 100.0));
+  EXPECT_TRUE(still.getVesselForce().variesWithTime(0.0, 100.5));
+  EXPECT_FALSE(still.getVesselForce().variesWithTime(130.0, 1e4));
+
+  RegularWave wave;
+  wave.amplitude = 0.1;
+  wave.length = 150.0;
+  auto field = std::make_shared<WaveField>(makeRegularWaveField(wave, kDeepWater, box.g, 20.0));
+  model.loads.push_back(std::make_shared<FroudeKrylovLoad>(model.mesh, field, box.rho));
+  const ShipSystem in_waves(model);
+  EXPECT_TRUE(in_waves.getVesselForce().variesWithTime(130.0, 1e4));
+  // a load that does not say: assumed to vary
+  std::vector<std::string> log;
+  model.loads.back() = std::make_shared<RecordingLoad>("unknown", log);
+  const ShipSystem unknown(model);
+  EXPECT_TRUE(unknown.getVesselForce().variesWithTime(130.0, 1e4));
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <memory>
+
+#include "src/loading/pump_schedule.h"
 
 namespace shipmotion {
 namespace {
@@ -70,6 +73,25 @@ TEST(CargoPlan, TransfersMoveWaterAtTheirRate) {
   const std::vector<double> events = plan.getEventTimes(1000);
   ASSERT_EQ(events.size(), 2u);
   EXPECT_DOUBLE_EQ(events[1], 140);
+}
+
+TEST(CargoPlan, ChangesWhileAHandOverATransferOrAPumpRuns) {
+  CargoItem item = container("c1", 5e4, 10, 20);
+  item.unload = HandOver{100, 10};
+  const CargoItem placed = container("c2", 5e4, 50, 0);  // at once: a jump, an event
+  BallastTank port{"p", Vector3(0, 8, 2), Vector3(10, 4, 4), 100.0, 1025.0};
+  BallastTank starboard{"s", Vector3(0, -8, 2), Vector3(10, 4, 4), 0.0, 1025.0};
+  CargoPlan plan({item, placed}, {port, starboard}, {BallastTransfer{0, 1, 200, 60, 0.5}});
+  EXPECT_FALSE(plan.changesBetween(0, 10));  // the load hand-over starts at 10
+  EXPECT_TRUE(plan.changesBetween(0, 10.5));
+  EXPECT_TRUE(plan.changesBetween(29, 31));
+  EXPECT_FALSE(plan.changesBetween(30, 100));   // between the hand-overs, over c2's placing
+  EXPECT_TRUE(plan.changesBetween(109, 200));   // the unload hand-over ends at 110
+  EXPECT_FALSE(plan.changesBetween(110, 200));  // the transfer starts at 200
+  EXPECT_TRUE(plan.changesBetween(319, 400));   // and ends at 320
+  EXPECT_FALSE(plan.changesBetween(320, 1e4));
+  plan.setPumpSchedule(std::make_shared<PumpSchedule>());  // flows set by controllers
+  EXPECT_TRUE(plan.changesBetween(320, 1e4));
 }
 
 TEST(CargoPlan, RejectsBadPlans) {

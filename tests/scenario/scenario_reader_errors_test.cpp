@@ -78,7 +78,7 @@ TEST(ScenarioReader, BadInputsNameFileLineKeyValueAndWhatIsAllowed) {
        {"simulation.accuracy = 0.5", "> 0 and <= 0.1"}},
       {"  duration: 100.0",
        "  duration: 100.0\n  integrator: rk4",
-       {"simulation.integrator = rk4", "allowed: cpodes"}},
+       {"simulation.integrator = rk4", "allowed: auto, cpodes"}},
       {"  duration: 100.0", "  duration: 100.0\n  integrator: cpode", {"did you mean 'cpodes'?"}},
       {"  duration: 100.0",
        "  duration: 100.0\n  start_at_equilibrium: maybe",

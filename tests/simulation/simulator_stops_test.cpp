@@ -237,7 +237,7 @@ TEST_P(ThrowingLoadTest, IsAnInternalErrorWithTheMessageNotAPhysicalStop) {
 INSTANTIATE_TEST_SUITE_P(Integrators, ThrowingLoadTest,
                          ::testing::Values(ThrowCase{"rk_merson", 1.0}, ThrowCase{"rk_merson", 0.0},
                                            ThrowCase{"cpodes", 1.0}, ThrowCase{"verlet", 1.0},
-                                           ThrowCase{"rk3", 1.0}),
+                                           ThrowCase{"rk3", 1.0}, ThrowCase{"auto", 1.0}),
                          [](const ::testing::TestParamInfo<ThrowCase>& instance) {
                            return std::string(instance.param.integrator) +
                                   (instance.param.t_throw > 0 ? "InTheRun" : "AtTheStart");

@@ -1,0 +1,256 @@
+// ctest-labels: analytic
+// Integrator "auto" (src/simulation/integrator_switch.h): its rules on step sequences, and
+// on the box barge the same motion as RK-Merson's, the exact equilibrium, at fewer
+// evaluations.
+#include "src/simulation/integrator_switch.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "forces/wave_load.h"
+#include "src/simulation/simulator.h"
+#include "tests/support/box_barge.h"
+#include "tests/support/box_equilibrium.h"
+
+namespace shipmotion {
+namespace {
+
+using Method = IntegratorSwitch::Method;
+
+// accepted steps of one integrator as RunLoop reports them: the counters since its start
+struct StepFeed {
+  double t = 0.0;
+  long failures = 0;
+  long realizations = 0;
+  double end = 1e4;  // s, the next event
+  bool steady = true;
+  double radius = 1.13;  // 1/s, the diagnosis: 3 s steps at 0.98 of RK-Merson's limit
+  int diagnoses = 0;
+
+  // n steps of size h, each of `cost` realizations, a failed attempt before every
+  // fail_every-th (0: none); the method after the last
+  Method take(IntegratorSwitch& choice, int n, double h, long cost, int fail_every = 0) {
+    const auto spectral_radius = [this] {
+      ++diagnoses;
+      return radius;
+    };
+    Method method = choice.getMethod();
+    for (int i = 1; i <= n; ++i) {
+      if (fail_every > 0 && i % fail_every == 0) {
+        ++failures;
+        realizations += cost;
+      }
+      t += h;
+      realizations += cost;
+      method = choice.afterStep({t, h, failures, realizations, end - t, steady}, spectral_radius);
+    }
+    return method;
+  }
+  // the caller starts the other integrator: its counters from zero
+  void restartCounters() { failures = realizations = 0; }
+};
+
+TEST(IntegratorSwitch, GoesImplicitWhereTheExplicitStepIsHeldAtItsStabilityLimit) {
+  IntegratorSwitch choice;
+  StepFeed feed;
+  EXPECT_EQ(feed.take(choice, IntegratorSwitch::kWindow - 1, 3.0, 4, 4), Method::kExplicit);
+  EXPECT_EQ(feed.take(choice, 1, 3.0, 4), Method::kImplicit);
+}
+
+TEST(IntegratorSwitch, StaysExplicitWhileTheStepGrowsOrNoAttemptFails) {
+  IntegratorSwitch growing;
+  StepFeed feed;
+  double h = 0.01;
+  for (int i = 0; i < 40; ++i, h *= 1.1) {
+    EXPECT_EQ(feed.take(growing, 1, h, 4, i % 3 == 0 ? 1 : 0), Method::kExplicit) << i;
+  }
+  IntegratorSwitch smooth;
+  EXPECT_EQ(StepFeed().take(smooth, 100, 0.3, 4), Method::kExplicit);
+}
+
+TEST(IntegratorSwitch, StaysExplicitAtTheAccuracyLimitAndDiagnosesEverLessOften) {
+  // the symptom without the cause: steps of 0.3 s on modes of 1.13 rad/s, |h omega| = 0.34
+  IntegratorSwitch choice;
+  StepFeed feed;
+  EXPECT_EQ(feed.take(choice, 16, 0.3, 4, 4), Method::kExplicit);
+  EXPECT_EQ(feed.diagnoses, 1);
+  EXPECT_EQ(feed.take(choice, 16, 0.3, 4, 4), Method::kExplicit);  // waits 16 steps
+  EXPECT_EQ(feed.diagnoses, 2);
+  EXPECT_EQ(feed.take(choice, 31, 0.3, 4, 4), Method::kExplicit);  // then 32
+  EXPECT_EQ(feed.diagnoses, 2);
+  EXPECT_EQ(feed.take(choice, 1, 0.3, 4, 4), Method::kExplicit);
+  EXPECT_EQ(feed.diagnoses, 3);
+  // the vessel settles, the steps reach the limit: the next diagnosis (64 steps on) says so
+  EXPECT_EQ(feed.take(choice, 63, 3.0, 4, 4), Method::kExplicit);
+  EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 4), Method::kImplicit);
+  EXPECT_EQ(feed.diagnoses, 4);
+}
+
+TEST(IntegratorSwitch, StaysExplicitWhenALoadVariesWithTimeOrTheNextEventIsNear) {
+  IntegratorSwitch waves;
+  StepFeed varying;
+  varying.steady = false;
+  EXPECT_EQ(varying.take(waves, 100, 3.0, 4, 4), Method::kExplicit);
+  IntegratorSwitch near;
+  StepFeed short_segment;
+  short_segment.end = 200.0;  // fewer than kMinSpanSteps steps of 3 s from the start
+  EXPECT_EQ(short_segment.take(near, 40, 3.0, 4, 4), Method::kExplicit);
+}
+
+TEST(IntegratorSwitch, ReturnsToExplicitPastItsBudgetAndTriesAgainOnlyAfterARestart) {
+  IntegratorSwitch choice;
+  StepFeed feed;
+  ASSERT_EQ(feed.take(choice, IntegratorSwitch::kWindow, 3.0, 4, 4), Method::kImplicit);
+  feed.restartCounters();
+  // the explicit rate over the window: 16 steps of 4 and 4 failed attempts of 4 over 15
+  // intervals of 3 s (the first step's realizations precede the window's span)
+  const double rate = (15 * 4 + 4 * 4) / 45.0;
+  const double budget = IntegratorSwitch::kBudgetShare * rate * (feed.end - feed.t);
+  // implicit steps of 0.1 s at 2 realizations: the excess grows by 2 - 0.1 rate a step
+  const int within = static_cast<int>(budget / (2 - 0.1 * rate)) - 1;
+  EXPECT_EQ(feed.take(choice, within, 0.1, 2), Method::kImplicit);
+  EXPECT_EQ(feed.take(choice, 3, 0.1, 2), Method::kExplicit);
+  feed.restartCounters();
+  // no second trial in this segment, however clear the signature
+  EXPECT_EQ(feed.take(choice, 100, 3.0, 4, 4), Method::kExplicit);
+  // an event: explicit already, so no change of method, and a trial is allowed again
+  EXPECT_FALSE(choice.restart());
+  feed.restartCounters();
+  EXPECT_EQ(feed.take(choice, IntegratorSwitch::kWindow, 3.0, 4, 4), Method::kImplicit);
+  EXPECT_TRUE(choice.restart());
+  EXPECT_EQ(choice.getMethod(), Method::kExplicit);
+}
+
+TEST(IntegratorSwitch, StaysImplicitWhileItsStepsAreCheaper) {
+  IntegratorSwitch choice;
+  StepFeed feed;
+  ASSERT_EQ(feed.take(choice, IntegratorSwitch::kWindow, 3.0, 4, 4), Method::kImplicit);
+  feed.restartCounters();
+  EXPECT_EQ(feed.take(choice, 200, 30.0, 3), Method::kImplicit);
+}
+
+TEST(IntegratorSwitch, SpectralRadiusIsTheBargesHighestNaturalFrequency) {
+  // without added mass, |lambda| = sqrt(C / M) for each underdamped mode, the damping
+  // whatever it is: heave 1.40, roll 0.70, pitch 1.60 rad/s; surge, sway and yaw have
+  // eigenvalues 0 and -b / M, far below
+  const testing::BoxBarge box;
+  VesselModel model = box.model();
+  model.damping.linear[kHeave] = 2 * 0.05 * std::sqrt(box.C33() * box.mass());
+  model.damping.linear[kPitch] = 2 * 0.05 * std::sqrt(box.C55() * box.Iyy());
+  ShipSystem ship(model);
+  const double pitch = std::sqrt(box.C55() / box.Iyy());
+  const double radius = estimateSpectralRadius(ship.getSystem(), ship.makeState(box.equilibrium()),
+                                               IntegratorSwitch::kRadiusIterations);
+  EXPECT_NEAR(radius, pitch, 0.1 * pitch);
+}
+
+// the box barge lightly damped (5 % of critical in heave, roll and pitch), with two 50 t
+// containers placed off the centre line at t = 5 s and t = 900 s (between, the barge settles)
+VesselModel settlingBarge(const testing::BoxBarge& box, const std::vector<testing::Weight>& items) {
+  VesselModel model = box.model();
+  model.damping.linear[kHeave] = 2 * 0.05 * std::sqrt(box.C33() * box.mass());
+  model.damping.linear[kRoll] = 2 * 0.05 * std::sqrt(box.C44() * box.Ixx());
+  model.damping.linear[kPitch] = 2 * 0.05 * std::sqrt(box.C55() * box.Iyy());
+  model.damping.linear[kSurge] = model.damping.linear[kSway] = 1e5;
+  model.damping.linear[kYaw] = 1e8;
+  std::vector<CargoItem> cargo;
+  const double times[] = {5.0, 900.0};
+  for (size_t i = 0; i < items.size(); ++i) {
+    CargoItem item;
+    item.name = "c" + std::to_string(i + 1);
+    item.properties.mass = items[i].mass;
+    item.properties.p_BG = items[i].p_B;
+    item.properties.I_G_B = blockInertia(items[i].mass, Vector3(12.2, 2.44, 2.59));
+    item.load = {times[i], 0.0};
+    cargo.push_back(item);
+  }
+  model.cargo = std::make_shared<CargoPlan>(cargo, std::vector<BallastTank>{},
+                                            std::vector<BallastTransfer>{});
+  return model;
+}
+
+SimulationResult settle(const testing::BoxBarge& box, const std::vector<testing::Weight>& items,
+                        const std::string& integrator, double accuracy) {
+  ShipSystem ship(settlingBarge(box, items));
+  SimulationOptions options;
+  options.initial_pose = box.equilibrium();
+  options.duration = 1800.0;
+  options.output_interval = 1.0;
+  options.integrator = integrator;
+  options.accuracy = accuracy;
+  return simulate(ship, options);
+}
+
+double largestDifference(const SimulationResult& a, const SimulationResult& b, int dof) {
+  double largest = 0.0;
+  for (size_t i = 0; i < std::min(a.rows.size(), b.rows.size()); ++i) {
+    largest = std::max(largest, std::abs(a.rows[i].eta[dof] - b.rows[i].eta[dof]));
+  }
+  return largest;
+}
+
+TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibrium) {
+  const testing::BoxBarge box;
+  const double kg = box.D + 2.59 / 2;
+  const std::vector<testing::Weight> items = {{5e4, Vector3(30, 5, kg)},
+                                              {5e4, Vector3(-10, -2, kg)}};
+  const SimulationResult reference = settle(box, items, "rk_merson", 1e-10);
+  const SimulationResult explicit_only = settle(box, items, "rk_merson", 1e-6);
+  const SimulationResult automatic = settle(box, items, "auto", 1e-6);
+  for (const SimulationResult* run : {&reference, &explicit_only, &automatic}) {
+    ASSERT_EQ(run->stop_reason, StopReason::kCompleted) << run->stop_message;
+    ASSERT_EQ(run->rows.size(), 1801u);
+  }
+  // implicit while settling after each placing, explicit again at the second one
+  EXPECT_EQ(automatic.integrator_switches, 3);
+  EXPECT_EQ(explicit_only.integrator_switches, 0);
+  EXPECT_LT(automatic.force_evaluations, 0.6 * explicit_only.force_evaluations);
+  // both integrators keep the local error within the accuracy: the automatic run is as
+  // close to the tight reference as RK-Merson's (within twice its error, and 1e-7 for the
+  // components RK-Merson happens to get almost exact)
+  for (int dof : {kHeave, kRoll, kPitch}) {
+    const double rk_error = largestDifference(explicit_only, reference, dof);
+    EXPECT_LE(largestDifference(automatic, reference, dof), 2 * rk_error + 1e-7) << dof;
+  }
+  // at rest with both items: the exact floating equilibrium, to 10 x the accuracy
+  const testing::Attitude exact = testing::boxEquilibrium(box, items);
+  EXPECT_NEAR(automatic.rows.back().eta[kRoll], exact.roll, 1e-5);
+  EXPECT_NEAR(automatic.rows.back().eta[kPitch], exact.pitch, 1e-5);
+}
+
+TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
+  // regular head waves on the lightly damped barge: the load reads the clock, so "auto" is
+  // RK-Merson throughout, to the bit
+  const testing::BoxBarge box;
+  VesselModel model = settlingBarge(box, {});
+  RegularWave wave;
+  wave.amplitude = 0.1;
+  wave.length = 150.0;
+  wave.heading = kPi;
+  auto field = std::make_shared<WaveField>(makeRegularWaveField(wave, kDeepWater, box.g, 20.0));
+  model.loads.push_back(std::make_shared<FroudeKrylovLoad>(model.mesh, field, box.rho));
+  SimulationOptions options;
+  options.initial_pose = box.equilibrium();
+  options.duration = 600.0;
+  options.output_interval = 1.0;
+  ShipSystem explicit_ship(model);
+  const SimulationResult explicit_only = simulate(explicit_ship, options);
+  options.integrator = "auto";
+  ShipSystem auto_ship(model);
+  const SimulationResult automatic = simulate(auto_ship, options);
+  ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
+  EXPECT_EQ(automatic.integrator_switches, 0);
+  EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
+  ASSERT_EQ(automatic.rows.size(), explicit_only.rows.size());
+  for (size_t i = 0; i < automatic.rows.size(); ++i) {
+    ASSERT_EQ(automatic.rows[i].eta, explicit_only.rows[i].eta) << automatic.rows[i].time;
+  }
+}
+
+}  // namespace
+}  // namespace shipmotion
