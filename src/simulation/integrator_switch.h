@@ -28,7 +28,12 @@
 //   kBudgetShare of what the explicit ones would cost up to the next event (the implicit
 //   method first resolves the remnant of the explicit one's stability cycle at small
 //   steps);
-// - an event restart starts explicit (an event sets the vessel moving).
+// - an event restart starts explicit (an event sets the vessel moving), with the last
+//   full-size RK-Merson step as its first (RunLoop::restartAt).
+// A trial thus costs at most kBudgetShare of the segment's explicit cost, plus the
+// diagnoses (kRadiusIterations each, ever rarer). Measured: bench/loading_1h.yaml 7,140 ->
+// 2,682 evaluations, an hour of roll decay 6,390 -> 1,573, the two settling spells of
+// integrator_switch_test.cpp 5,130 -> 3,234.
 #pragma once
 
 #include <deque>

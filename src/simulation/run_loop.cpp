@@ -144,7 +144,7 @@ SimTK::State RunLoop::makeStartState() {
   return sampler_->reset(state);  // a fresh start: flows zero
 }
 
-void RunLoop::startIntegrator(const SimTK::State& state) {
+void RunLoop::startIntegrator(const SimTK::State& state, double initial_step) {
   integrator_ = switch_ ? makeIntegrator(switch_->getMethod(), ship_.getSystem())
                         : makeIntegrator(options_.integrator, ship_.getSystem());
   integrator_->setAccuracy(options_.accuracy);
@@ -153,6 +153,7 @@ void RunLoop::startIntegrator(const SimTK::State& state) {
   // checked
   integrator_->setReturnEveryInternalStep(true);
   if (!dense_) integrator_->setAllowInterpolation(false);
+  if (initial_step > 0.0) integrator_->setInitialStepSize(initial_step);
   integrator_->initialize(state);
 }
 
@@ -191,7 +192,13 @@ void RunLoop::step(const Segment& segment) {
   emitRowsBefore(current, stopping ? found.rows_until : segment.end);
   if (running_ && stopping) recordStop(found, current);
   previous_ = std::move(current);
-  if (switch_ && running_) considerSwitch(segment);
+  if (switch_ && running_) {
+    if (switch_->getMethod() == IntegratorSwitch::Method::kExplicit &&
+        integrator_->getTime() < segment.end - kTimeTolerance) {
+      last_explicit_step_ = integrator_->getPreviousStepSizeTaken();  // not cut short by the end
+    }
+    considerSwitch(segment);
+  }
 }
 
 // integrator "auto": the other method from here when the switch says so
@@ -252,10 +259,15 @@ bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling
   at_event = refold ? ship_.applyCargoPlan(at_event) : ship_.carryState(at_event);
   if (pausing && !pauseAt(at_event)) return false;
   if (sampling) sampler_->sample(at_event);
+  // "auto" goes on with the step RK-Merson had reached (its error control shrinks it where
+  // the event needs): most events are ballast folds, which barely move the vessel, and a
+  // restart from Simbody's own first step costs four short steps each
+  const double initial_step = switch_ ? last_explicit_step_ : 0.0;
   if (switch_ && switch_->restart()) {
-    startIntegrator(at_event);
+    startIntegrator(at_event, initial_step);
     ++result_.integrator_switches;
   } else {
+    if (initial_step > 0.0) integrator_->setInitialStepSize(initial_step);
     integrator_->initialize(at_event);
   }
   return true;

@@ -56,6 +56,7 @@ class RunLoop {
   std::optional<ControlSampler> sampler_;
   std::unique_ptr<SimTK::Integrator> integrator_;
   std::optional<IntegratorSwitch> switch_;  // integrator "auto" only
+  double last_explicit_step_ = 0.0;         // s, "auto"'s last RK-Merson step of full size
   Knot previous_;  // the state at the last step's end (or after the last event)
   long next_output_ = 1;
   size_t next_event_ = 0;  // into result_.event_times
@@ -64,7 +65,8 @@ class RunLoop {
 
   void start();
   SimTK::State makeStartState();
-  void startIntegrator(const SimTK::State& state);
+  // initial_step > 0: the first step to try (s); else Simbody's choice
+  void startIntegrator(const SimTK::State& state, double initial_step = 0.0);
   Segment nextSegment() const;
   void integrate(const Segment& segment);
   void step(const Segment& segment);
