@@ -193,9 +193,10 @@ void RunLoop::step(const Segment& segment) {
   if (running_ && stopping) recordStop(found, current);
   previous_ = std::move(current);
   if (switch_ && running_) {
+    // a step of the size RK-Merson chose, not one cut short to land on the target
     if (switch_->getMethod() == IntegratorSwitch::Method::kExplicit &&
-        integrator_->getTime() < segment.end - kTimeTolerance) {
-      last_explicit_step_ = integrator_->getPreviousStepSizeTaken();  // not cut short by the end
+        integrator_->getTime() < target - kTimeTolerance) {
+      last_explicit_step_ = integrator_->getPreviousStepSizeTaken();
     }
     considerSwitch(segment);
   }
