@@ -99,7 +99,28 @@ TEST(IntegratorSwitch, StaysExplicitWhenALoadVariesWithTimeOrTheNextEventIsNear)
   IntegratorSwitch near;
   StepFeed short_segment;
   short_segment.end = 200.0;  // fewer than kMinSpanSteps steps of 3 s from the start
-  EXPECT_EQ(short_segment.take(near, 40, 3.0, 4, 4), Method::kExplicit);
+  // step by step: an implicit stretch would soon return over its budget
+  for (int i = 1; i <= 40; ++i) {
+    EXPECT_EQ(short_segment.take(near, 1, 3.0, 4, i % 4 == 0 ? 1 : 0), Method::kExplicit) << i;
+  }
+}
+
+TEST(IntegratorSwitch, CountsOnlyTheFailuresWithinTheWindowsSpan) {
+  // a failed attempt before the window's first step, and kMinFailures - 1 within: no
+  // symptom; one more within: the switch
+  IntegratorSwitch choice;
+  StepFeed feed;
+  EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 1), Method::kExplicit);
+  EXPECT_EQ(feed.take(choice, 4, 3.0, 4), Method::kExplicit);
+  for (int i = 0; i < IntegratorSwitch::kMinFailures - 1; ++i) {
+    EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 1), Method::kExplicit);
+  }
+  EXPECT_EQ(
+      feed.take(choice, IntegratorSwitch::kWindow - 1 - 4 - (IntegratorSwitch::kMinFailures - 1),
+                3.0, 4),
+      Method::kExplicit);
+  EXPECT_EQ(feed.diagnoses, 0);
+  EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 1), Method::kImplicit);
 }
 
 TEST(IntegratorSwitch, ReturnsToExplicitPastItsBudgetAndTriesAgainOnlyAfterARestart) {
@@ -221,6 +242,34 @@ TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibr
   const testing::Attitude exact = testing::boxEquilibrium(box, items);
   EXPECT_NEAR(automatic.rows.back().eta[kRoll], exact.roll, 1e-5);
   EXPECT_NEAR(automatic.rows.back().eta[kPitch], exact.pitch, 1e-5);
+}
+
+TEST(IntegratorSwitch, HandsTheStateOverAtTheSwitch) {
+  // the settling barge drifting ahead at u0 with no surge damping: no load has a component
+  // along x_W but the damping's z_B force tilted by the trim (< 1e-3 of it), so G keeps
+  // x_G = u0 t, which either method integrates exactly, and Bo follows within
+  // |pitch| * KG < 2e-3 rad * 8 m (the trim after a 50 t item at 30 m: 9e-4 rad, at most
+  // twice that while it swings). A method started from a stale or zeroed state at a switch
+  // would lose metres.
+  const testing::BoxBarge box;
+  const double kg = box.D + 2.59 / 2;
+  VesselModel model = settlingBarge(box, {{5e4, Vector3(30, 5, kg)}, {5e4, Vector3(-10, -2, kg)}});
+  model.damping.linear[kSurge] = 0.0;
+  const double u0 = 0.01;  // m/s
+  SimulationOptions options;
+  options.initial_pose = box.equilibrium();
+  options.initial_nu[kSurge] = u0;
+  options.duration = 1800.0;
+  options.output_interval = 10.0;
+  options.integrator = "auto";
+  ShipSystem ship(model);
+  const SimulationResult automatic = simulate(ship, options);
+  ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
+  ASSERT_EQ(automatic.rows.size(), 181u);
+  EXPECT_EQ(automatic.integrator_switches, 3);
+  for (const OutputRow& row : automatic.rows) {
+    ASSERT_NEAR(row.eta[kSurge], u0 * row.time, 2e-3 * 8.0) << row.time;
+  }
 }
 
 TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
