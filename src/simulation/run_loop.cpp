@@ -148,7 +148,13 @@ void RunLoop::startIntegrator(const SimTK::State& state) {
   integrator_ = switch_ ? makeIntegrator(switch_->getMethod(), ship_.getSystem())
                         : makeIntegrator(options_.integrator, ship_.getSystem());
   integrator_->setAccuracy(options_.accuracy);
-  integrator_->setFinalTime(options_.duration);
+  // without interpolation every step ends on its target, the last at the duration, so no
+  // final time is needed; CPodes must not have one: it keeps the previous target as its stop
+  // time and, at the final time, ends the run one target early (Simbody 3.7
+  // CPodesIntegratorRep::stepTo resets its "fake tstop" only below the final time)
+  const bool cpodes = switch_ ? switch_->getMethod() == IntegratorSwitch::Method::kImplicit
+                              : options_.integrator == "cpodes";
+  if (dense_ || !cpodes) integrator_->setFinalTime(options_.duration);
   // the integrator returns after every internal step, where the stops and the extremes are
   // checked
   integrator_->setReturnEveryInternalStep(true);

@@ -272,6 +272,35 @@ TEST(IntegratorSwitch, HandsTheStateOverAtTheSwitch) {
   }
 }
 
+TEST(IntegratorSwitch, RecordEnergyRunsReachTheEndWithEitherMethod) {
+  // record_energy: no interpolation, every step ends on an output time. CPodes, implicit to
+  // the last row, must not end the run one row early; the barge ends at the exact
+  // equilibrium as in the dense run
+  const testing::BoxBarge box;
+  const double kg = box.D + 2.59 / 2;
+  const std::vector<testing::Weight> items = {{5e4, Vector3(30, 5, kg)},
+                                              {5e4, Vector3(-10, -2, kg)}};
+  const testing::Attitude exact = testing::boxEquilibrium(box, items);
+  for (const std::string& integrator : std::vector<std::string>{"auto", "cpodes"}) {
+    ShipSystem ship(settlingBarge(box, items));
+    SimulationOptions options;
+    options.initial_pose = box.equilibrium();
+    options.duration = 1800.0;
+    options.output_interval = 60.0;
+    options.integrator = integrator;
+    options.record_energy = true;
+    const SimulationResult run = simulate(ship, options);
+    EXPECT_EQ(run.stop_reason, StopReason::kCompleted) << integrator << ": " << run.stop_message;
+    ASSERT_EQ(run.rows.size(), 31u) << integrator;
+    EXPECT_DOUBLE_EQ(run.rows.back().time, 1800.0) << integrator;
+    EXPECT_NEAR(run.rows.back().eta[kRoll], exact.roll, 1e-5) << integrator;
+    EXPECT_NEAR(run.rows.back().eta[kPitch], exact.pitch, 1e-5) << integrator;
+    if (integrator == "auto") {
+      EXPECT_EQ(run.integrator_switches, 3);
+    }
+  }
+}
+
 TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   // regular head waves on the lightly damped barge: the load reads the clock, so "auto" is
   // RK-Merson throughout, to the bit
