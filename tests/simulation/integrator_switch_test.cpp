@@ -16,6 +16,7 @@
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
 #include "tests/support/box_equilibrium.h"
+#include "tests/support/control_barge.h"
 
 namespace shipmotion {
 namespace {
@@ -321,6 +322,30 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   options.integrator = "auto";
   ShipSystem auto_ship(model);
   const SimulationResult automatic = simulate(auto_ship, options);
+  ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
+  EXPECT_EQ(automatic.integrator_switches, 0);
+  EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
+  ASSERT_EQ(automatic.rows.size(), explicit_only.rows.size());
+  for (size_t i = 0; i < automatic.rows.size(); ++i) {
+    ASSERT_EQ(automatic.rows[i].eta, explicit_only.rows[i].eta) << automatic.rows[i].time;
+  }
+}
+
+TEST(IntegratorSwitch, ControllersKeepRkMersonStepForStep) {
+  // a PI controller pumping ballast against the heel of a 100 t item placed at once 8 m to
+  // port, sampled every 100 s (the barge settles in between): its samples change the pump
+  // flows in place, which a multistep method's history would not see, so "auto" is
+  // RK-Merson throughout, to the bit
+  const std::string controller = control_barge::piController("heel", 2.0, 0.05, 0.5, "", 100.0);
+  const std::string cargo =
+      "cargo:\n"
+      "  - {name: heavy, mass: 100000.0, size: [6.0, 4.0, 3.0], centre_of_gravity: [0.0, 8.0, "
+      "11.5], load: {time: 10.0, duration: 0.0}}\n";
+  const std::string text = control_barge::bargeScenario("", controller, 600.0, 1.0, cargo);
+  const std::string automatic_text = std::string(text).replace(text.find("accuracy: 1e-8}"), 15,
+                                                               "accuracy: 1e-8, integrator: auto}");
+  const SimulationResult explicit_only = control_barge::run(text);
+  const SimulationResult automatic = control_barge::run(automatic_text);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 0);
   EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
