@@ -16,6 +16,7 @@
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
 #include "tests/support/box_equilibrium.h"
+#include "tests/support/control_barge.h"
 
 namespace shipmotion {
 namespace {
@@ -99,7 +100,28 @@ TEST(IntegratorSwitch, StaysExplicitWhenALoadVariesWithTimeOrTheNextEventIsNear)
   IntegratorSwitch near;
   StepFeed short_segment;
   short_segment.end = 200.0;  // fewer than kMinSpanSteps steps of 3 s from the start
-  EXPECT_EQ(short_segment.take(near, 40, 3.0, 4, 4), Method::kExplicit);
+  // step by step: an implicit stretch would soon return over its budget
+  for (int i = 1; i <= 40; ++i) {
+    EXPECT_EQ(short_segment.take(near, 1, 3.0, 4, i % 4 == 0 ? 1 : 0), Method::kExplicit) << i;
+  }
+}
+
+TEST(IntegratorSwitch, CountsOnlyTheFailuresWithinTheWindowsSpan) {
+  // a failed attempt before the window's first step, and kMinFailures - 1 within: no
+  // symptom; one more within: the switch
+  IntegratorSwitch choice;
+  StepFeed feed;
+  EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 1), Method::kExplicit);
+  EXPECT_EQ(feed.take(choice, 4, 3.0, 4), Method::kExplicit);
+  for (int i = 0; i < IntegratorSwitch::kMinFailures - 1; ++i) {
+    EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 1), Method::kExplicit);
+  }
+  EXPECT_EQ(
+      feed.take(choice, IntegratorSwitch::kWindow - 1 - 4 - (IntegratorSwitch::kMinFailures - 1),
+                3.0, 4),
+      Method::kExplicit);
+  EXPECT_EQ(feed.diagnoses, 0);
+  EXPECT_EQ(feed.take(choice, 1, 3.0, 4, 1), Method::kImplicit);
 }
 
 TEST(IntegratorSwitch, ReturnsToExplicitPastItsBudgetAndTriesAgainOnlyAfterARestart) {
@@ -225,6 +247,63 @@ TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibr
   EXPECT_NEAR(automatic.rows.back().eta[kPitch], exact.pitch, 1e-5);
 }
 
+TEST(IntegratorSwitch, HandsTheStateOverAtTheSwitch) {
+  // the settling barge drifting ahead at u0 with no surge damping: no load has a component
+  // along x_W but the damping's z_B force tilted by the trim (< 1e-3 of it), so G keeps
+  // x_G = u0 t, which either method integrates exactly, and Bo follows within
+  // |pitch| * KG < 2e-3 rad * 8 m (the trim after a 50 t item at 30 m: 9e-4 rad, at most
+  // twice that while it swings). A method started from a stale or zeroed state at a switch
+  // would lose metres.
+  const testing::BoxBarge box;
+  const double kg = box.D + 2.59 / 2;
+  VesselModel model = settlingBarge(box, {{5e4, Vector3(30, 5, kg)}, {5e4, Vector3(-10, -2, kg)}});
+  model.damping.linear[kSurge] = 0.0;
+  const double u0 = 0.01;  // m/s
+  SimulationOptions options;
+  options.initial_pose = box.equilibrium();
+  options.initial_nu[kSurge] = u0;
+  options.duration = 1800.0;
+  options.output_interval = 10.0;
+  options.integrator = "auto";
+  ShipSystem ship(model);
+  const SimulationResult automatic = simulate(ship, options);
+  ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
+  ASSERT_EQ(automatic.rows.size(), 181u);
+  EXPECT_EQ(automatic.integrator_switches, 3);
+  for (const OutputRow& row : automatic.rows) {
+    ASSERT_NEAR(row.eta[kSurge], u0 * row.time, 2e-3 * 8.0) << row.time;
+  }
+}
+
+TEST(IntegratorSwitch, RecordEnergyRunsReachTheEndWithEitherMethod) {
+  // record_energy: no interpolation, every step ends on an output time. CPodes, implicit to
+  // the last row, must not end the run one row early; the barge ends at the exact
+  // equilibrium as in the dense run
+  const testing::BoxBarge box;
+  const double kg = box.D + 2.59 / 2;
+  const std::vector<testing::Weight> items = {{5e4, Vector3(30, 5, kg)},
+                                              {5e4, Vector3(-10, -2, kg)}};
+  const testing::Attitude exact = testing::boxEquilibrium(box, items);
+  for (const std::string& integrator : std::vector<std::string>{"auto", "cpodes"}) {
+    ShipSystem ship(settlingBarge(box, items));
+    SimulationOptions options;
+    options.initial_pose = box.equilibrium();
+    options.duration = 1800.0;
+    options.output_interval = 60.0;
+    options.integrator = integrator;
+    options.record_energy = true;
+    const SimulationResult run = simulate(ship, options);
+    EXPECT_EQ(run.stop_reason, StopReason::kCompleted) << integrator << ": " << run.stop_message;
+    ASSERT_EQ(run.rows.size(), 31u) << integrator;
+    EXPECT_DOUBLE_EQ(run.rows.back().time, 1800.0) << integrator;
+    EXPECT_NEAR(run.rows.back().eta[kRoll], exact.roll, 1e-5) << integrator;
+    EXPECT_NEAR(run.rows.back().eta[kPitch], exact.pitch, 1e-5) << integrator;
+    if (integrator == "auto") {
+      EXPECT_EQ(run.integrator_switches, 3);
+    }
+  }
+}
+
 TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   // regular head waves on the lightly damped barge: the load reads the clock, so "auto" is
   // RK-Merson throughout, to the bit
@@ -245,6 +324,30 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   options.integrator = "auto";
   ShipSystem auto_ship(model);
   const SimulationResult automatic = simulate(auto_ship, options);
+  ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
+  EXPECT_EQ(automatic.integrator_switches, 0);
+  EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
+  ASSERT_EQ(automatic.rows.size(), explicit_only.rows.size());
+  for (size_t i = 0; i < automatic.rows.size(); ++i) {
+    ASSERT_EQ(automatic.rows[i].eta, explicit_only.rows[i].eta) << automatic.rows[i].time;
+  }
+}
+
+TEST(IntegratorSwitch, ControllersKeepRkMersonStepForStep) {
+  // a PI controller pumping ballast against the heel of a 100 t item placed at once 8 m to
+  // port, sampled every 100 s (the barge settles in between): its samples change the pump
+  // flows in place, which a multistep method's history would not see, so "auto" is
+  // RK-Merson throughout, to the bit
+  const std::string controller = control_barge::piController("heel", 2.0, 0.05, 0.5, "", 100.0);
+  const std::string cargo =
+      "cargo:\n"
+      "  - {name: heavy, mass: 100000.0, size: [6.0, 4.0, 3.0], centre_of_gravity: [0.0, 8.0, "
+      "11.5], load: {time: 10.0, duration: 0.0}}\n";
+  const std::string text = control_barge::bargeScenario("", controller, 600.0, 1.0, cargo);
+  const std::string automatic_text = std::string(text).replace(text.find("accuracy: 1e-8}"), 15,
+                                                               "accuracy: 1e-8, integrator: auto}");
+  const SimulationResult explicit_only = control_barge::run(text);
+  const SimulationResult automatic = control_barge::run(automatic_text);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 0);
   EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
