@@ -333,11 +333,11 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   }
 }
 
-TEST(IntegratorSwitch, ControllersKeepRkMersonStepForStep) {
+TEST(IntegratorSwitch, ControllersKeepRkMerson) {
   // a PI controller pumping ballast against the heel of a 100 t item placed at once 8 m to
   // port, sampled every 100 s (the barge settles in between): its samples change the pump
-  // flows in place, which a multistep method's history would not see, so "auto" is
-  // RK-Merson throughout, to the bit
+  // flows in place, which a multistep method's history would not see, so "auto" stays with
+  // RK-Merson (restarted at each event from its last step, hence not to the bit)
   const std::string controller = control_barge::piController("heel", 2.0, 0.05, 0.5, "", 100.0);
   const std::string cargo =
       "cargo:\n"
@@ -346,14 +346,19 @@ TEST(IntegratorSwitch, ControllersKeepRkMersonStepForStep) {
   const std::string text = control_barge::bargeScenario("", controller, 600.0, 1.0, cargo);
   const std::string automatic_text = std::string(text).replace(text.find("accuracy: 1e-8}"), 15,
                                                                "accuracy: 1e-8, integrator: auto}");
+  std::string reference_text = text;
+  reference_text.replace(text.find("accuracy: 1e-8}"), 15, "accuracy: 1e-10}");
+  const SimulationResult reference = control_barge::run(reference_text);
   const SimulationResult explicit_only = control_barge::run(text);
   const SimulationResult automatic = control_barge::run(automatic_text);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 0);
-  EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
   ASSERT_EQ(automatic.rows.size(), explicit_only.rows.size());
-  for (size_t i = 0; i < automatic.rows.size(); ++i) {
-    ASSERT_EQ(automatic.rows[i].eta, explicit_only.rows[i].eta) << automatic.rows[i].time;
+  ASSERT_EQ(reference.rows.size(), explicit_only.rows.size());
+  // as close to the tight reference as RK-Merson's own run (within twice its error)
+  for (int dof : {kHeave, kRoll, kPitch}) {
+    const double rk_error = largestDifference(explicit_only, reference, dof);
+    EXPECT_LE(largestDifference(automatic, reference, dof), 2 * rk_error + 1e-9) << dof;
   }
 }
 
