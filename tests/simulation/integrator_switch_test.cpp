@@ -196,14 +196,27 @@ VesselModel settlingBarge(const testing::BoxBarge& box, const std::vector<testin
   return model;
 }
 
-SimulationResult settle(const testing::BoxBarge& box, const std::vector<testing::Weight>& items,
-                        const std::string& integrator, double accuracy) {
-  ShipSystem ship(settlingBarge(box, items));
+// two 50 t containers on deck (their centres of gravity in B)
+std::vector<testing::Weight> twoContainers(const testing::BoxBarge& box) {
+  const double kg = box.D + 2.59 / 2;
+  return {{5e4, Vector3(30, 5, kg)}, {5e4, Vector3(-10, -2, kg)}};
+}
+
+// 1,800 s from the upright equilibrium without cargo
+SimulationOptions settleOptions(const testing::BoxBarge& box, const std::string& integrator,
+                                double output_interval) {
   SimulationOptions options;
   options.initial_pose = box.equilibrium();
   options.duration = 1800.0;
-  options.output_interval = 1.0;
+  options.output_interval = output_interval;
   options.integrator = integrator;
+  return options;
+}
+
+SimulationResult settle(const testing::BoxBarge& box, const std::string& integrator,
+                        double accuracy) {
+  ShipSystem ship(settlingBarge(box, twoContainers(box)));
+  SimulationOptions options = settleOptions(box, integrator, 1.0);
   options.accuracy = accuracy;
   return simulate(ship, options);
 }
@@ -218,12 +231,9 @@ double largestDifference(const SimulationResult& a, const SimulationResult& b, i
 
 TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibrium) {
   const testing::BoxBarge box;
-  const double kg = box.D + 2.59 / 2;
-  const std::vector<testing::Weight> items = {{5e4, Vector3(30, 5, kg)},
-                                              {5e4, Vector3(-10, -2, kg)}};
-  const SimulationResult reference = settle(box, items, "rk_merson", 1e-10);
-  const SimulationResult explicit_only = settle(box, items, "rk_merson", 1e-6);
-  const SimulationResult automatic = settle(box, items, "auto", 1e-6);
+  const SimulationResult reference = settle(box, "rk_merson", 1e-10);
+  const SimulationResult explicit_only = settle(box, "rk_merson", 1e-6);
+  const SimulationResult automatic = settle(box, "auto", 1e-6);
   for (const SimulationResult* run : {&reference, &explicit_only, &automatic}) {
     ASSERT_EQ(run->stop_reason, StopReason::kCompleted) << run->stop_message;
     ASSERT_EQ(run->rows.size(), 1801u);
@@ -242,7 +252,7 @@ TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibr
     EXPECT_LE(largestDifference(automatic, reference, dof), 2 * rk_error + 1e-7) << dof;
   }
   // at rest with both items: the exact floating equilibrium, to 10 x the accuracy
-  const testing::Attitude exact = testing::boxEquilibrium(box, items);
+  const testing::Attitude exact = testing::boxEquilibrium(box, twoContainers(box));
   EXPECT_NEAR(automatic.rows.back().eta[kRoll], exact.roll, 1e-5);
   EXPECT_NEAR(automatic.rows.back().eta[kPitch], exact.pitch, 1e-5);
 }
@@ -255,16 +265,11 @@ TEST(IntegratorSwitch, HandsTheStateOverAtTheSwitch) {
   // twice that while it swings). A method started from a stale or zeroed state at a switch
   // would lose metres.
   const testing::BoxBarge box;
-  const double kg = box.D + 2.59 / 2;
-  VesselModel model = settlingBarge(box, {{5e4, Vector3(30, 5, kg)}, {5e4, Vector3(-10, -2, kg)}});
+  VesselModel model = settlingBarge(box, twoContainers(box));
   model.damping.linear[kSurge] = 0.0;
   const double u0 = 0.01;  // m/s
-  SimulationOptions options;
-  options.initial_pose = box.equilibrium();
+  SimulationOptions options = settleOptions(box, "auto", 10.0);
   options.initial_nu[kSurge] = u0;
-  options.duration = 1800.0;
-  options.output_interval = 10.0;
-  options.integrator = "auto";
   ShipSystem ship(model);
   const SimulationResult automatic = simulate(ship, options);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
@@ -280,17 +285,10 @@ TEST(IntegratorSwitch, RecordEnergyRunsReachTheEndWithEitherMethod) {
   // the last row, must not end the run one row early; the barge ends at the exact
   // equilibrium as in the dense run
   const testing::BoxBarge box;
-  const double kg = box.D + 2.59 / 2;
-  const std::vector<testing::Weight> items = {{5e4, Vector3(30, 5, kg)},
-                                              {5e4, Vector3(-10, -2, kg)}};
-  const testing::Attitude exact = testing::boxEquilibrium(box, items);
+  const testing::Attitude exact = testing::boxEquilibrium(box, twoContainers(box));
   for (const std::string& integrator : std::vector<std::string>{"auto", "cpodes"}) {
-    ShipSystem ship(settlingBarge(box, items));
-    SimulationOptions options;
-    options.initial_pose = box.equilibrium();
-    options.duration = 1800.0;
-    options.output_interval = 60.0;
-    options.integrator = integrator;
+    ShipSystem ship(settlingBarge(box, twoContainers(box)));
+    SimulationOptions options = settleOptions(box, integrator, 60.0);
     options.record_energy = true;
     const SimulationResult run = simulate(ship, options);
     EXPECT_EQ(run.stop_reason, StopReason::kCompleted) << integrator << ": " << run.stop_message;
