@@ -1,5 +1,6 @@
 #include "forces/external_load.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -69,6 +70,12 @@ Vector3 PointLoad::calcForce(double time) const {
 Vector3 PointLoad::calcMoment(double time) const {
   return {valueOrZero(moment_[0], time), valueOrZero(moment_[1], time),
           valueOrZero(moment_[2], time)};
+}
+
+bool PointLoad::variesWithTime(double t0, double t1) const {
+  const auto varies = [&](const TimeFunctionPtr& f) { return f && !f->isConstantOn(t0, t1); };
+  return std::any_of(force_.begin(), force_.end(), varies) ||
+         std::any_of(moment_.begin(), moment_.end(), varies);
 }
 
 Vector6 PointLoad::calcLoad(const HullMotion& motion) const {

@@ -38,6 +38,9 @@ class AxisMomentLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return name_; }
+  bool variesWithTime(double t0, double t1) const override {
+    return !moment_->isConstantOn(t0, t1);
+  }
   Dof getAxis() const { return axis_; }
   const TimeFunction& getMoment() const { return *moment_; }
 
@@ -67,6 +70,7 @@ class PointLoad : public HullLoad {
 
   Vector6 calcLoad(const HullMotion& motion) const override;
   std::string name() const override { return name_; }
+  bool variesWithTime(double t0, double t1) const override;
   LoadFrame getFrame() const { return frame_; }
   const Vector3& getPoint() const { return p_BoP_; }
   // F(t) and M(t) in the load's own frame (N, N m).

@@ -39,6 +39,7 @@ class Constant final : public TimeFunction {
   double value(double) const override { return c_; }
   double integral(double t) const override { return c_ * t; }
   double secondIntegral(double t) const override { return 0.5 * c_ * t * t; }
+  bool isConstantOn(double, double) const override { return true; }
 
  private:
   double c_;
@@ -127,6 +128,18 @@ class PiecewiseLinear final : public TimeFunction {
 
   std::vector<double> breakpoints() const override { return breaks_; }
 
+  // the piece at t0 flat up to t1 (or t0 = t1), every knot up to t1 continuing it at the same
+  // value, flat unless it is at t1
+  bool isConstantOn(double t0, double t1) const override {
+    const long k = locate(t0);
+    if (k >= 0 && knots_[k].b != 0.0 && t1 > t0) return false;
+    const double f0 = value(t0);
+    for (size_t j = static_cast<size_t>(k + 1); j < knots_.size() && knots_[j].t <= t1; ++j) {
+      if (knots_[j].a != f0 || (knots_[j].b != 0.0 && knots_[j].t < t1)) return false;
+    }
+    return true;
+  }
+
   double before() const { return a_left_; }
   const std::vector<Piece>& knots() const { return knots_; }
 
@@ -206,6 +219,10 @@ class Sum final : public TimeFunction {
     all.erase(std::unique(all.begin(), all.end()), all.end());
     return all;
   }
+  bool isConstantOn(double t0, double t1) const override {
+    return std::all_of(terms_.begin(), terms_.end(),
+                       [&](const TimeFunctionPtr& f) { return f->isConstantOn(t0, t1); });
+  }
 
  private:
   std::vector<TimeFunctionPtr> terms_;
@@ -218,6 +235,7 @@ class Scaled final : public TimeFunction {
   double integral(double t) const override { return k_ * f_->integral(t); }
   double secondIntegral(double t) const override { return k_ * f_->secondIntegral(t); }
   std::vector<double> breakpoints() const override { return f_->breakpoints(); }
+  bool isConstantOn(double t0, double t1) const override { return f_->isConstantOn(t0, t1); }
 
   double factor() const { return k_; }
   const TimeFunction& inner() const { return *f_; }

@@ -28,6 +28,9 @@ class TimeFunction {
   // times of jumps or kinks (s), sorted and unique, for event scheduling and quadrature;
   // empty for smooth functions.
   virtual std::vector<double> breakpoints() const;
+  // true when f takes one value at every time in [t0, t1] (a constant, or a step or table
+  // before or after its changes); the safe default: false.
+  virtual bool isConstantOn(double /*t0*/, double /*t1*/) const { return false; }
 };
 
 using TimeFunctionPtr = std::shared_ptr<const TimeFunction>;

@@ -125,6 +125,30 @@ TEST(TimeFunction, RampClosedForm) {
   EXPECT_EQ(f->breakpoints(), (std::vector<double>{1.0, 4.0}));
 }
 
+TEST(TimeFunction, IsConstantOnAnIntervalWhereItTakesOneValue) {
+  // integrator "auto" reads this (HullLoad::variesWithTime)
+  EXPECT_TRUE(makeConstant(3.0)->isConstantOn(0.0, 1e6));
+  const TimeFunctionPtr step = makeStep(10.0, 2.0);  // 0 before 10 s, 2 from 10 s on
+  EXPECT_TRUE(step->isConstantOn(0.0, 9.9));
+  EXPECT_FALSE(step->isConstantOn(0.0, 10.0));  // takes 2 at t = 10
+  EXPECT_TRUE(step->isConstantOn(10.0, 1e6));
+  const TimeFunctionPtr ramp = makeRamp(5.0, 10.0, 1.0, 3.0);
+  EXPECT_TRUE(ramp->isConstantOn(0.0, 5.0));  // 1 at 5 s still
+  EXPECT_FALSE(ramp->isConstantOn(0.0, 5.1));
+  EXPECT_FALSE(ramp->isConstantOn(14.0, 20.0));
+  EXPECT_TRUE(ramp->isConstantOn(15.0, 1e6));
+  // a table that comes back to its value is not constant in between
+  const TimeFunctionPtr table = makeTable({{0.0, 1.0}, {10.0, 1.0}, {20.0, 4.0}, {30.0, 4.0}});
+  EXPECT_TRUE(table->isConstantOn(0.0, 10.0));
+  EXPECT_FALSE(table->isConstantOn(5.0, 25.0));
+  EXPECT_TRUE(table->isConstantOn(20.0, 1e6));
+  EXPECT_FALSE(makeSine(1.0, 10.0, 0.0, 0.0)->isConstantOn(0.0, 1.0));
+  EXPECT_TRUE(makeSum({makeConstant(1.0), step})->isConstantOn(10.0, 1e6));
+  EXPECT_FALSE(makeSum({makeConstant(1.0), step})->isConstantOn(0.0, 1e6));
+  EXPECT_TRUE(makeScaled(-2.0, step)->isConstantOn(10.0, 1e6));
+  EXPECT_FALSE(makeScaled(-2.0, ramp)->isConstantOn(0.0, 1e6));
+}
+
 TEST(TimeFunction, RampOfZeroDurationIsStep) {
   const auto ramp = makeRamp(2.0, 0.0, 1.0, 5.0);
   const auto step = makeStep(2.0, 5.0, 1.0);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/external_load.h"
 #include "forces/wave_load.h"
 #include "src/simulation/ship_system.h"
 #include "tests/support/box_barge.h"
@@ -81,6 +82,20 @@ TEST(VesselForce, VariesWithTimeOnlyThroughALoadThatReadsTheClock) {
   model.loads.back() = std::make_shared<RecordingLoad>("unknown", log);
   const ShipSystem unknown(model);
   EXPECT_TRUE(unknown.getVesselForce().variesWithTime(130.0, 1e4));
+}
+
+TEST(VesselForce, ExternalLoadsVaryWithTimeOnlyWhereTheirFunctionsDo) {
+  const TimeFunctionPtr step = makeStep(10.0, 1e6);
+  EXPECT_TRUE(makeHeelingMoment(step)->variesWithTime(0.0, 20.0));
+  EXPECT_FALSE(makeHeelingMoment(step)->variesWithTime(10.0, 1e4));
+  // a tug's constant push at the bow and a moment that steps on (a null component is zero)
+  const PointLoad tug("tug", LoadFrame::kWorld, Vector3(50, 0, 5),
+                      {makeConstant(1e5), nullptr, nullptr}, {nullptr, nullptr, step});
+  EXPECT_TRUE(tug.variesWithTime(0.0, 20.0));
+  EXPECT_FALSE(tug.variesWithTime(10.0, 1e4));
+  const PointLoad swell("swell", LoadFrame::kBody, Vector3(0, 0, 0),
+                        {nullptr, makeSine(1e5, 9.0, 0.0, 0.0), nullptr});
+  EXPECT_TRUE(swell.variesWithTime(10.0, 1e4));
 }
 
 }  // namespace

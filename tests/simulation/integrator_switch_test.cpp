@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/external_load.h"
 #include "forces/wave_load.h"
 #include "src/simulation/simulator.h"
 #include "tests/support/box_barge.h"
@@ -278,6 +279,35 @@ TEST(IntegratorSwitch, HandsTheStateOverAtTheSwitch) {
   for (const OutputRow& row : automatic.rows) {
     ASSERT_NEAR(row.eta[kSurge], u0 * row.time, 2e-3 * 8.0) << row.time;
   }
+}
+
+TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSidedHeel) {
+  // a heeling moment stepped on at 10 s and held: a clock-reading load that is constant from
+  // then on (TimeFunction::isConstantOn), so the barge may settle with BDF2 at the heel of
+  // Delta g sin(phi) (GM + BM tan^2(phi) / 2) = M (PHYSICS.md 4)
+  const testing::BoxBarge box;
+  const double moment = 2e6;  // N m
+  VesselModel model = settlingBarge(box, {});
+  model.loads.push_back(makeHeelingMoment(makeStep(10.0, moment)));
+  SimulationOptions options = settleOptions(box, "rk_merson", 10.0);
+  ShipSystem explicit_ship(model);
+  const SimulationResult explicit_only = simulate(explicit_ship, options);
+  options.integrator = "auto";
+  ShipSystem auto_ship(model);
+  const SimulationResult automatic = simulate(auto_ship, options);
+  ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
+  EXPECT_EQ(automatic.integrator_switches, 1);
+  EXPECT_LT(automatic.force_evaluations, 0.7 * explicit_only.force_evaluations);
+  const double weight = box.mass() * box.g;
+  double phi = moment / (weight * box.GM_T());
+  for (int i = 0; i < 50; ++i) {
+    const double t = std::tan(phi);
+    const double gz = std::sin(phi) * (box.GM_T() + 0.5 * box.BM_T() * t * t);
+    const double dgz = std::cos(phi) * (box.GM_T() + 0.5 * box.BM_T() * t * t) +
+                       std::sin(phi) * box.BM_T() * t / (std::cos(phi) * std::cos(phi));
+    phi -= (weight * gz - moment) / (weight * dgz);
+  }
+  EXPECT_NEAR(automatic.rows.back().eta[kRoll], phi, 1e-5);
 }
 
 TEST(IntegratorSwitch, RecordEnergyRunsReachTheEndWithEitherMethod) {
