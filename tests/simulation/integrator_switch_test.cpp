@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "forces/external_load.h"
@@ -222,6 +223,16 @@ SimulationResult settle(const testing::BoxBarge& box, const std::string& integra
   return simulate(ship, options);
 }
 
+// the same model run with options' integrator and with "auto", each on a ship of its own
+std::pair<SimulationResult, SimulationResult> runBoth(const VesselModel& model,
+                                                      SimulationOptions options) {
+  ShipSystem explicit_ship(model);
+  SimulationResult explicit_only = simulate(explicit_ship, options);
+  options.integrator = "auto";
+  ShipSystem auto_ship(model);
+  return {std::move(explicit_only), simulate(auto_ship, options)};
+}
+
 double largestDifference(const SimulationResult& a, const SimulationResult& b, int dof) {
   double largest = 0.0;
   for (size_t i = 0; i < std::min(a.rows.size(), b.rows.size()); ++i) {
@@ -289,12 +300,7 @@ TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSide
   const double moment = 2e6;  // N m
   VesselModel model = settlingBarge(box, {});
   model.loads.push_back(makeHeelingMoment(makeStep(10.0, moment)));
-  SimulationOptions options = settleOptions(box, "rk_merson", 10.0);
-  ShipSystem explicit_ship(model);
-  const SimulationResult explicit_only = simulate(explicit_ship, options);
-  options.integrator = "auto";
-  ShipSystem auto_ship(model);
-  const SimulationResult automatic = simulate(auto_ship, options);
+  const auto [explicit_only, automatic] = runBoth(model, settleOptions(box, "rk_merson", 10.0));
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 1);
   EXPECT_LT(automatic.force_evaluations, 0.7 * explicit_only.force_evaluations);
@@ -347,11 +353,7 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   options.initial_pose = box.equilibrium();
   options.duration = 600.0;
   options.output_interval = 1.0;
-  ShipSystem explicit_ship(model);
-  const SimulationResult explicit_only = simulate(explicit_ship, options);
-  options.integrator = "auto";
-  ShipSystem auto_ship(model);
-  const SimulationResult automatic = simulate(auto_ship, options);
+  const auto [explicit_only, automatic] = runBoth(model, options);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 0);
   EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
