@@ -17,13 +17,19 @@ Vector6 verticalForceAt(double up, const Vector3& p_B, const Matrix3& R_WB) {
 }  // namespace
 
 CargoLoad::CargoLoad(std::shared_ptr<const CargoPlan> plan, double gravity)
-    : plan_(std::move(plan)), gravity_(gravity), folded_water_(plan_->getTanks().size()) {}
+    : plan_(std::move(plan)),
+      gravity_(gravity),
+      folded_water_(plan_->getTanks().size()),
+      items_in_slots_(plan_->getItems().size(), false) {}
 
 Vector6 CargoLoad::calcLoad(const HullMotion& motion) const {
   Vector6 tau = Vector6::Zero();
   const double t = motion.time;
-  for (const auto& item : plan_->getItems()) {
-    if (!CargoPlan::isAttached(item, t)) continue;
+  const std::vector<CargoItem>& items = plan_->getItems();
+  for (size_t i = 0; i < items.size(); ++i) {
+    const CargoItem& item = items[i];
+    // an item leaving at t is still in its slot, the crane holding all of it (s(t) = 0)
+    if (!items_in_slots_[i]) continue;
     const double hoist =
         (1.0 - CargoPlan::supportedFraction(item, t)) * item.properties.mass * gravity_;
     if (hoist == 0.0) continue;

@@ -1,7 +1,11 @@
 // The loads of the cargo plan on the hull that the rigid slots do not carry:
 // - the hoist during a crane hand-over: an upward force (1 - s(t)) m g at the item's centre
-//   of gravity, s the share the hull supports (CargoPlan::supportedFraction); for a ship's
-//   crane the reaction, the same force downward, acts at the hook on the hull;
+//   of gravity, s the share the hull supports (CargoPlan::supportedFraction), on the items
+//   the slots carry; for a ship's crane the reaction, the same force downward, acts at the
+//   hook on the hull. Which items the slots carry is set at each fold, not read from the
+//   plan at t: at an event's time the integrator still steps on the bodies of before it
+//   (an item due then is not in its slot yet, and its hoist would hold up nothing), and the
+//   loads there must be those of the limit from before;
 // - ballast water between folds: the slots carry the water folded at the last fold; this
 //   load adds the weight of the water now, at its centroid now, minus that folded weight,
 //   so the statics are exact at every instant (PHYSICS.md section 2; issue 4).
@@ -26,11 +30,14 @@ class CargoLoad : public HullLoad {
 
   // the water each tank's slot carries from now on (mass properties in B).
   void setFoldedWater(std::vector<MassProperties> folded) { folded_water_ = std::move(folded); }
+  // whether each item's slot carries it from now on (in the plan's order)
+  void setItemsInSlots(std::vector<bool> in_slots) { items_in_slots_ = std::move(in_slots); }
 
  private:
   std::shared_ptr<const CargoPlan> plan_;
   double gravity_;
   std::vector<MassProperties> folded_water_;
+  std::vector<bool> items_in_slots_;
 };
 
 }  // namespace shipmotion

@@ -159,15 +159,18 @@ ShipSystem::ShipSystem(const VesselModel& model)
 
 void ShipSystem::setSlotMasses(double t) {
   const CargoPlan& plan = *model_.cargo;
+  std::vector<bool> items_in_slots(item_slots_.size());
   for (size_t i = 0; i < item_slots_.size(); ++i) {
     const CargoItem& item = plan.getItems()[i];
     MassProperties in_slot;  // about the slot frame at the item's G
-    if (CargoPlan::isAttached(item, t)) {
+    items_in_slots[i] = CargoPlan::isAttached(item, t);
+    if (items_in_slots[i]) {
       in_slot.mass = item.properties.mass;
       in_slot.I_G_B = item.properties.I_G_B;
     }
     item_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
   }
+  cargo_load_->setItemsInSlots(std::move(items_in_slots));
   std::vector<MassProperties> folded(tank_slots_.size());
   for (size_t i = 0; i < tank_slots_.size(); ++i) {
     const int tank = static_cast<int>(i);

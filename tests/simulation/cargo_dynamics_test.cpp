@@ -359,6 +359,41 @@ TEST(CargoDynamics, AttachingAndDetachingCreatesNoHorizontalDrift) {
   }
 }
 
+TEST(CargoDynamics, AtAnEventTheLoadsAreThoseOfTheBodiesBeforeIt) {
+  // a step that ends at an event is taken on the bodies of before it, the event applied
+  // after it: the accelerations there are the limit from before. Before, the hoist of an
+  // item due then held up an item not yet in its slot (its weight m g acting upward alone,
+  // a heave acceleration of m g / (M + A33) = 0.024 m/s^2 here), and the error test
+  // failed on every step ending there until the steps were a millisecond long.
+  const BoxBarge box;
+  CargoItem shore = deckItem("shore", 5e4, Vector3(-30, 5, 11.3), 3.0, 2.0);
+  shore.unload = HandOver{8.0, 2.0};  // leaves at 10 s
+  CargoItem ship_crane = deckItem("ship", 4e4, Vector3(20, -4, 11.3), 4.0, 2.0);
+  ship_crane.crane = CargoItem::Crane::kShip;
+  ship_crane.p_B_hook = Vector3(10, -9, 12.0);
+  ShipSystem ship(dampedBarge(
+      box,
+      std::make_shared<CargoPlan>(std::vector<CargoItem>{shore, ship_crane},
+                                  std::vector<BallastTank>{}, std::vector<BallastTransfer>{})));
+  const auto accelerations = [&](SimTK::State state, double t) {
+    state.setTime(t);
+    ship.getSystem().realize(state, SimTK::Stage::Acceleration);
+    return state.getUDot();
+  };
+  const double scale = 5e4 * box.g / box.mass();  // m/s^2, the item's weight on the hull
+  for (const double t_event : {3.0, 4.0, 10.0}) {
+    SimTK::State state =
+        ship.makeState(box.equilibrium(), (Vector6() << 0.1, 0, 0.02, 0.01, 0.004, 0).finished());
+    state.setTime(t_event - 0.5);
+    const SimTK::State before = ship.applyCargoPlan(state);  // the bodies up to the event
+    const SimTK::Vector left = accelerations(before, t_event - 1e-9);
+    const SimTK::Vector at = accelerations(before, t_event);
+    for (int i = 0; i < left.size(); ++i) {
+      EXPECT_NEAR(at[i], left[i], 1e-9 * scale) << "t = " << t_event << ", u " << i;
+    }
+  }
+}
+
 TEST(CargoDynamics, ASecondRunOnTheSameShipStartsFromTheCargoPlanAtTimeZero) {
   // the slots are reset to the plan at t = 0: a repeated run is the same run
   const BoxBarge box;
