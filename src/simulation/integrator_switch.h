@@ -1,16 +1,16 @@
-// Integrator "auto": Simbody's RK-Merson while the vessel moves, CPodes BDF of order at most
-// 2 while RK-Merson is held back by its stability limit.
+// Integrator "auto": Simbody's RK-Merson while the vessel moves, the linearly implicit
+// Rosenbrock method ROS2 (rosenbrock_stepper.h) while RK-Merson is held back by its
+// stability limit.
 //
 // An explicit Runge-Kutta step is stable only while h lambda lies in the method's stability
 // region, however small the motion: for RK-Merson |h omega| < 3.46 on the imaginary axis.
 // The box barge of bench/loading_1h.yaml pitches at 1.13 rad/s, so at rest its steps stay
 // near 3 s and one in six that it tries beyond fails the error test: the last 2,700 s of the
-// hour, with the barge at rest, cost 4,500 of the run's 7,140 evaluations. BDF of order 1
-// and 2 is A-stable, and on the quiet vessel its steps grow to minutes. Higher orders are
-// not (BDF3-5 hold at 0.6 s on these lightly damped modes, measured), hence the limit;
-// order 2 on a moving vessel needs steps of hundredths of a second at accuracy 1e-6, hence
-// the switch. Both integrators hold the local error to the same accuracy, so the choice is
-// one of cost, never of accuracy.
+// hour, with the barge at rest, cost 4,500 of the run's 7,140 evaluations. ROS2 is L-stable,
+// and on the quiet vessel its steps grow to minutes; on a moving vessel, second order needs
+// far shorter steps than RK-Merson's fourth at accuracy 1e-6, hence the switch. Both hold
+// the local error to the same accuracy, in the same norm, so the choice is one of cost,
+// never of accuracy.
 //
 // The rules (Shampine's stiffness detection for explicit methods, applied after every
 // accepted step):
@@ -19,21 +19,22 @@
 //   other with at least kMinFailures failed attempts among them, then the diagnosis, the
 //   window's mean step times the spectral radius of the Jacobian (estimateSpectralRadius,
 //   a few evaluations) at least kNearLimit of the boundary; with at least kMinSpanSteps
-//   such steps left before the next event (the implicit start must pay for itself) and no
-//   load varying with time alone until then (HullLoad::variesWithTime: waves keep a vessel
-//   moving). A diagnosis that finds the accuracy limit waits twice as many steps as the
-//   last before the next one.
+//   such steps left before the next event (the implicit start, a Jacobian and a few growing
+//   steps, must pay for itself) and no load varying with time alone until then
+//   (HullLoad::variesWithTime: waves keep a vessel moving, and ROS2 here has no df/dt
+//   term). A diagnosis that finds the accuracy limit waits twice as many steps as the last
+//   before the next one.
 // - implicit back to explicit, for the rest of the segment, when the implicit steps have
 //   cost more than the explicit ones would have at their rate over the window, plus
 //   kBudgetShare of what the explicit ones would cost up to the next event (the implicit
 //   method first resolves the remnant of the explicit one's stability cycle at small
 //   steps);
 // - an event restart starts explicit (an event sets the vessel moving), with the last
-//   full-size RK-Merson step as its first (RunLoop::restartAt).
+//   full-size RK-Merson step as its first (RunLoop::restartAt); the implicit start tries
+//   that step too.
 // A trial thus costs at most kBudgetShare of the segment's explicit cost, plus the
-// diagnoses (kRadiusIterations each, ever rarer). Measured: bench/loading_1h.yaml 7,140 ->
-// 2,682 evaluations, an hour of roll decay 6,390 -> 1,573, the two settling spells of
-// integrator_switch_test.cpp 5,130 -> 3,234.
+// diagnoses (kRadiusIterations each, ever rarer). Measured (bench/simulation_bench):
+// bench/loading_1h.yaml 7,192 -> 2,382 evaluations, an hour of roll decay 6,558 -> 1,424.
 #pragma once
 
 #include <deque>
@@ -47,12 +48,16 @@ class IntegratorSwitch {
  public:
   enum class Method { kExplicit, kImplicit };
 
-  static constexpr int kWindow = 16;               // accepted steps
-  static constexpr double kPlateau = 1.5;          // max / min step size in the window
+  static constexpr int kWindow = 16;  // accepted steps
+  // max / min step size in the window: at the limit RK-Merson's accepted steps swing
+  // between 2.3 and 4.2 s on the bench barge, one failed attempt in three
+  static constexpr double kPlateau = 2.5;
   static constexpr int kMinFailures = 3;           // failed attempts within the window
   static constexpr double kStabilityLimit = 3.46;  // RK-Merson's |h omega| on the imaginary axis
   static constexpr double kNearLimit = 0.6;        // h rho / kStabilityLimit at the limit
-  static constexpr double kMinSpanSteps = 100;     // window-mean steps left before the event
+  // window-mean steps left before the event: the implicit start costs a Jacobian (13
+  // realizations for a hull alone) and a few steps, what RK-Merson spends on 5-8 steps
+  static constexpr double kMinSpanSteps = 30;
   static constexpr double kBudgetShare = 0.25;
   static constexpr int kRadiusIterations = 12;  // realizations of a diagnosis
 

@@ -21,17 +21,6 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
   return nullptr;
 }
 
-// integrator "auto"'s two methods (integrator_switch.h)
-std::unique_ptr<SimTK::Integrator> makeIntegrator(IntegratorSwitch::Method method,
-                                                  const SimTK::MultibodySystem& system) {
-  if (method == IntegratorSwitch::Method::kExplicit) {
-    return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
-  }
-  auto bdf = std::make_unique<SimTK::CPodesIntegrator>(system);
-  bdf->setOrderLimit(2);  // A-stable
-  return bdf;
-}
-
 // one line from a (multi-line) Simbody message
 std::string oneLine(const std::string& text) {
   std::string line;
@@ -115,14 +104,14 @@ SimulationResult RunLoop::run() {
 // controllers' first sample there, and its row
 void RunLoop::start() {
   result_.event_times = collectEventTimes(model_, options_);
-  SimTK::State state = makeStartState();
-  if (options_.pause) pauseAt(state);
-  if (sampler_) sampler_->sample(state);
-  startIntegrator(state);
+  SimTK::State start_state = makeStartState();
+  if (options_.pause) pauseAt(start_state);
+  if (sampler_) sampler_->sample(start_state);
+  startIntegrator(start_state);
   // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
   result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
-  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
-  const OutputRow row = row_maker_.make(currentMotion(), &integrator_->getState());
+  previous_ = makeKnot(ship_.getSystem(), state());
+  const OutputRow row = row_maker_.make(currentMotion(), &state());
   pushRow(row);
   const StepStop found = step_check_.checkStart(previous_);
   if (found.reason != StopReason::kCompleted) stop(found.reason, found.message);
@@ -145,15 +134,20 @@ SimTK::State RunLoop::makeStartState() {
 }
 
 void RunLoop::startIntegrator(const SimTK::State& state, double initial_step) {
-  integrator_ = switch_ ? makeIntegrator(switch_->getMethod(), ship_.getSystem())
-                        : makeIntegrator(options_.integrator, ship_.getSystem());
+  implicit_.reset();
+  if (switch_ && switch_->getMethod() == IntegratorSwitch::Method::kImplicit) {
+    implicit_ = std::make_unique<RosenbrockStepper>(ship_.getSystem(), options_.accuracy);
+    implicit_->initialize(state, initial_step);
+    return;
+  }
+  // "auto"'s explicit method is RK-Merson
+  integrator_ = makeIntegrator(switch_ ? "rk_merson" : options_.integrator, ship_.getSystem());
   integrator_->setAccuracy(options_.accuracy);
   // without interpolation every step ends on its target, the last at the duration, so no
   // final time is needed; CPodes must not have one: it keeps the previous target as its stop
   // time and, at the final time, ends the run one target early (Simbody 3.7
   // CPodesIntegratorRep::stepTo resets its "fake tstop" only below the final time)
-  const bool cpodes = switch_ ? switch_->getMethod() == IntegratorSwitch::Method::kImplicit
-                              : options_.integrator == "cpodes";
+  const bool cpodes = !switch_ && options_.integrator == "cpodes";
   if (dense_ || !cpodes) integrator_->setFinalTime(options_.duration);
   // the integrator returns after every internal step, where the stops and the extremes are
   // checked
@@ -167,22 +161,23 @@ RunLoop::Segment RunLoop::nextSegment() const {
   Segment segment;
   segment.t_cargo =
       next_event_ < result_.event_times.size() ? result_.event_times[next_event_] : SimTK::Infinity;
-  segment.t_control =
-      control_ ? control_->getNextEventTime(integrator_->getTime()) : SimTK::Infinity;
+  segment.t_control = control_ ? control_->getNextEventTime(state().getTime()) : SimTK::Infinity;
   segment.t_event = std::min({segment.t_cargo, segment.t_control, next_pause_});
   segment.end = std::min(segment.t_event, options_.duration);
   return segment;
 }
 
 void RunLoop::integrate(const Segment& segment) {
-  while (running_ && integrator_->getTime() < segment.end - kTimeTolerance) step(segment);
+  while (running_ && state().getTime() < segment.end - kTimeTolerance) step(segment);
 }
 
 // one integrator step: its stops, then the rows due within it
 void RunLoop::step(const Segment& segment) {
   const double target = dense_ ? segment.end : std::min(outputTime(next_output_), segment.end);
-  if (integrator_->stepTo(target, segment.t_event) == SimTK::Integrator::EndOfSimulation &&
-      integrator_->getTime() < segment.end - kTimeTolerance) {
+  if (implicit_) {
+    implicit_->step(target);
+  } else if (integrator_->stepTo(target, segment.t_event) == SimTK::Integrator::EndOfSimulation &&
+             integrator_->getTime() < segment.end - kTimeTolerance) {
     std::ostringstream out;
     out << "the integrator ended the simulation early at t = " << integrator_->getTime() << " s";
     stop(StopReason::kIntegratorFailure, out.str());
@@ -191,8 +186,8 @@ void RunLoop::step(const Segment& segment) {
   // an integrator that recovers from a throwing force element (cpodes retries with ever
   // smaller steps) must not hide the bug
   if (ship_.getForceFailure().failed) throw InternalError(internalErrorMessage(ship_, ""));
-  Knot current = makeKnot(ship_.getSystem(), integrator_->getState());
-  const long steps = result_.steps + integrator_->getNumStepsTaken();
+  Knot current = makeKnot(ship_.getSystem(), state());
+  const long steps = result_.steps + stepsTaken();
   const StepStop found = step_check_.check(previous_, current, steps, &result_.extremes);
   const bool stopping = found.reason != StopReason::kCompleted;
   emitRowsBefore(current, stopping ? found.rows_until : segment.end);
@@ -200,8 +195,7 @@ void RunLoop::step(const Segment& segment) {
   previous_ = std::move(current);
   if (switch_ && running_) {
     // a step of the size RK-Merson chose, not one cut short to land on the target
-    if (switch_->getMethod() == IntegratorSwitch::Method::kExplicit &&
-        integrator_->getTime() < target - kTimeTolerance) {
+    if (!implicit_ && integrator_->getTime() < target - kTimeTolerance) {
       last_explicit_step_ = integrator_->getPreviousStepSizeTaken();
     }
     considerSwitch(segment);
@@ -211,23 +205,22 @@ void RunLoop::step(const Segment& segment) {
 // integrator "auto": the other method from here when the switch says so
 void RunLoop::considerSwitch(const Segment& segment) {
   const IntegratorSwitch::Method before = switch_->getMethod();
-  const double t = integrator_->getTime();
+  const double t = state().getTime();
   const bool steady =
       !control_ && !model_.lifts && !ship_.getVesselForce().variesWithTime(t, segment.end);
   const auto spectral_radius = [this] {
     result_.force_evaluations += IntegratorSwitch::kRadiusIterations;
-    return estimateSpectralRadius(ship_.getSystem(), integrator_->getState(),
-                                  IntegratorSwitch::kRadiusIterations);
+    return estimateSpectralRadius(ship_.getSystem(), state(), IntegratorSwitch::kRadiusIterations);
   };
   const IntegratorSwitch::Method after = switch_->afterStep(
-      {t, integrator_->getPreviousStepSizeTaken(), integrator_->getNumErrorTestFailures(),
-       integrator_->getNumRealizations(), segment.end - t, steady},
+      {t, previousStepSize(), errorTestFailures(), realizations(), segment.end - t, steady},
       spectral_radius);
   if (after == before) return;
   takeStatistics();
-  startIntegrator(ship_.carryState(integrator_->getState()));
+  // either method starts with the step RK-Merson last reached
+  startIntegrator(ship_.carryState(state()), last_explicit_step_);
   ++result_.integrator_switches;
-  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
+  previous_ = makeKnot(ship_.getSystem(), state());
 }
 
 // the event at the segment's end, applied before the row at its time is taken
@@ -240,13 +233,14 @@ void RunLoop::applyEvent(const Segment& segment) {
   const bool sampling = sampler_ && (cargo || segment.t_control <= t_event + kTimeTolerance);
   // only discrete variables change at a sample or a pause (a pump's water is continuous in
   // time): the integrator goes on in place (control_sampling.h)
-  if (!refold && std::abs(integrator_->getAdvancedTime() - t_event) <= kTimeTolerance) {
+  if (!refold && !implicit_ &&
+      std::abs(integrator_->getAdvancedTime() - t_event) <= kTimeTolerance) {
     if (pausing && !pauseAt(integrator_->updAdvancedState())) return;
     if (sampling) sampler_->sampleInPlace(*integrator_);
   } else if (!restartAt(t_event, refold, pausing, sampling)) {
     return;
   }
-  previous_ = makeKnot(ship_.getSystem(), integrator_->getState());
+  previous_ = makeKnot(ship_.getSystem(), state());
   if (cargo) ++next_event_;
 }
 
@@ -257,7 +251,7 @@ bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling
   // taking them, so that each restart adds only its own segment's
   takeStatistics();
   integrator_->resetAllStatistics();
-  SimTK::State at_event = integrator_->getState();
+  SimTK::State at_event = state();
   // the integrator may return a hair before the event, within kTimeTolerance of the
   // segment's end (9.7e-10 s at accuracy 1e-11): the event happens at its own time, where
   // the plan is read (an item due then would otherwise stay off the hull's bodies until the
@@ -295,7 +289,7 @@ void RunLoop::emitRowsBefore(const Knot& current, double limit) {
     const double t = outputTime(next_output_);
     if (t > current.t + kTimeTolerance || t >= limit - kTimeTolerance) break;
     if (std::abs(t - current.t) <= kTimeTolerance) {
-      pushRow(row_maker_.make(currentMotion(), &integrator_->getState()));
+      pushRow(row_maker_.make(currentMotion(), &state()));
     } else {
       Eigen::VectorXd q, u;
       interpolateCoordinates(previous_, current, t, &q, &u);
@@ -329,8 +323,7 @@ void RunLoop::recordStop(const StepStop& found, const Knot& current) {
   if (found.record_row) {
     Eigen::VectorXd q, u;
     if (!found.exact) interpolateCoordinates(previous_, current, found.time, &q, &u);
-    pushRow(
-        row_maker_.make(found.motion, found.exact ? &integrator_->getState() : nullptr, &q, &u));
+    pushRow(row_maker_.make(found.motion, found.exact ? &state() : nullptr, &q, &u));
   }
   stop(found.reason, found.message);
 }
@@ -354,7 +347,7 @@ void RunLoop::stopOnException(const std::exception& error) {
     throw InternalError(internalErrorMessage(ship_, error.what()));
   std::ostringstream out;
   if (isInterrupted(options_)) {
-    out << "stopped by the caller at t = " << integrator_->getTime() << " s";
+    out << "stopped by the caller at t = " << state().getTime() << " s";
     stop(StopReason::kStoppedByCaller, out.str());
     return;
   }
@@ -363,10 +356,10 @@ void RunLoop::stopOnException(const std::exception& error) {
   }
   // the hull after the failed step: the integrator's state may be realized below Position
   // (after an event's restart), so a realized copy is read, not the state itself
-  SimTK::State failed = integrator_->getState();
+  SimTK::State failed = state();
   ship_.getSystem().realize(failed, SimTK::Stage::Position);
-  out << "the integrator failed at t = " << integrator_->getTime()
-      << " s: " << oneLine(error.what()) << step_check_.collapseHint(ship_.getMotion(failed));
+  out << "the integrator failed at t = " << failed.getTime() << " s: " << oneLine(error.what())
+      << step_check_.collapseHint(ship_.getMotion(failed));
   stop(StopReason::kIntegratorFailure, out.str());
 }
 
@@ -378,8 +371,25 @@ void RunLoop::stop(StopReason reason, const std::string& message) {
 }
 
 void RunLoop::takeStatistics() {
-  result_.steps += integrator_->getNumStepsTaken();
-  result_.force_evaluations += integrator_->getNumRealizations();
+  result_.steps += stepsTaken();
+  result_.force_evaluations += realizations();
+}
+
+const SimTK::State& RunLoop::state() const {
+  return implicit_ ? implicit_->getState() : integrator_->getState();
+}
+long RunLoop::stepsTaken() const {
+  return implicit_ ? implicit_->getNumStepsTaken() : integrator_->getNumStepsTaken();
+}
+long RunLoop::realizations() const {
+  return implicit_ ? implicit_->getNumRealizations() : integrator_->getNumRealizations();
+}
+long RunLoop::errorTestFailures() const {
+  return implicit_ ? implicit_->getNumErrorTestFailures() : integrator_->getNumErrorTestFailures();
+}
+double RunLoop::previousStepSize() const {
+  return implicit_ ? implicit_->getPreviousStepSizeTaken()
+                   : integrator_->getPreviousStepSizeTaken();
 }
 
 double RunLoop::outputTime(long k) const {

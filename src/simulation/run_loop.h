@@ -14,6 +14,7 @@
 
 #include "src/simulation/control_sampling.h"
 #include "src/simulation/integrator_switch.h"
+#include "src/simulation/rosenbrock_stepper.h"
 #include "src/simulation/row_maker.h"
 #include "src/simulation/simulator.h"
 #include "src/simulation/step_knots.h"
@@ -56,8 +57,10 @@ class RunLoop {
   std::optional<ControlSampler> sampler_;
   std::unique_ptr<SimTK::Integrator> integrator_;
   std::optional<IntegratorSwitch> switch_;  // integrator "auto" only
-  double last_explicit_step_ = 0.0;         // s, "auto"'s last RK-Merson step of full size
-  Knot previous_;  // the state at the last step's end (or after the last event)
+  // "auto"'s implicit method, in place of integrator_ while it runs (null otherwise)
+  std::unique_ptr<RosenbrockStepper> implicit_;
+  double last_explicit_step_ = 0.0;  // s, "auto"'s last RK-Merson step of full size
+  Knot previous_;                    // the state at the last step's end (or after the last event)
   long next_output_ = 1;
   size_t next_event_ = 0;  // into result_.event_times
   double next_pause_;      // s, +inf: none
@@ -84,7 +87,13 @@ class RunLoop {
   void stop(StopReason reason, const std::string& message);
   void takeStatistics();
   double outputTime(long k) const;
-  HullMotion currentMotion() const { return ship_.getMotion(integrator_->getState()); }
+  HullMotion currentMotion() const { return ship_.getMotion(state()); }
+  // of the method running: implicit_ while there is one, else integrator_
+  const SimTK::State& state() const;
+  long stepsTaken() const;
+  long realizations() const;
+  long errorTestFailures() const;
+  double previousStepSize() const;
 };
 
 // the message of an InternalError: the force element's exception when one threw, else

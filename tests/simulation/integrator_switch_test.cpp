@@ -101,9 +101,10 @@ TEST(IntegratorSwitch, StaysExplicitWhenALoadVariesWithTimeOrTheNextEventIsNear)
   EXPECT_EQ(varying.take(waves, 100, 3.0, 4, 4), Method::kExplicit);
   IntegratorSwitch near;
   StepFeed short_segment;
-  short_segment.end = 200.0;  // fewer than kMinSpanSteps steps of 3 s from the start
+  // fewer than kMinSpanSteps steps of 3 s left once the window is full
+  short_segment.end = 3.0 * (IntegratorSwitch::kWindow + IntegratorSwitch::kMinSpanSteps - 1);
   // step by step: an implicit stretch would soon return over its budget
-  for (int i = 1; i <= 40; ++i) {
+  for (int i = 1; 3.0 * i < short_segment.end; ++i) {
     EXPECT_EQ(short_segment.take(near, 1, 3.0, 4, i % 4 == 0 ? 1 : 0), Method::kExplicit) << i;
   }
 }
@@ -253,9 +254,9 @@ TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibr
   // implicit while settling after each placing, explicit again at the second one
   EXPECT_EQ(automatic.integrator_switches, 3);
   EXPECT_EQ(explicit_only.integrator_switches, 0);
-  // the two settling spells at rest cost BDF2 a few hundred evaluations where RK-Merson
-  // spends thousands (measured: 3,234 against 5,130)
-  EXPECT_LT(automatic.force_evaluations, 0.7 * explicit_only.force_evaluations);
+  // the two settling spells at rest cost ROS2 a few dozen evaluations where RK-Merson
+  // spends thousands (measured: 2,052 against 5,130 in all)
+  EXPECT_LT(automatic.force_evaluations, 0.5 * explicit_only.force_evaluations);
   // both integrators keep the local error within the accuracy: the automatic run is as
   // close to the tight reference as RK-Merson's (within twice its error, and 1e-7 for the
   // components RK-Merson happens to get almost exact)
@@ -294,7 +295,7 @@ TEST(IntegratorSwitch, HandsTheStateOverAtTheSwitch) {
 
 TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSidedHeel) {
   // a heeling moment stepped on at 10 s and held: a clock-reading load that is constant from
-  // then on (TimeFunction::isConstantOn), so the barge may settle with BDF2 at the heel of
+  // then on (TimeFunction::isConstantOn), so the barge may settle with ROS2 at the heel of
   // Delta g sin(phi) (GM + BM tan^2(phi) / 2) = M (PHYSICS.md 4)
   const testing::BoxBarge box;
   const double moment = 2e6;  // N m
@@ -303,7 +304,8 @@ TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSide
   const auto [explicit_only, automatic] = runBoth(model, settleOptions(box, "rk_merson", 10.0));
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 1);
-  EXPECT_LT(automatic.force_evaluations, 0.7 * explicit_only.force_evaluations);
+  // measured: 889 against 4,746
+  EXPECT_LT(automatic.force_evaluations, 0.3 * explicit_only.force_evaluations);
   const double weight = box.mass() * box.g;
   double phi = moment / (weight * box.GM_T());
   for (int i = 0; i < 50; ++i) {
@@ -317,9 +319,9 @@ TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSide
 }
 
 TEST(IntegratorSwitch, RecordEnergyRunsReachTheEndWithEitherMethod) {
-  // record_energy: no interpolation, every step ends on an output time. CPodes, implicit to
-  // the last row, must not end the run one row early; the barge ends at the exact
-  // equilibrium as in the dense run
+  // record_energy: no interpolation, every step ends on an output time. Either method,
+  // implicit to the last row, must not end the run one row early (CPodes once did); the
+  // barge ends at the exact equilibrium as in the dense run
   const testing::BoxBarge box;
   const testing::Attitude exact = testing::boxEquilibrium(box, twoContainers(box));
   for (const std::string& integrator : std::vector<std::string>{"auto", "cpodes"}) {

@@ -1,0 +1,200 @@
+// ctest-labels: analytic
+// The ROS2 stepper of integrator "auto" (src/simulation/rosenbrock_stepper.h) on Simbody
+// systems with closed-form motion (a damped oscillator on a slider, a free body spinning in
+// no gravity) and on the box barge at rest.
+#include "src/simulation/rosenbrock_stepper.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/simulation/ship_system.h"
+#include "tests/support/box_barge.h"
+
+namespace shipmotion {
+namespace {
+
+// m x'' + c x' + k x = 0 on a slider, with its exact motion (underdamped)
+struct Oscillator {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Slider body;
+  double m, c, k;
+
+  Oscillator(double mass, double damping, double stiffness)
+      : body(matter.Ground(), SimTK::Transform(),
+             SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1))),
+             SimTK::Transform()),
+        m(mass),
+        c(damping),
+        k(stiffness) {
+    SimTK::Force::MobilityLinearSpring(forces, body, SimTK::MobilizerQIndex(0), stiffness, 0.0);
+    SimTK::Force::MobilityLinearDamper(forces, body, SimTK::MobilizerUIndex(0), damping);
+    system.realizeTopology();
+  }
+  SimTK::State start(double x0, double v0) const {
+    SimTK::State state = system.getDefaultState();
+    body.setOneQ(state, SimTK::MobilizerQIndex(0), x0);
+    body.setOneU(state, SimTK::MobilizerUIndex(0), v0);
+    return state;
+  }
+  // [x, v] at t from [x0, v0] at 0
+  std::pair<double, double> exact(double x0, double v0, double t) const {
+    const double w0 = std::sqrt(k / m), zeta = c / (2 * std::sqrt(k * m));
+    const double wd = w0 * std::sqrt(1 - zeta * zeta), a = zeta * w0;
+    const double b = (v0 + a * x0) / wd;
+    const double e = std::exp(-a * t), cs = std::cos(wd * t), sn = std::sin(wd * t);
+    const double x = e * (x0 * cs + b * sn);
+    const double v = e * (-a * (x0 * cs + b * sn) + wd * (-x0 * sn + b * cs));
+    return {x, v};
+  }
+  // |x - x_exact| + |v - v_exact| of `state`, from [x0, v0] at 0
+  double error(const SimTK::State& state, double x0, double v0) const {
+    const auto [x, v] = exact(x0, v0, state.getTime());
+    return std::abs(state.getQ()[0] - x) + std::abs(state.getU()[0] - v);
+  }
+};
+
+// steps up to t_end, at most `limit` of them (a broken method fails the test, not hangs it)
+void runTo(RosenbrockStepper& stepper, double t_end, int limit = 100000) {
+  for (int i = 0; i < limit && stepper.getState().getTime() < t_end; ++i) stepper.step(t_end);
+  ASSERT_DOUBLE_EQ(stepper.getState().getTime(), t_end);
+}
+
+TEST(RosenbrockStepper, ASingleStepIsSecondOrderAccurate) {
+  // a local error of O(h^3): halving the step divides it by 8 (a first-order method, 4)
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  double previous = 0.0;
+  for (const double h : {0.1, 0.05, 0.025}) {
+    RosenbrockStepper stepper(oscillator.system, 1.0);  // loose: the first try is accepted
+    stepper.initialize(oscillator.start(0.5, 0.0), h);
+    stepper.step(h);
+    ASSERT_EQ(stepper.getNumErrorTestFailures(), 0);
+    ASSERT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), h);
+    const double error = oscillator.error(stepper.getState(), 0.5, 0.0);
+    if (previous > 0.0) {
+      EXPECT_GT(previous / error, 7.0) << h;
+      EXPECT_LT(previous / error, 9.0) << h;
+    }
+    previous = error;
+  }
+}
+
+TEST(RosenbrockStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
+  // 30 s (5 periods), each step against the exact motion from the state it started at
+  // (|x|, |v| < 1: the accuracy is absolute). The estimate is that of the embedded
+  // first-order solution, h^2 |y''| / 2, so the steps scale as accuracy^(1/2): ten times
+  // as many at a hundredth of the accuracy
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  long steps[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    const double accuracy = i == 0 ? 1e-4 : 1e-6;
+    RosenbrockStepper stepper(oscillator.system, accuracy);
+    stepper.initialize(oscillator.start(0.5, 0.0), 0.1);
+    double largest = 0.0;
+    for (int step = 0; step < 100000 && stepper.getState().getTime() < 30.0; ++step) {
+      const double t0 = stepper.getState().getTime();
+      const double x0 = stepper.getState().getQ()[0], v0 = stepper.getState().getU()[0];
+      stepper.step(30.0);
+      const double h = stepper.getState().getTime() - t0;
+      const auto [x, v] = oscillator.exact(x0, v0, h);
+      largest = std::max(largest, std::abs(stepper.getState().getQ()[0] - x) +
+                                      std::abs(stepper.getState().getU()[0] - v));
+    }
+    EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 30.0);
+    EXPECT_LT(largest, accuracy) << accuracy;
+    steps[i] = stepper.getNumStepsTaken();
+  }
+  const double ratio = static_cast<double>(steps[1]) / static_cast<double>(steps[0]);
+  EXPECT_GT(ratio, 7.0);
+  EXPECT_LT(ratio, 14.0);
+}
+
+TEST(RosenbrockStepper, DampsAModeFarBeyondItsPeriodInOneStep) {
+  // L-stability: R(z) -> 0 as |z| -> inf. One step of 1,000 s on an undamped oscillator of
+  // period 6.3 s leaves a thousandth of the motion (|R(1000 i)| ~ 1 / 1000); an explicit
+  // method would grow it by a power of the step, a method only A-stable would keep it
+  const Oscillator oscillator(1.0, 0.0, 1.0);
+  RosenbrockStepper stepper(oscillator.system, 1e9);
+  stepper.initialize(oscillator.start(0.5, 0.0), 1000.0);
+  stepper.step(1000.0);
+  EXPECT_LT(std::abs(stepper.getState().getQ()[0]), 0.5 * 1e-2);
+  EXPECT_LT(std::abs(stepper.getState().getU()[0]), 0.5 * 1e-2);
+}
+
+TEST(RosenbrockStepper, RetriesATooLongStepAndCountsEveryRealization) {
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  const double accuracy = 1e-6;
+  RosenbrockStepper stepper(oscillator.system, accuracy);
+  stepper.initialize(oscillator.start(0.5, 0.0), 5.0);
+  // the start and one per state variable for the Jacobian
+  EXPECT_EQ(stepper.getNumRealizations(), 3);
+  stepper.step(100.0);
+  const long failures = stepper.getNumErrorTestFailures();
+  EXPECT_GE(failures, 1);
+  EXPECT_LT(stepper.getPreviousStepSizeTaken(), 5.0);
+  // one realization per attempt, one at the accepted step's end
+  EXPECT_EQ(stepper.getNumRealizations(), 3 + failures + 1 + 1);
+  EXPECT_EQ(stepper.getNumStepsTaken(), 1);
+  // the step taken is within the accuracy (the estimate is that of the first-order solution)
+  EXPECT_LT(oscillator.error(stepper.getState(), 0.5, 0.0), accuracy);
+}
+
+TEST(RosenbrockStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
+  // a body of spherical inertia in no gravity spins at constant omega about a fixed axis:
+  // after t its rotation is the angle |omega| t about omega / |omega|
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::MobilizedBody::Free body(matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(
+                                                       1.0, SimTK::Vec3(0), SimTK::Inertia(1.0))));
+  system.realizeTopology();
+  SimTK::State state = system.getDefaultState();
+  const SimTK::Vec3 omega(0.05, 0.1, 0.02);  // rad/s
+  body.setUToFitAngularVelocity(state, omega);
+  const double accuracy = 1e-8;
+  RosenbrockStepper stepper(system, accuracy);
+  stepper.initialize(state, 1.0);
+  const double t_end = 200.0;
+  runTo(stepper, t_end);
+  if (HasFatalFailure()) return;
+  const SimTK::State& end = stepper.getState();
+  system.realize(end, SimTK::Stage::Position);
+  // projected whenever it drifts beyond a tenth of the accuracy (unprojected: 2.5e-7)
+  const SimTK::Vector& q = end.getQ();
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  EXPECT_NEAR(norm, 1.0, 0.1 * accuracy);
+  // the angle within the sum of the local errors: the RMS norm over the 7 q lets one of
+  // them carry sqrt(7) times the accuracy per step
+  const SimTK::Rotation exact(omega.norm() * t_end, SimTK::UnitVec3(omega));
+  const SimTK::Rotation difference = ~exact * body.getBodyRotation(end);
+  const double angle = difference.convertRotationToAngleAxis()[0];
+  const double steps = static_cast<double>(stepper.getNumStepsTaken());
+  EXPECT_LT(std::abs(angle), steps * std::sqrt(7.0) * accuracy);
+}
+
+TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
+  // the quiet vessel "auto" hands over: a residual motion of the order of the accuracy, at
+  // accuracy 1e-6. An hour costs the Jacobian (13 realizations) and a dozen steps (measured:
+  // 38 realizations, the last step 2,000 s), and the barge stays at its equilibrium. (On the
+  // quiet hour of bench/loading_1h.yaml Simbody's CPodes spent 100-2,000 realizations at
+  // random, its Newton iteration failing on a difference-quotient Jacobian of noise.)
+  const testing::BoxBarge box;
+  ShipSystem ship(box.model());
+  const Vector6 residual = (Vector6() << 0, 0, 1e-6, 1e-6, 1e-6, 0).finished();
+  RosenbrockStepper stepper(ship.getSystem(), 1e-6);
+  stepper.initialize(ship.makeState(box.equilibrium(), residual), 3.0);
+  runTo(stepper, 3600.0);
+  if (HasFatalFailure()) return;
+  EXPECT_LT(stepper.getNumRealizations(), 60);
+  EXPECT_GT(stepper.getPreviousStepSizeTaken(), 600.0);
+  const HullMotion end = ship.getMotion(stepper.getState());
+  EXPECT_NEAR(end.p_WBo.z(), box.equilibrium().p_WBo.z(), 1e-5);
+  EXPECT_LT(std::abs(end.R_WB(2, 1)), 1e-5);  // roll
+  EXPECT_LT(std::abs(end.R_WB(2, 0)), 1e-5);  // pitch
+}
+
+}  // namespace
+}  // namespace shipmotion
