@@ -1,6 +1,6 @@
 // Real-time factor of the Simbody vessel (issues 2 and 4): 1 h of simulated time of the
 // box barge, (a) roll decay for each integrator, (b) three containers loaded by crane and
-// a ballast transfer, with RK-Merson, RK-Feldberg, CPodes and "auto" (RK-Merson and BDF2).
+// a ballast transfer, with RK-Merson, RK-Feldberg, CPodes and "auto" (RK-Merson and ROS2).
 // Counters: rtf = simulated / wall time, steps, force evaluations, and us per evaluation.
 #include <benchmark/benchmark.h>
 

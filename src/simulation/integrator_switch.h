@@ -6,7 +6,7 @@
 // region, however small the motion: for RK-Merson |h omega| < 3.46 on the imaginary axis.
 // The box barge of bench/loading_1h.yaml pitches at 1.13 rad/s, so at rest its steps stay
 // near 3 s and one in six that it tries beyond fails the error test: the last 2,700 s of the
-// hour, with the barge at rest, cost 4,500 of the run's 7,140 evaluations. ROS2 is L-stable,
+// hour, with the barge at rest, cost about 4,500 of the run's 6,316 evaluations. ROS2 is L-stable,
 // and on the quiet vessel its steps grow to minutes; on a moving vessel, second order needs
 // far shorter steps than RK-Merson's fourth at accuracy 1e-6, hence the switch. Both hold
 // the local error to the same accuracy, in the same norm, so the choice is one of cost,
@@ -21,9 +21,8 @@
 //   a few evaluations) at least kNearLimit of the boundary; with at least kMinSpanSteps
 //   such steps left before the next event (the implicit start, a Jacobian and a few growing
 //   steps, must pay for itself) and no load varying with time alone until then
-//   (HullLoad::variesWithTime: waves keep a vessel moving, and ROS2 here has no df/dt
-//   term). A diagnosis that finds the accuracy limit waits twice as many steps as the last
-//   before the next one.
+//   (HullLoad::variesWithTime: waves keep a vessel moving). A diagnosis that finds the accuracy
+//   limit waits twice as many steps as the last before the next one.
 // - implicit back to explicit, for the rest of the segment, when the implicit steps have
 //   cost more than the explicit ones would have at their rate over the window, plus
 //   kBudgetShare of what the explicit ones would cost up to the next event (the implicit

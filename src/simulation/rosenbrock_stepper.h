@@ -20,8 +20,10 @@
 // The error norm is Simbody's (AbstractIntegratorRep): the RMS of the q errors scaled by
 // N Wu N+, and of the u and z errors by their weights, relative above one unit; a step is
 // accepted when the largest of the three is at most the accuracy. The quaternion is
-// normalized after every accepted step (System::projectQ). The method assumes that no load
-// varies with time alone (it has no df/dt term): "auto" uses it only then.
+// normalized after every accepted step (System::projectQ), and auto-update discrete
+// variables (the convolution's history) advance after it, as with Simbody's integrators.
+// Loads that vary with time keep it second order (a W-method: time as a state whose
+// Jacobian column is left at zero); "auto" uses it only on a quiet vessel, for its cost.
 #pragma once
 
 #include <Simbody.h>
@@ -50,7 +52,6 @@ class RosenbrockStepper {
   const SimTK::System& system_;
   const double accuracy_;
   SimTK::State state_;  // realized to Acceleration between steps
-  SimTK::State trial_;
   Eigen::MatrixXd jacobian_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double lu_step_ = 0.0;  // s, the step lu_ factors I - gamma h J for
@@ -62,7 +63,9 @@ class RosenbrockStepper {
 
   Eigen::VectorXd derivatives(const SimTK::State& state);
   void evaluateJacobian();
-  double errorNorm(const Eigen::VectorXd& error) const;
+  // Simbody's norm of `error`, u and z scaled relative to their values u0, z0 above one unit
+  double errorNorm(const Eigen::VectorXd& error, const SimTK::Vector& u0,
+                   const SimTK::Vector& z0) const;
 };
 
 }  // namespace shipmotion

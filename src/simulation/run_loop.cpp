@@ -232,7 +232,8 @@ void RunLoop::applyEvent(const Segment& segment) {
   const bool pausing = next_pause_ <= t_event + kTimeTolerance;
   const bool sampling = sampler_ && (cargo || segment.t_control <= t_event + kTimeTolerance);
   // only discrete variables change at a sample or a pause (a pump's water is continuous in
-  // time): the integrator goes on in place (control_sampling.h)
+  // time): the integrator goes on in place (control_sampling.h); "auto"'s implicit method
+  // restarts there instead, with RK-Merson, as at any event
   if (!refold && !implicit_ &&
       std::abs(integrator_->getAdvancedTime() - t_event) <= kTimeTolerance) {
     if (pausing && !pauseAt(integrator_->updAdvancedState())) return;
@@ -250,7 +251,7 @@ bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling
   // initialize() restarts the step count but not the realization count: reset both after
   // taking them, so that each restart adds only its own segment's
   takeStatistics();
-  integrator_->resetAllStatistics();
+  if (!implicit_) integrator_->resetAllStatistics();
   SimTK::State at_event = state();
   // the integrator may return a hair before the event, within kTimeTolerance of the
   // segment's end (9.7e-10 s at accuracy 1e-11): the event happens at its own time, where

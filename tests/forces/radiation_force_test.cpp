@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "src/geometry/hull_mesh.h"
+#include "src/simulation/rosenbrock_stepper.h"
 #include "src/simulation/ship_system.h"
 
 namespace shipmotion {
@@ -128,6 +129,28 @@ TEST_P(RadiationMemoryTest, FreeHeaveDecayMatchesTheLaplaceSolution) {
   EXPECT_LT(worst, 2e-3 * o.x0);
   // the memory matters: without it the motion would hardly decay over 20 s (~4 periods)
   EXPECT_LT(std::abs(o.displacement(20.0)), 0.1 * o.x0);
+}
+
+// the same with integrator "auto"'s implicit method (rosenbrock_stepper.h) from the start:
+// the history advances only through the auto-update discrete variable it swaps in after
+// each accepted step (frozen, the memory would see a straight line from t = 0). Tolerance
+// as above; the steps are shorter (ROS2's error estimate is first order, h ~ 0.01 s at
+// accuracy 1e-6), so the interpolation over a step counts less.
+TEST_P(RadiationMemoryTest, FreeHeaveDecayWithTheRosenbrockStepper) {
+  const Oscillator o = makeOscillator();
+  ShipSystem ship(makeBarge(o, makeRadiation(o, GetParam())));
+  HullPose pose;
+  pose.p_WBo = Vector3(0.0, 0.0, -kT + o.x0);
+  RosenbrockStepper stepper(ship.getSystem(), 1e-6);
+  stepper.initialize(ship.makeState(pose), 0.01);
+  double worst = 0.0;
+  for (double t = 0.25; t <= 20.0 + 1e-9; t += 0.25) {
+    for (int i = 0; i < 10000 && stepper.getState().getTime() < t; ++i) stepper.step(t);
+    ASSERT_DOUBLE_EQ(stepper.getState().getTime(), t);
+    const double x = ship.getMotion(stepper.getState()).p_WBo.z() + kT;
+    worst = std::max(worst, std::abs(x - o.displacement(t)));
+  }
+  EXPECT_LT(worst, 2e-3 * o.x0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, RadiationMemoryTest,

@@ -368,8 +368,8 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
 TEST(IntegratorSwitch, ControllersKeepRkMerson) {
   // a PI controller pumping ballast against the heel of a 100 t item placed at once 8 m to
   // port, sampled every 100 s (the barge settles in between): its samples change the pump
-  // flows in place, which a multistep method's history would not see, so "auto" stays with
-  // RK-Merson (restarted at each event from its last step, hence not to the bit)
+  // flows in place and the pumps move water, so "auto" stays with RK-Merson (restarted at
+  // each event from its last step, hence not to the bit)
   const std::string controller = control_barge::piController("heel", 2.0, 0.05, 0.5, "", 100.0);
   const std::string cargo =
       "cargo:\n"

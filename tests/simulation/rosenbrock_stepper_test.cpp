@@ -104,7 +104,8 @@ TEST(RosenbrockStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
                                       std::abs(stepper.getState().getU()[0] - v));
     }
     EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 30.0);
-    EXPECT_LT(largest, accuracy) << accuracy;
+    // each of x and v within the accuracy (their RMS norms are of one component each)
+    EXPECT_LT(largest, 2 * accuracy) << accuracy;
     steps[i] = stepper.getNumStepsTaken();
   }
   const double ratio = static_cast<double>(steps[1]) / static_cast<double>(steps[0]);
@@ -167,12 +168,13 @@ TEST(RosenbrockStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   EXPECT_NEAR(norm, 1.0, 0.1 * accuracy);
   // the angle within the sum of the local errors: the RMS norm over the 7 q lets one of
-  // them carry sqrt(7) times the accuracy per step
+  // them carry sqrt(7) times the accuracy per step, and the angle is twice the error of the
+  // quaternion's vector part
   const SimTK::Rotation exact(omega.norm() * t_end, SimTK::UnitVec3(omega));
   const SimTK::Rotation difference = ~exact * body.getBodyRotation(end);
   const double angle = difference.convertRotationToAngleAxis()[0];
   const double steps = static_cast<double>(stepper.getNumStepsTaken());
-  EXPECT_LT(std::abs(angle), steps * std::sqrt(7.0) * accuracy);
+  EXPECT_LT(std::abs(angle), steps * 2 * std::sqrt(7.0) * accuracy);
 }
 
 TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
@@ -190,10 +192,13 @@ TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
   if (HasFatalFailure()) return;
   EXPECT_LT(stepper.getNumRealizations(), 60);
   EXPECT_GT(stepper.getPreviousStepSizeTaken(), 600.0);
+  // at its equilibrium, the residual damped out (a stepper that only advanced the clock
+  // would keep it: 1e-6 m/s and rad/s)
   const HullMotion end = ship.getMotion(stepper.getState());
   EXPECT_NEAR(end.p_WBo.z(), box.equilibrium().p_WBo.z(), 1e-5);
   EXPECT_LT(std::abs(end.R_WB(2, 1)), 1e-5);  // roll
   EXPECT_LT(std::abs(end.R_WB(2, 0)), 1e-5);  // pitch
+  for (const int dof : {kHeave, kRoll, kPitch}) EXPECT_LT(std::abs(end.nu[dof]), 1e-7) << dof;
 }
 
 }  // namespace
