@@ -20,13 +20,20 @@ trap 'rm -rf "$tmp"' EXIT
 sed 's/^simulation:$/simulation:\n  integrator: auto/' "$root/bench/loading_1h.yaml" >"$tmp/loading_1h_auto.yaml"
 grep -q 'integrator: auto' "$tmp/loading_1h_auto.yaml"
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+# "wall CPU" (s) of one process, to the microsecond (/usr/bin/time rounds to 10 ms)
+timed() {
+  /usr/bin/python3 -c 'import resource, subprocess, sys, time
+start = time.perf_counter()
+subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, check=True)
+wall = time.perf_counter() - start
+usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(f"{wall:.4f} {usage.ru_utime + usage.ru_stime:.4f}")' "$@"
+}
 for _ in $(seq "$n"); do
-  /usr/bin/time -f "%e %U %S" -o "$tmp/time" "$BUILD_DIR/shipmotion" run "$root/bench/loading_1h.yaml" \
-    --out "$tmp/out" --no-report >/dev/null
-  awk '{printf "%s %.3f\n", $1, $2 + $3}' "$tmp/time" >>"$tmp/process"
-  /usr/bin/time -f "%e %U %S" -o "$tmp/time" "$BUILD_DIR/shipmotion" run "$tmp/loading_1h_auto.yaml" \
-    --out "$tmp/out_auto" --no-report >/dev/null
-  awk '{printf "%s %.3f\n", $1, $2 + $3}' "$tmp/time" >>"$tmp/process_auto"
+  timed "$BUILD_DIR/shipmotion" run "$root/bench/loading_1h.yaml" --out "$tmp/out" --no-report \
+    >>"$tmp/process"
+  timed "$BUILD_DIR/shipmotion" run "$tmp/loading_1h_auto.yaml" --out "$tmp/out_auto" --no-report \
+    >>"$tmp/process_auto"
   /usr/bin/python3 "$root/bench/linearised_baseline.py" | tee -a "$tmp/scipy_lines" |
     sed -E 's/.*wall ([0-9.]+) s, cpu ([0-9.]+) s.*/\1 \2/' >>"$tmp/scipy"
 done
@@ -39,8 +46,8 @@ scipy_wall="$(awk '{print $1}' "$tmp/scipy" | median)"
 scipy_cpu="$(awk '{print $2}' "$tmp/scipy" | median)"
 awk -v n="$n" -v pw="$process_wall" -v pc="$process_cpu" -v aw="$auto_wall" -v ac="$auto_cpu" \
   -v sw="$scipy_wall" -v sc="$scipy_cpu" 'BEGIN {
-  printf "shipmotion run --no-report, whole process (median of %d): wall %.3f s, CPU %.3f s\n", n, pw, pc
-  printf "the same with integrator: auto (median of %d): wall %.3f s, CPU %.3f s\n", n, aw, ac
+  printf "shipmotion run --no-report, whole process (median of %d): wall %.4f s, CPU %.4f s\n", n, pw, pc
+  printf "the same with integrator: auto (median of %d): wall %.4f s, CPU %.4f s\n", n, aw, ac
   printf "SciPy solve alone (median of %d): wall %.3f s, CPU %.3f s\n", n, sw, sc
   printf "ratio SciPy / process: %.2fx by wall time, %.2fx by CPU time (goal 3x)\n", sw / pw, sc / pc
   printf "ratio SciPy / process with auto: %.2fx by wall time, %.2fx by CPU time (goal 3x)\n", sw / aw, sc / ac
