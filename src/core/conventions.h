@@ -48,6 +48,17 @@ inline Matrix3 toEigen(const SimTK::Mat33& m) {
   return out;
 }
 inline Matrix3 toEigen(const SimTK::Rotation& R) { return toEigen(R.asMat33()); }
+// a State's vectors (q, u, y and their derivatives), element for element
+inline Eigen::VectorXd toEigenVector(const SimTK::Vector& v) {
+  Eigen::VectorXd out(v.size());
+  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
+  return out;
+}
+inline SimTK::Vector toSimTKVector(const Eigen::VectorXd& v) {
+  SimTK::Vector out(static_cast<int>(v.size()));
+  for (int i = 0; i < out.size(); ++i) out[i] = v[i];
+  return out;
+}
 // R must be orthonormal (as every R_WB here is); re-orthonormalised to round-off.
 inline SimTK::Rotation toSimTKRotation(const Matrix3& R) {
   const SimTK::Mat33 m(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "src/core/conventions.h"
+
 namespace shipmotion {
 
 namespace {
@@ -14,18 +16,6 @@ constexpr double kSafety = 0.9;     // of the step the error estimate allows
 constexpr double kMinFactor = 0.2;  // the step shrinks or grows by at most these
 constexpr double kMaxFactor = 5.0;
 constexpr double kFirstStep = 0.01;  // s, when the caller has none to suggest
-
-Eigen::VectorXd toEigen(const SimTK::Vector& v) {
-  Eigen::VectorXd out(v.size());
-  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
-  return out;
-}
-
-SimTK::Vector toSimTK(const Eigen::VectorXd& v) {
-  SimTK::Vector out(static_cast<int>(v.size()));
-  for (int i = 0; i < out.size(); ++i) out[i] = v[i];
-  return out;
-}
 
 // RMS of v_i s_i, s_i = min(w_i, 1/|x_i|): relative above one unit (Simbody's scaling of u, z)
 double relativeRms(const Eigen::VectorXd& v, const SimTK::Vector& x, const SimTK::Vector& w) {
@@ -58,12 +48,12 @@ Eigen::VectorXd RosenbrockStepper::derivatives(const SimTK::State& state) {
     system_.realize(state, SimTK::Stage::Acceleration);
     ++realizations_;
   }
-  return toEigen(state.getYDot());
+  return toEigenVector(state.getYDot());
 }
 
 void RosenbrockStepper::evaluateJacobian() {
   const SimTK::Vector y0 = state_.getY();
-  const Eigen::VectorXd f0 = toEigen(state_.getYDot());
+  const Eigen::VectorXd f0 = toEigenVector(state_.getYDot());
   const int nq = state_.getNQ(), nu = state_.getNU();
   const SimTK::Vector& wu = state_.getUWeights();
   const SimTK::Vector& wz = state_.getZWeights();
@@ -92,7 +82,7 @@ double RosenbrockStepper::errorNorm(const Eigen::VectorXd& error, const SimTK::V
   // q: |N Wu pinv(N) dq|_RMS, absolute (AbstractIntegratorRep::scaleDQ)
   double q_norm = 0.0;
   if (nq > 0) {
-    SimTK::Vector dq = toSimTK(error.head(nq));
+    SimTK::Vector dq = toSimTKVector(error.head(nq));
     SimTK::Vector du(nu), dq_weighted(nq);
     system_.multiplyByNPInv(state_, dq, du);
     du.rowScaleInPlace(state_.getUWeights());
@@ -111,7 +101,7 @@ void RosenbrockStepper::step(double t_max) {
   }
   const SimTK::Vector y0_simtk = state_.getY();
   const SimTK::Vector u0 = state_.getU(), z0 = state_.getZ();  // the error's relative scales
-  const Eigen::VectorXd y0 = toEigen(y0_simtk);
+  const Eigen::VectorXd y0 = toEigenVector(y0_simtk);
   const Eigen::VectorXd f0 = derivatives(state_);
   const int n = static_cast<int>(y0.size());
   // the stage is evaluated on state_ itself: its discrete variables are those of the step's
@@ -129,7 +119,7 @@ void RosenbrockStepper::step(double t_max) {
       lu_step_ = h;
     }
     const Eigen::VectorXd k1 = lu_.solve(f0);
-    state_.updY() = toSimTK(y0 + h * k1);
+    state_.updY() = toSimTKVector(y0 + h * k1);
     state_.updTime() = t0 + h;
     const Eigen::VectorXd k2 = lu_.solve(derivatives(state_) - 2.0 * k1);
     // weighted with N at the stage's q (any q of the step will do for a weight)
@@ -149,7 +139,7 @@ void RosenbrockStepper::step(double t_max) {
       }
       continue;
     }
-    state_.updY() = toSimTK(y0 + h * (1.5 * k1 + 0.5 * k2));
+    state_.updY() = toSimTKVector(y0 + h * (1.5 * k1 + 0.5 * k2));
     state_.updTime() = landing ? t_max : t0 + h;
     system_.projectQ(state_, 0.1 * accuracy_);  // the quaternion back to unit length
     // realized at the new state, then its auto-update discrete variables take their update

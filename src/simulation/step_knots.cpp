@@ -11,15 +11,10 @@ Knot makeKnot(const SimTK::MultibodySystem& system, const SimTK::State& state) {
   system.realize(state, SimTK::Stage::Acceleration);
   Knot knot;
   knot.t = state.getTime();
-  const auto copy = [](const SimTK::Vector& from) {
-    Eigen::VectorXd to(from.size());
-    for (int i = 0; i < from.size(); ++i) to[i] = from[i];
-    return to;
-  };
-  knot.q = copy(state.getQ());
-  knot.qdot = copy(state.getQDot());
-  knot.u = copy(state.getU());
-  knot.udot = copy(state.getUDot());
+  knot.q = toEigenVector(state.getQ());
+  knot.qdot = toEigenVector(state.getQDot());
+  knot.u = toEigenVector(state.getU());
+  knot.udot = toEigenVector(state.getUDot());
   return knot;
 }
 
