@@ -1,12 +1,12 @@
-// Integrator "auto": Simbody's RK-Merson while the vessel moves, the linearly implicit
-// Rosenbrock method ROS2 (rosenbrock_stepper.h) while RK-Merson is held back by its
-// stability limit.
+// Integrator "auto": RK-Merson (merson_stepper.h, the method and step control of Simbody's
+// integrator) while the vessel moves, the linearly implicit Rosenbrock method ROS2
+// (rosenbrock_stepper.h) while RK-Merson is held back by its stability limit.
 //
 // An explicit Runge-Kutta step is stable only while h lambda lies in the method's stability
 // region, however small the motion: for RK-Merson |h omega| < 3.46 on the imaginary axis.
 // The box barge of bench/loading_1h.yaml pitches at 1.13 rad/s, so at rest its steps stay
 // near 3 s and one in six that it tries beyond fails the error test: the last 2,700 s of the
-// hour, with the barge at rest, cost about 4,500 of the run's 6,316 evaluations. ROS2 is L-stable,
+// hour, with the barge at rest, cost 70 % of the run's evaluations. ROS2 is L-stable,
 // and on the quiet vessel its steps grow to minutes; on a moving vessel, second order needs
 // far shorter steps than RK-Merson's fourth at accuracy 1e-6, hence the switch. Both hold
 // the local error to the same accuracy, in the same norm, so the choice is one of cost,
@@ -32,8 +32,9 @@
 //   full-size RK-Merson step as its first (RunLoop::restartAt); the implicit start tries
 //   that step too.
 // A trial thus costs at most kBudgetShare of the segment's explicit cost, plus the
-// diagnoses (kRadiusIterations each, ever rarer). Measured (bench/simulation_bench):
-// bench/loading_1h.yaml 7,192 -> 2,382 evaluations, an hour of roll decay 6,558 -> 1,424.
+// diagnoses (kRadiusIterations each, ever rarer). Measured (bench/simulation_bench, every
+// evaluation counted): the case of bench/loading_1h.yaml 8,732 -> 2,877 evaluations, an hour
+// of roll decay 7,929 -> 1,747.
 #pragma once
 
 #include <deque>

@@ -17,55 +17,29 @@
 // sqrt(eps) max(|y_j|, its unit scale) (1 m, 1 rad, 1 m/s by default), 1e-8: forces of
 // 0.01-1 N against round-off of 1e-8 N.
 //
-// The error norm is Simbody's (AbstractIntegratorRep): the RMS of the q errors scaled by
-// N Wu N+, and of the u and z errors by their weights, relative above one unit; a step is
-// accepted when the largest of the three is at most the accuracy. The quaternion is
-// normalized after every accepted step (System::projectQ), and auto-update discrete
-// variables (the convolution's history) advance after it, as with Simbody's integrators.
 // Loads that vary with time keep it second order (a W-method: time as a state whose
 // Jacobian column is left at zero); "auto" uses it only on a quiet vessel, for its cost.
 #pragma once
 
-#include <Simbody.h>
-#include <Eigen/Dense>
+#include "src/simulation/embedded_stepper.h"
 
 namespace shipmotion {
 
-class RosenbrockStepper {
+class RosenbrockStepper : public EmbeddedStepper {
  public:
-  RosenbrockStepper(const SimTK::System& system, double accuracy);
-
-  // from `state` on, trying `initial_step` (s) first: the Jacobian there costs one
-  // realization per state variable
-  void initialize(const SimTK::State& state, double initial_step);
-  // one accepted step, ending at t_max at the latest; throws SimTK::Exception::Cant when the
-  // step size collapses
-  void step(double t_max);
-
-  const SimTK::State& getState() const { return state_; }
-  double getPreviousStepSizeTaken() const { return previous_step_; }
-  long getNumStepsTaken() const { return steps_; }
-  long getNumRealizations() const { return realizations_; }
-  long getNumErrorTestFailures() const { return failures_; }
+  RosenbrockStepper(const SimTK::System& system, double accuracy)
+      : EmbeddedStepper(system, accuracy) {}
 
  private:
-  const SimTK::System& system_;
-  const double accuracy_;
-  SimTK::State state_;  // realized to Acceleration between steps
   Eigen::MatrixXd jacobian_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double lu_step_ = 0.0;  // s, the step lu_ factors I - gamma h J for
-  double step_ = 0.0;     // s, the next step to try
-  double previous_step_ = 0.0;
-  long steps_ = 0;
-  long realizations_ = 0;
-  long failures_ = 0;
 
-  Eigen::VectorXd derivatives(const SimTK::State& state);
-  void evaluateJacobian();
-  // Simbody's norm of `error`, u and z scaled relative to their values u0, z0 above one unit
-  double errorNorm(const Eigen::VectorXd& error, const SimTK::Vector& u0,
-                   const SimTK::Vector& z0) const;
+  // the Jacobian at the start: one realization per state variable
+  void prepare() override;
+  void attempt(double t0, double h, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
+               Eigen::VectorXd* y1, Eigen::VectorXd* error) override;
+  double nextStep(double h, double norm) const override;
 };
 
 }  // namespace shipmotion

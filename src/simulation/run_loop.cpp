@@ -5,6 +5,9 @@
 #include <sstream>
 #include <utility>
 
+#include "src/simulation/merson_stepper.h"
+#include "src/simulation/rosenbrock_stepper.h"
+
 namespace shipmotion {
 
 namespace {
@@ -79,7 +82,8 @@ RunLoop::RunLoop(ShipSystem& ship, const SimulationOptions& options)
       dense_(!options.record_energy),
       output_count_(static_cast<long>(
           std::ceil(options.duration / options.output_interval - kTimeTolerance))),
-      next_pause_(options.pause ? 0.0 : SimTK::Infinity) {
+      next_pause_(options.pause ? 0.0 : SimTK::Infinity),
+      evaluations_at_start_(ship.getForceEvaluations()) {
   if (options.integrator == "auto") switch_.emplace();
 }
 
@@ -107,7 +111,7 @@ void RunLoop::start() {
   SimTK::State start_state = makeStartState();
   if (options_.pause) pauseAt(start_state);
   if (sampler_) sampler_->sample(start_state);
-  startIntegrator(start_state);
+  startIntegrator(std::move(start_state));
   // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
   result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
   previous_ = makeKnot(ship_.getSystem(), state());
@@ -133,21 +137,23 @@ SimTK::State RunLoop::makeStartState() {
   return sampler_->reset(state);  // a fresh start: flows zero
 }
 
-void RunLoop::startIntegrator(const SimTK::State& state, double initial_step) {
-  implicit_.reset();
-  if (switch_ && switch_->getMethod() == IntegratorSwitch::Method::kImplicit) {
-    implicit_ = std::make_unique<RosenbrockStepper>(ship_.getSystem(), options_.accuracy);
-    implicit_->initialize(state, initial_step);
+void RunLoop::startIntegrator(SimTK::State state, double initial_step) {
+  if (switch_) {
+    if (switch_->getMethod() == IntegratorSwitch::Method::kImplicit) {
+      stepper_ = std::make_unique<RosenbrockStepper>(ship_.getSystem(), options_.accuracy);
+    } else {
+      stepper_ = std::make_unique<MersonStepper>(ship_.getSystem(), options_.accuracy);
+    }
+    stepper_->initialize(std::move(state), initial_step);
     return;
   }
-  // "auto"'s explicit method is RK-Merson
-  integrator_ = makeIntegrator(switch_ ? "rk_merson" : options_.integrator, ship_.getSystem());
+  integrator_ = makeIntegrator(options_.integrator, ship_.getSystem());
   integrator_->setAccuracy(options_.accuracy);
   // without interpolation every step ends on its target, the last at the duration, so no
   // final time is needed; CPodes must not have one: it keeps the previous target as its stop
   // time and, at the final time, ends the run one target early (Simbody 3.7
   // CPodesIntegratorRep::stepTo resets its "fake tstop" only below the final time)
-  const bool cpodes = !switch_ && options_.integrator == "cpodes";
+  const bool cpodes = options_.integrator == "cpodes";
   if (dense_ || !cpodes) integrator_->setFinalTime(options_.duration);
   // the integrator returns after every internal step, where the stops and the extremes are
   // checked
@@ -174,8 +180,8 @@ void RunLoop::integrate(const Segment& segment) {
 // one integrator step: its stops, then the rows due within it
 void RunLoop::step(const Segment& segment) {
   const double target = dense_ ? segment.end : std::min(outputTime(next_output_), segment.end);
-  if (implicit_) {
-    implicit_->step(target);
+  if (stepper_) {
+    stepper_->step(target);
   } else if (integrator_->stepTo(target, segment.t_event) == SimTK::Integrator::EndOfSimulation &&
              integrator_->getTime() < segment.end - kTimeTolerance) {
     std::ostringstream out;
@@ -195,8 +201,9 @@ void RunLoop::step(const Segment& segment) {
   previous_ = std::move(current);
   if (switch_ && running_) {
     // a step of the size RK-Merson chose, not one cut short to land on the target
-    if (!implicit_ && integrator_->getTime() < target - kTimeTolerance) {
-      last_explicit_step_ = integrator_->getPreviousStepSizeTaken();
+    if (switch_->getMethod() == IntegratorSwitch::Method::kExplicit &&
+        state().getTime() < target - kTimeTolerance) {
+      last_explicit_step_ = previousStepSize();
     }
     considerSwitch(segment);
   }
@@ -209,7 +216,6 @@ void RunLoop::considerSwitch(const Segment& segment) {
   const bool steady =
       !control_ && !model_.lifts && !ship_.getVesselForce().variesWithTime(t, segment.end);
   const auto spectral_radius = [this] {
-    result_.force_evaluations += IntegratorSwitch::kRadiusIterations;
     return estimateSpectralRadius(ship_.getSystem(), state(), IntegratorSwitch::kRadiusIterations);
   };
   const IntegratorSwitch::Method after = switch_->afterStep(
@@ -232,9 +238,10 @@ void RunLoop::applyEvent(const Segment& segment) {
   const bool pausing = next_pause_ <= t_event + kTimeTolerance;
   const bool sampling = sampler_ && (cargo || segment.t_control <= t_event + kTimeTolerance);
   // only discrete variables change at a sample or a pause (a pump's water is continuous in
-  // time): the integrator goes on in place (control_sampling.h); "auto"'s implicit method
-  // restarts there instead, with RK-Merson, as at any event
-  if (!refold && !implicit_ &&
+  // time): Simbody's integrator goes on in place (control_sampling.h); "auto"'s methods
+  // restart there instead, with RK-Merson, as at any event (a restart costs them one
+  // realization)
+  if (!refold && integrator_ &&
       std::abs(integrator_->getAdvancedTime() - t_event) <= kTimeTolerance) {
     if (pausing && !pauseAt(integrator_->updAdvancedState())) return;
     if (sampling) sampler_->sampleInPlace(*integrator_);
@@ -248,35 +255,33 @@ void RunLoop::applyEvent(const Segment& segment) {
 // the integrator restarted from its state at the event, with the cargo plan applied anew
 // (refold) or the state carried over; false when a pause there stops the run
 bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling) {
-  // initialize() restarts the step count but not the realization count: reset both after
-  // taking them, so that each restart adds only its own segment's
+  // Simbody's initialize() restarts the step count but not its other counters: all reset
+  // after the steps are taken, so that each restart adds only its own segment's
   takeStatistics();
-  if (!implicit_) integrator_->resetAllStatistics();
-  SimTK::State at_event = state();
+  if (integrator_) integrator_->resetAllStatistics();
   // the integrator may return a hair before the event, within kTimeTolerance of the
   // segment's end (9.7e-10 s at accuracy 1e-11): the event happens at its own time, where
   // the plan is read (an item due then would otherwise stay off the hull's bodies until the
   // next event, while its hook load already holds it up: event_time_test.cpp)
-  at_event.setTime(t_event);
-  at_event = refold ? ship_.applyCargoPlan(at_event) : ship_.carryState(at_event);
+  SimTK::State at_event =
+      refold ? ship_.applyCargoPlan(state(), t_event) : ship_.carryState(state(), t_event);
   if (pausing && !pauseAt(at_event)) return false;
   if (sampling) sampler_->sample(at_event);
+  if (!switch_) {
+    integrator_->initialize(at_event);
+    return true;
+  }
   // "auto" goes on with the step RK-Merson had reached (its error control shrinks it where
   // the event needs): most events are ballast folds, which barely move the vessel, and a
-  // restart from Simbody's own first step costs four short steps each
-  const double initial_step = switch_ ? last_explicit_step_ : 0.0;
-  if (switch_ && switch_->restart()) {
-    startIntegrator(at_event, initial_step);
-    ++result_.integrator_switches;
-  } else {
-    if (initial_step > 0.0) integrator_->setInitialStepSize(initial_step);
-    integrator_->initialize(at_event);
-  }
+  // restart from a first step of 0.01 s costs four short steps each
+  if (switch_->restart()) ++result_.integrator_switches;
+  startIntegrator(std::move(at_event), last_explicit_step_);
   return true;
 }
 
 SimulationResult RunLoop::finish() {
   takeStatistics();
+  result_.force_evaluations = ship_.getForceEvaluations() - evaluations_at_start_;
   if (control_) result_.control_events = control_->getEvents();
   if (sampler_) result_.control_samples = sampler_->getSampleCount();
   result_.wall_time =
@@ -371,26 +376,22 @@ void RunLoop::stop(StopReason reason, const std::string& message) {
   running_ = false;
 }
 
-void RunLoop::takeStatistics() {
-  result_.steps += stepsTaken();
-  result_.force_evaluations += realizations();
-}
+void RunLoop::takeStatistics() { result_.steps += stepsTaken(); }
 
 const SimTK::State& RunLoop::state() const {
-  return implicit_ ? implicit_->getState() : integrator_->getState();
+  return stepper_ ? stepper_->getState() : integrator_->getState();
 }
 long RunLoop::stepsTaken() const {
-  return implicit_ ? implicit_->getNumStepsTaken() : integrator_->getNumStepsTaken();
+  return stepper_ ? stepper_->getNumStepsTaken() : integrator_->getNumStepsTaken();
 }
 long RunLoop::realizations() const {
-  return implicit_ ? implicit_->getNumRealizations() : integrator_->getNumRealizations();
+  return stepper_ ? stepper_->getNumRealizations() : integrator_->getNumRealizations();
 }
 long RunLoop::errorTestFailures() const {
-  return implicit_ ? implicit_->getNumErrorTestFailures() : integrator_->getNumErrorTestFailures();
+  return stepper_ ? stepper_->getNumErrorTestFailures() : integrator_->getNumErrorTestFailures();
 }
 double RunLoop::previousStepSize() const {
-  return implicit_ ? implicit_->getPreviousStepSizeTaken()
-                   : integrator_->getPreviousStepSizeTaken();
+  return stepper_ ? stepper_->getPreviousStepSizeTaken() : integrator_->getPreviousStepSizeTaken();
 }
 
 double RunLoop::outputTime(long k) const {

@@ -13,8 +13,8 @@
 #include <Simbody.h>
 
 #include "src/simulation/control_sampling.h"
+#include "src/simulation/embedded_stepper.h"
 #include "src/simulation/integrator_switch.h"
-#include "src/simulation/rosenbrock_stepper.h"
 #include "src/simulation/row_maker.h"
 #include "src/simulation/simulator.h"
 #include "src/simulation/step_knots.h"
@@ -55,21 +55,23 @@ class RunLoop {
 
   SimulationResult result_;
   std::optional<ControlSampler> sampler_;
+  // Simbody's integrator, unless "auto"
   std::unique_ptr<SimTK::Integrator> integrator_;
   std::optional<IntegratorSwitch> switch_;  // integrator "auto" only
-  // "auto"'s implicit method, in place of integrator_ while it runs (null otherwise)
-  std::unique_ptr<RosenbrockStepper> implicit_;
+  // "auto"'s method of the moment (merson_stepper.h, rosenbrock_stepper.h), null otherwise
+  std::unique_ptr<EmbeddedStepper> stepper_;
   double last_explicit_step_ = 0.0;  // s, "auto"'s last RK-Merson step of full size
   Knot previous_;                    // the state at the last step's end (or after the last event)
   long next_output_ = 1;
-  size_t next_event_ = 0;  // into result_.event_times
-  double next_pause_;      // s, +inf: none
+  size_t next_event_ = 0;            // into result_.event_times
+  double next_pause_;                // s, +inf: none
+  const long evaluations_at_start_;  // the ship's force evaluations before this run
   bool running_ = true;
 
   void start();
   SimTK::State makeStartState();
-  // initial_step > 0: the first step to try (s); else Simbody's choice
-  void startIntegrator(const SimTK::State& state, double initial_step = 0.0);
+  // initial_step > 0: the first step to try (s); else the integrator's choice
+  void startIntegrator(SimTK::State state, double initial_step = 0.0);
   Segment nextSegment() const;
   void integrate(const Segment& segment);
   void step(const Segment& segment);
@@ -88,7 +90,7 @@ class RunLoop {
   void takeStatistics();
   double outputTime(long k) const;
   HullMotion currentMotion() const { return ship_.getMotion(state()); }
-  // of the method running: implicit_ while there is one, else integrator_
+  // of the method running: stepper_ while there is one, else integrator_
   const SimTK::State& state() const;
   long stepsTaken() const;
   long realizations() const;

@@ -28,6 +28,7 @@ class ForceGuard : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override {
     if (interrupt_ != nullptr && interrupt_->load()) throw ForceEvaluationInterrupted();
+    ++evaluations_;
     guarded(state,
             [&] { inner_->calcForce(state, body_forces, particle_forces, mobility_forces); });
   }
@@ -39,6 +40,7 @@ class ForceGuard : public SimTK::Force::Custom::Implementation {
 
   const std::atomic<bool>* interrupt_ = nullptr;
   mutable ForceFailure failure_;
+  mutable long evaluations_ = 0;
 
  private:
   std::unique_ptr<VesselForce> inner_;
@@ -183,16 +185,20 @@ void ShipSystem::setSlotMasses(double t) {
   vessel_force_->setRigidMassProperties(plan.calcMassProperties(model_.lightship, t));
 }
 
-SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state) {
-  if (!cargo_load_ && !lifts_) return state;
-  if (cargo_load_) setSlotMasses(state.getTime());
+SimTK::State ShipSystem::applyCargoPlan(const SimTK::State& state, double time) {
+  if (!cargo_load_ && !lifts_) {
+    SimTK::State same = state;
+    same.setTime(time);
+    return same;
+  }
+  if (cargo_load_) setSlotMasses(time);
   system_.realizeTopology();
-  return carryState(state);
+  return carryState(state, time);
 }
 
-SimTK::State ShipSystem::carryState(const SimTK::State& state) const {
+SimTK::State ShipSystem::carryState(const SimTK::State& state, double time) const {
   SimTK::State carried = system_.getDefaultState();
-  carried.setTime(state.getTime());
+  carried.setTime(time);
   carried.updQ() = state.getQ();
   carried.updU() = state.getU();
   carried.updZ() = state.getZ();
@@ -245,5 +251,7 @@ void ShipSystem::setInterruptFlag(const std::atomic<bool>* flag) {
 const ForceFailure& ShipSystem::getForceFailure() const { return force_guard_->failure_; }
 
 void ShipSystem::clearForceFailure() { force_guard_->failure_ = ForceFailure(); }
+
+long ShipSystem::getForceEvaluations() const { return force_guard_->evaluations_; }
 
 }  // namespace shipmotion

@@ -58,11 +58,18 @@ class ShipSystem {
   // sets the slots' masses to the cargo plan at state's time and returns the state carried
   // over to the new topology, realized to Velocity stage; the integrator must then be
   // initialized with it.
-  SimTK::State applyCargoPlan(const SimTK::State& state);
+  SimTK::State applyCargoPlan(const SimTK::State& state) {
+    return applyCargoPlan(state, state.getTime());
+  }
+  // the same at `time` instead of state's own (an event's exact time): no copy of the state
+  SimTK::State applyCargoPlan(const SimTK::State& state, double time);
   // a fresh state of the current topology with state's time, q, u, z and controller states,
   // realized to Velocity stage (an integrator is initialized with it after a control sample:
   // a copy of the integrator's own state keeps caches Simbody then finds stale).
-  SimTK::State carryState(const SimTK::State& state) const;
+  SimTK::State carryState(const SimTK::State& state) const {
+    return carryState(state, state.getTime());
+  }
+  SimTK::State carryState(const SimTK::State& state, double time) const;
 
   // the hull's pose and nu in `state` (Position / Velocity stage).
   HullMotion getMotion(const SimTK::State& state) const;
@@ -77,6 +84,10 @@ class ShipSystem {
   // bug from a step size that collapses.
   const ForceFailure& getForceFailure() const;
   void clearForceFailure();
+  // evaluations of the vessel's loads so far (one per realization of Dynamics stage), by
+  // whoever asked: an integrator's stages, the run's realization of each step's end, a
+  // Jacobian or a stiffness diagnosis
+  long getForceEvaluations() const;
 
   // the controllers' state vector kept in the State as a discrete variable (empty without
   // controllers); setting it invalidates the Dynamics stage.

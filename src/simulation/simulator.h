@@ -121,7 +121,7 @@ struct SimulationResult {
   std::vector<ControlEvent> control_events;  // warnings of the controllers (pump stops)
   long control_samples = 0;                  // events handled for the controllers
   long steps = 0;                            // integrator steps taken
-  long force_evaluations = 0;                // realizations of the derivatives
+  long force_evaluations = 0;                // of the loads (ShipSystem::getForceEvaluations)
   long integrator_switches = 0;              // integrator "auto" between its methods
   double wall_time = 0.0;                    // s
 };

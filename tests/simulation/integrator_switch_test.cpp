@@ -255,7 +255,7 @@ TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibr
   EXPECT_EQ(automatic.integrator_switches, 3);
   EXPECT_EQ(explicit_only.integrator_switches, 0);
   // the two settling spells at rest cost ROS2 a few dozen evaluations where RK-Merson
-  // spends thousands (measured: 2,052 against 5,130 in all)
+  // spends thousands (measured: 2,454 against 6,207 in all)
   EXPECT_LT(automatic.force_evaluations, 0.5 * explicit_only.force_evaluations);
   // both integrators keep the local error within the accuracy: the automatic run is as
   // close to the tight reference as RK-Merson's (within twice its error, and 1e-7 for the
@@ -304,7 +304,7 @@ TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSide
   const auto [explicit_only, automatic] = runBoth(model, settleOptions(box, "rk_merson", 10.0));
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 1);
-  // measured: 889 against 4,746
+  // measured: 1,064 against 5,684
   EXPECT_LT(automatic.force_evaluations, 0.3 * explicit_only.force_evaluations);
   const double weight = box.mass() * box.g;
   double phi = moment / (weight * box.GM_T());
@@ -342,7 +342,8 @@ TEST(IntegratorSwitch, RecordEnergyRunsReachTheEndWithEitherMethod) {
 
 TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   // regular head waves on the lightly damped barge: the load reads the clock, so "auto" is
-  // RK-Merson throughout, to the bit
+  // RK-Merson throughout (merson_stepper.h, the method and step control of Simbody's
+  // integrator, which takes the reference run)
   const testing::BoxBarge box;
   VesselModel model = settlingBarge(box, {});
   RegularWave wave;
@@ -358,18 +359,24 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   const auto [explicit_only, automatic] = runBoth(model, options);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 0);
-  EXPECT_EQ(automatic.force_evaluations, explicit_only.force_evaluations);
+  // the method and the step control are Simbody's: from the first step (0.01 s here,
+  // Simbody's own guess there) the steps converge to the same sizes, and the motions differ
+  // by rounding (measured: 1,414 steps each, 7,099 and 7,100 evaluations, 1.6e-12 m and rad)
+  EXPECT_NEAR(automatic.steps, explicit_only.steps, 2);
+  EXPECT_NEAR(automatic.force_evaluations, explicit_only.force_evaluations, 10);
   ASSERT_EQ(automatic.rows.size(), explicit_only.rows.size());
+  double worst = 0.0;
   for (size_t i = 0; i < automatic.rows.size(); ++i) {
-    ASSERT_EQ(automatic.rows[i].eta, explicit_only.rows[i].eta) << automatic.rows[i].time;
+    worst = std::max(worst, (automatic.rows[i].eta - explicit_only.rows[i].eta).norm());
   }
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST(IntegratorSwitch, ControllersKeepRkMerson) {
   // a PI controller pumping ballast against the heel of a 100 t item placed at once 8 m to
   // port, sampled every 100 s (the barge settles in between): its samples change the pump
-  // flows in place and the pumps move water, so "auto" stays with RK-Merson (restarted at
-  // each event from its last step, hence not to the bit)
+  // flows and the pumps move water, so "auto" stays with RK-Merson (restarted at each sample
+  // from its last step, where Simbody's integrator goes on in place, hence not to the bit)
   const std::string controller = control_barge::piController("heel", 2.0, 0.05, 0.5, "", 100.0);
   const std::string cargo =
       "cargo:\n"

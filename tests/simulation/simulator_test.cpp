@@ -289,11 +289,12 @@ TEST(Simulator, ForceEvaluationsCountEachEvaluationOnceOverTheRestarts) {
   const SimulationResult result = simulate(ship, options);
   ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
   ASSERT_EQ(result.event_times.size(), 20u);
-  // the driver realizes each step's end state once more (its knot for the output rows and
-  // the stop checks), which the integrator's next step then finds cached: one evaluation per
-  // step besides the integrator's own. Before, every restart added the running total again.
-  EXPECT_EQ(result.force_evaluations + result.steps, counter->getCount());
-  EXPECT_GT(result.force_evaluations, 3 * result.steps);  // RK-Merson: 4 to 5 per step
+  // every evaluation counted once, whoever asked for it: the integrator's stages and the
+  // driver's realization of each step's end (its knot for the rows and the stop checks),
+  // which the integrator's next step then finds cached. Before, every restart added the
+  // running total again, and then the count was the integrator's realizations alone.
+  EXPECT_EQ(result.force_evaluations, counter->getCount());
+  EXPECT_GT(result.force_evaluations, 4 * result.steps);  // RK-Merson: 5 per step
 }
 
 TEST(Simulator, RejectsBadOptions) {

@@ -1,7 +1,8 @@
 // ctest-labels: analytic
-// The ROS2 stepper of integrator "auto" (src/simulation/rosenbrock_stepper.h) on Simbody
-// systems with closed-form motion (a damped oscillator on a slider, a free body spinning in
-// no gravity) and on the box barge at rest.
+// The steppers of integrator "auto" (src/simulation/embedded_stepper.h), RK-Merson and ROS2,
+// on Simbody systems with closed-form motion (a damped oscillator on a slider, a free body
+// spinning in no gravity), against Simbody's own RK-Merson, and on the box barge at rest.
+#include "src/simulation/merson_stepper.h"
 #include "src/simulation/rosenbrock_stepper.h"
 
 #include <gtest/gtest.h>
@@ -58,7 +59,7 @@ struct Oscillator {
 };
 
 // steps up to t_end, at most `limit` of them (a broken method fails the test, not hangs it)
-void runTo(RosenbrockStepper& stepper, double t_end, int limit = 100000) {
+void runTo(EmbeddedStepper& stepper, double t_end, int limit = 100000) {
   for (int i = 0; i < limit && stepper.getState().getTime() < t_end; ++i) stepper.step(t_end);
   ASSERT_DOUBLE_EQ(stepper.getState().getTime(), t_end);
 }
@@ -143,38 +144,52 @@ TEST(RosenbrockStepper, RetriesATooLongStepAndCountsEveryRealization) {
   EXPECT_LT(oscillator.error(stepper.getState(), 0.5, 0.0), accuracy);
 }
 
-TEST(RosenbrockStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
-  // a body of spherical inertia in no gravity spins at constant omega about a fixed axis:
-  // after t its rotation is the angle |omega| t about omega / |omega|
+// a body of spherical inertia in no gravity spins at constant omega about a fixed axis:
+// after t its rotation is the angle |omega| t about omega / |omega|
+struct Spinner {
   SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter(system);
-  SimTK::GeneralForceSubsystem forces(system);
-  SimTK::MobilizedBody::Free body(matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(
-                                                       1.0, SimTK::Vec3(0), SimTK::Inertia(1.0))));
-  system.realizeTopology();
-  SimTK::State state = system.getDefaultState();
-  const SimTK::Vec3 omega(0.05, 0.1, 0.02);  // rad/s
-  body.setUToFitAngularVelocity(state, omega);
-  const double accuracy = 1e-8;
-  RosenbrockStepper stepper(system, accuracy);
-  stepper.initialize(state, 1.0);
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Free body{matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(
+                                                       1.0, SimTK::Vec3(0), SimTK::Inertia(1.0)))};
+  const SimTK::Vec3 omega{0.05, 0.1, 0.02};  // rad/s
+
+  Spinner() { system.realizeTopology(); }
+  SimTK::State start() const {
+    SimTK::State state = system.getDefaultState();
+    body.setUToFitAngularVelocity(state, omega);
+    return state;
+  }
+};
+
+// the quaternion stays of unit length and the rotation within the sum of the local errors
+template <typename Stepper>
+void expectAnExactSpin(double accuracy) {
+  const Spinner spinner;
+  Stepper stepper(spinner.system, accuracy);
+  stepper.initialize(spinner.start(), 1.0);
   const double t_end = 200.0;
   runTo(stepper, t_end);
-  if (HasFatalFailure()) return;
+  if (::testing::Test::HasFatalFailure()) return;
   const SimTK::State& end = stepper.getState();
-  system.realize(end, SimTK::Stage::Position);
-  // projected whenever it drifts beyond a tenth of the accuracy (unprojected: 2.5e-7)
+  spinner.system.realize(end, SimTK::Stage::Position);
+  // projected whenever it drifts beyond a tenth of the accuracy (unprojected: 2.5e-7 with
+  // ROS2 at accuracy 1e-8)
   const SimTK::Vector& q = end.getQ();
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   EXPECT_NEAR(norm, 1.0, 0.1 * accuracy);
-  // the angle within the sum of the local errors: the RMS norm over the 7 q lets one of
-  // them carry sqrt(7) times the accuracy per step, and the angle is twice the error of the
-  // quaternion's vector part
+  // the RMS norm over the 7 q lets one of them carry sqrt(7) times the accuracy per step,
+  // and the angle is twice the error of the quaternion's vector part
+  const SimTK::Vec3& omega = spinner.omega;
   const SimTK::Rotation exact(omega.norm() * t_end, SimTK::UnitVec3(omega));
-  const SimTK::Rotation difference = ~exact * body.getBodyRotation(end);
+  const SimTK::Rotation difference = ~exact * spinner.body.getBodyRotation(end);
   const double angle = difference.convertRotationToAngleAxis()[0];
   const double steps = static_cast<double>(stepper.getNumStepsTaken());
   EXPECT_LT(std::abs(angle), steps * 2 * std::sqrt(7.0) * accuracy);
+}
+
+TEST(RosenbrockStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
+  expectAnExactSpin<RosenbrockStepper>(1e-8);
 }
 
 TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
@@ -199,6 +214,120 @@ TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
   EXPECT_LT(std::abs(end.R_WB(2, 1)), 1e-5);  // roll
   EXPECT_LT(std::abs(end.R_WB(2, 0)), 1e-5);  // pitch
   for (const int dof : {kHeave, kRoll, kPitch}) EXPECT_LT(std::abs(end.nu[dof]), 1e-7) << dof;
+}
+
+TEST(MersonStepper, TakesTheStepsOfSimbodysRungeKuttaMerson) {
+  // the method and the step control of Simbody's integrator (the default "rk_merson"): from
+  // the same first step, the same steps to rounding, on a motion that makes the step shrink
+  // (a first try of 5 s, rejected) and grow (the oscillator from rest at an offset, 5 periods)
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  const double accuracy = 1e-6, t_end = 30.0;
+  MersonStepper stepper(oscillator.system, accuracy);
+  stepper.initialize(oscillator.start(0.5, 0.0), 5.0);
+  SimTK::RungeKuttaMersonIntegrator simbody(oscillator.system);
+  simbody.setAccuracy(accuracy);
+  simbody.setInitialStepSize(5.0);
+  simbody.setFinalTime(t_end);
+  simbody.setReturnEveryInternalStep(true);
+  simbody.setAllowInterpolation(false);
+  simbody.initialize(oscillator.start(0.5, 0.0));
+  int steps = 0;
+  for (; steps < 10000 && simbody.getTime() < t_end; ++steps) {
+    // its first return is the start itself
+    const double before = simbody.getTime();
+    for (int i = 0; i < 3 && simbody.getTime() == before; ++i) simbody.stepTo(t_end);
+    stepper.step(t_end);
+    // rounding, over a hundred steps, of sums taken in another order and of the step sizes
+    // that follow from them (|x|, |v| < 1; a coefficient or a control rule changed moves
+    // the steps by a percent or more)
+    ASSERT_NEAR(stepper.getState().getTime(), simbody.getTime(), 1e-10) << steps;
+    ASSERT_NEAR(stepper.getState().getQ()[0], simbody.getState().getQ()[0], 1e-10) << steps;
+    ASSERT_NEAR(stepper.getState().getU()[0], simbody.getState().getU()[0], 1e-10) << steps;
+  }
+  EXPECT_EQ(stepper.getNumStepsTaken(), steps);
+  EXPECT_EQ(stepper.getNumErrorTestFailures(), simbody.getNumErrorTestFailures());
+  EXPECT_GT(stepper.getNumErrorTestFailures(), 0);  // the rejected attempts' control too
+  EXPECT_GT(steps, 30);
+}
+
+TEST(MersonStepper, ASingleStepIsFourthOrderAccurate) {
+  // a local error of O(h^5): halving the step divides it by 32 (a third-order method, 16)
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  double previous = 0.0;
+  for (const double h : {0.4, 0.2, 0.1}) {
+    MersonStepper stepper(oscillator.system, 1.0);  // loose: the first try is accepted
+    stepper.initialize(oscillator.start(0.5, 0.0), h);
+    stepper.step(h);
+    ASSERT_EQ(stepper.getNumErrorTestFailures(), 0);
+    ASSERT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), h);
+    const double error = oscillator.error(stepper.getState(), 0.5, 0.0);
+    if (previous > 0.0) {
+      EXPECT_GT(previous / error, 28.0) << h;
+      EXPECT_LT(previous / error, 36.0) << h;
+    }
+    previous = error;
+  }
+}
+
+TEST(MersonStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
+  // 30 s (5 periods), each step against the exact motion from the state it started at
+  // (|x|, |v| < 1: the accuracy is absolute)
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  for (const double accuracy : {1e-4, 1e-6, 1e-8}) {
+    MersonStepper stepper(oscillator.system, accuracy);
+    stepper.initialize(oscillator.start(0.5, 0.0), 0.1);
+    double largest = 0.0;
+    for (int step = 0; step < 100000 && stepper.getState().getTime() < 30.0; ++step) {
+      const double t0 = stepper.getState().getTime();
+      const double x0 = stepper.getState().getQ()[0], v0 = stepper.getState().getU()[0];
+      stepper.step(30.0);
+      const double h = stepper.getState().getTime() - t0;
+      const auto [x, v] = oscillator.exact(x0, v0, h);
+      largest = std::max(largest, std::abs(stepper.getState().getQ()[0] - x) +
+                                      std::abs(stepper.getState().getU()[0] - v));
+    }
+    EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 30.0);
+    // each of x and v within the accuracy: the estimate is that of the third-order
+    // solution, whose error bounds the propagated fourth-order one's
+    EXPECT_LT(largest, 2 * accuracy) << accuracy;
+  }
+}
+
+TEST(MersonStepper, RetriesATooLongStepAndCountsEveryRealization) {
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  MersonStepper stepper(oscillator.system, 1e-6);
+  stepper.initialize(oscillator.start(0.5, 0.0), 5.0);
+  EXPECT_EQ(stepper.getNumRealizations(), 1);  // the start
+  stepper.step(100.0);
+  const long failures = stepper.getNumErrorTestFailures();
+  EXPECT_GE(failures, 1);
+  EXPECT_LT(stepper.getPreviousStepSizeTaken(), 5.0);
+  // four realizations per attempt, one at the accepted step's end (the next step's first)
+  EXPECT_EQ(stepper.getNumRealizations(), 1 + 4 * (failures + 1) + 1);
+  EXPECT_EQ(stepper.getNumStepsTaken(), 1);
+  EXPECT_LT(oscillator.error(stepper.getState(), 0.5, 0.0), 2e-6);
+  // the next step needs no realization at its start
+  stepper.step(100.0);
+  EXPECT_EQ(stepper.getNumRealizations(), 1 + 4 * (stepper.getNumErrorTestFailures() + 2) + 2);
+}
+
+TEST(MersonStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
+  expectAnExactSpin<MersonStepper>(1e-8);
+}
+
+TEST(MersonStepper, LandsExactlyOnTheTargetWithoutShrinkingTheNextStep) {
+  // a target 1 % beyond a step is reached in that one step, not left as a sliver
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  MersonStepper stepper(oscillator.system, 1.0);
+  stepper.initialize(oscillator.start(0.5, 0.0), 0.5);
+  stepper.step(0.504);
+  EXPECT_EQ(stepper.getState().getTime(), 0.504);
+  EXPECT_EQ(stepper.getNumStepsTaken(), 1);
+  // a step cut short for a target: the next tries the full step again
+  stepper.step(0.6);
+  EXPECT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), 0.6 - 0.504);
+  stepper.step(100.0);
+  EXPECT_GE(stepper.getPreviousStepSizeTaken(), 0.5);
 }
 
 }  // namespace

@@ -1,0 +1,123 @@
+#include "src/simulation/embedded_stepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "src/core/conventions.h"
+
+namespace shipmotion {
+
+namespace {
+
+// RMS of v_i s_i, s_i = min(w_i, 1/|x_i|): relative above one unit (Simbody's scaling of u, z)
+double relativeRms(const Eigen::VectorXd& v, const SimTK::Vector& x, const SimTK::Vector& w) {
+  if (v.size() == 0) return 0.0;
+  double sum = 0.0;
+  for (int i = 0; i < v.size(); ++i) {
+    const double xi = std::abs(x[i]);
+    const double scale = xi * w[i] > 1.0 ? 1.0 / xi : w[i];
+    sum += (v[i] * scale) * (v[i] * scale);
+  }
+  return std::sqrt(sum / static_cast<double>(v.size()));
+}
+
+}  // namespace
+
+EmbeddedStepper::EmbeddedStepper(const SimTK::System& system, double accuracy)
+    : system_(system), accuracy_(accuracy) {}
+
+void EmbeddedStepper::initialize(SimTK::State state, double initial_step) {
+  state_ = std::move(state);
+  steps_ = realizations_ = failures_ = 0;
+  previous_step_ = 0.0;
+  step_ = initial_step > 0.0 ? initial_step : kFirstStep;
+  derivatives(state_);
+  prepare();
+}
+
+Eigen::VectorXd EmbeddedStepper::derivatives(const SimTK::State& state) {
+  if (state.getSystemStage() < SimTK::Stage::Acceleration) {
+    system_.realize(state, SimTK::Stage::Acceleration);
+    ++realizations_;
+  }
+  return toEigenVector(state.getYDot());
+}
+
+Eigen::VectorXd EmbeddedStepper::stage(double t, const Eigen::VectorXd& y) {
+  state_.updY() = toSimTKVector(y);
+  state_.updTime() = t;
+  return derivatives(state_);
+}
+
+double EmbeddedStepper::errorNorm(const Eigen::VectorXd& error, const SimTK::Vector& u0,
+                                  const SimTK::Vector& z0) const {
+  const int nq = state_.getNQ(), nu = state_.getNU(), nz = state_.getNZ();
+  // q: |N Wu pinv(N) dq|_RMS, absolute (AbstractIntegratorRep::scaleDQ)
+  double q_norm = 0.0;
+  if (nq > 0) {
+    SimTK::Vector dq = toSimTKVector(error.head(nq));
+    SimTK::Vector du(nu), dq_weighted(nq);
+    system_.multiplyByNPInv(state_, dq, du);
+    du.rowScaleInPlace(state_.getUWeights());
+    system_.multiplyByN(state_, du, dq_weighted);
+    q_norm = dq_weighted.normRMS();
+  }
+  const double u_norm = relativeRms(error.segment(nq, nu), u0, state_.getUWeights());
+  const double z_norm = relativeRms(error.tail(nz), z0, state_.getZWeights());
+  return std::max({q_norm, u_norm, z_norm});
+}
+
+void EmbeddedStepper::step(double t_max) {
+  const double t0 = state_.getTime();
+  if (!(t_max > t0)) {
+    SimTK_THROW1(SimTK::Exception::Cant, "a step needs t_max > t");
+  }
+  const SimTK::Vector y0_simtk = state_.getY();
+  const SimTK::Vector u0 = state_.getU(), z0 = state_.getZ();  // the error's relative scales
+  const Eigen::VectorXd y0 = toEigenVector(y0_simtk);
+  const Eigen::VectorXd f0 = derivatives(state_);
+  // the stages are evaluated on state_ itself: its discrete variables are those of the
+  // step's start (a history that advances only with accepted steps, RadiationConvolutionForce)
+  const auto restore = [&] {
+    state_.updY() = y0_simtk;
+    state_.updTime() = t0;
+  };
+  Eigen::VectorXd y1, error;
+  for (;;) {
+    // no sliver left before t_max
+    const bool landing = t_max - t0 - step_ < 0.01 * step_;
+    const double h = landing ? t_max - t0 : step_;
+    attempt(t0, h, y0, f0, &y1, &error);
+    // a non-finite estimate (a trial state the loads cannot take) is a failed attempt
+    const double norm = errorNorm(error, u0, z0) / accuracy_;
+    const double next = nextStep(h, norm);
+    if (!(norm <= 1.0)) {
+      ++failures_;
+      step_ = next;
+      if (!(step_ > 1e-12 * std::max(1.0, std::abs(t0)))) {
+        restore();
+        std::ostringstream out;
+        out << "the step collapsed to " << step_ << " s at t = " << t0 << " s";
+        SimTK_THROW1(SimTK::Exception::Cant, out.str());
+      }
+      continue;
+    }
+    state_.updY() = toSimTKVector(y1);
+    state_.updTime() = landing ? t_max : t0 + h;
+    system_.projectQ(state_, 0.1 * accuracy_);  // the quaternion back to unit length
+    // realized at the new state, then its auto-update discrete variables take their update
+    // values, as Simbody's integrators do after an accepted step (no stage is invalidated:
+    // the loads read the update value, the same before and after the swap)
+    derivatives(state_);
+    state_.autoUpdateDiscreteVariables();
+    previous_step_ = h;
+    ++steps_;
+    // a step cut short to land on t_max does not shrink the next one
+    step_ = landing && h < step_ ? std::max(step_, next) : next;
+    return;
+  }
+}
+
+}  // namespace shipmotion
