@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "src/app/command_line.h"
@@ -98,10 +99,11 @@ int runCommand(const std::string& command, const CommandLine& args, std::ostream
     return code;
   }
 
+  std::optional<InputNode> root;  // the file parsed once, for both questions
   if (command != "demo") {
     // a sweep file (base + parameters) is validated case by case, and only `sweep` runs it
-    const InputNode root = InputNode::parseFile(path);
-    if (root.isMap() && root.has("base") && root.has("parameters")) {
+    root = InputNode::parseFile(path);
+    if (root->isMap() && root->has("base") && root->has("parameters")) {
       const SweepSpec spec = readSweep(path);
       if (command != "validate")
         throw ScenarioError(path +
@@ -113,7 +115,7 @@ int runCommand(const std::string& command, const CommandLine& args, std::ostream
       return kExitOk;
     }
   }
-  const Scenario scenario = readScenario(path);
+  const Scenario scenario = root ? readScenarioFromNode(*root) : readScenario(path);
   if (command == "validate") {
     // build the model as run does, so that validate and run can never disagree
     for (const std::string& w : checkScenario(scenario))

@@ -38,14 +38,14 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const ScenarioModel& model, const std::string& path)
-    : columns_(makeTimeSeriesColumns(model)), line_(columns_.size()), file_(path) {
-  file_.write(csvLine(namesOf(columns_)));
-}
+    : columns_(makeTimeSeriesColumns(model)),
+      values_(columns_.size()),
+      writer_(
+          std::make_unique<CsvNumberWriter>(path, csvLine(namesOf(columns_)), columns_.size())) {}
 
 void TimeSeriesWriter::addRow(const OutputRow& row) {
-  line_.clear();
-  for (const TimeSeriesColumn& column : columns_) line_.add(column.value(row));
-  file_.write(line_.finish());
+  for (size_t i = 0; i < columns_.size(); ++i) values_[i] = columns_[i].value(row);
+  writer_->add(values_);
   ++row_count_;
 }
 

@@ -3,10 +3,11 @@
 // angles in degrees at this edge only.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "src/core/csv_number_line.h"
+#include "src/core/csv_number_writer.h"
 #include "src/core/json.h"
 #include "src/core/output_files.h"
 #include "src/hydrostatics/hydrostatic_table.h"
@@ -36,20 +37,20 @@ CsvTable makeTimeSeriesTable(const ScenarioModel& model, const std::vector<Outpu
 
 // timeseries.csv written row by row while the run produces them, so that no formatted table
 // is held in memory (a CsvTable of text cells costs about 2 KB a row): the header at once,
-// each row as it comes, all under a temporary name until commit() (an AtomicFile). The
-// bytes are those of makeTimeSeriesTable(model, rows).toString(); each row is formatted in
-// one reused line (CsvNumberLine), without a vector of values or of cells.
+// each row's values as it comes, formatted and written in blocks of rows, on a thread of
+// their own once the run is long (CsvNumberWriter), all under a temporary name until
+// commit() (an AtomicFile). The bytes are those of makeTimeSeriesTable(model, rows).toString().
 class TimeSeriesWriter {
  public:
   TimeSeriesWriter(const ScenarioModel& model, const std::string& path);
   void addRow(const OutputRow& row);
   size_t getRowCount() const { return row_count_; }
-  void commit() { file_.commit(); }
+  void commit() { writer_->commit(); }
 
  private:
   std::vector<TimeSeriesColumn> columns_;
-  CsvNumberLine line_;
-  AtomicFile file_;
+  std::vector<double> values_;  // one row's, reused
+  std::unique_ptr<CsvNumberWriter> writer_;
   size_t row_count_ = 0;
 };
 

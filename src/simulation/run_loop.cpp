@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "src/core/prefault.h"
 #include "src/simulation/merson_stepper.h"
 #include "src/simulation/rosenbrock_stepper.h"
 
@@ -114,12 +115,12 @@ void RunLoop::start() {
   startIntegrator(std::move(start_state));
   // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
   result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
+  prefaultForWriting(result_.rows.data(), result_.rows.capacity() * sizeof(OutputRow));
   previous_ = makeKnot(ship_.getSystem(), state());
-  const OutputRow row = row_maker_.make(currentMotion(), &state());
-  pushRow(row);
+  pushRow(row_maker_.make(currentMotion(), &state()));
   const StepStop found = step_check_.checkStart(previous_);
   if (found.reason != StopReason::kCompleted) stop(found.reason, found.message);
-  observe(row);
+  observe(result_.rows.back());
   // from here on a force evaluation throws while the interrupt flag is up
   ship_.setInterruptFlag(options_.interrupted);
 }
@@ -315,13 +316,13 @@ void RunLoop::observe(const OutputRow& row) {
   stop(StopReason::kStoppedByCaller, out.str());
 }
 
-void RunLoop::pushRow(const OutputRow& row) {
-  result_.rows.push_back(row);
+void RunLoop::pushRow(OutputRow row) {
+  const OutputRow& kept = result_.rows.emplace_back(std::move(row));
   MotionExtremes& extremes = result_.extremes;
-  extremes.heel.update(row.eta[kRoll], row.time);
-  extremes.trim.update(row.eta[kPitch], row.time);
-  extremes.draft.update(std::max({row.draft_mid, row.draft_fwd, row.draft_aft}), row.time);
-  extremes.hook_load.update(row.hook_load, row.time);
+  extremes.heel.update(kept.eta[kRoll], kept.time);
+  extremes.trim.update(kept.eta[kPitch], kept.time);
+  extremes.draft.update(std::max({kept.draft_mid, kept.draft_fwd, kept.draft_aft}), kept.time);
+  extremes.hook_load.update(kept.hook_load, kept.time);
 }
 
 // the stop row (at the crossing, for a capsize) and the reason

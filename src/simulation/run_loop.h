@@ -82,7 +82,7 @@ class RunLoop {
 
   void emitRowsBefore(const Knot& current, double limit);
   void observe(const OutputRow& row);
-  void pushRow(const OutputRow& row);
+  void pushRow(OutputRow row);
   void recordStop(const StepStop& found, const Knot& current);
   bool pauseAt(SimTK::State& state);
   void stopOnException(const std::exception& error);

@@ -19,7 +19,8 @@
 namespace shipmotion {
 namespace {
 
-// a short roll decay with a load and waves, so that every kind of column is there
+// a roll decay with a load and waves, so that every kind of column is there, of more rows
+// than CsvNumberWriter writes in the caller's thread
 const std::string kCase = R"(
 name: round-trip
 environment:
@@ -35,7 +36,7 @@ vessel:
     roll_damping_ratio: 0.05
 loads:
   - {type: heeling_moment, value: 5.0e6}
-simulation: {duration: 20.0, output_interval: 0.1, start_at_equilibrium: true}
+simulation: {duration: 60.0, output_interval: 0.1, start_at_equilibrium: true}
 )";
 
 std::vector<std::string> splitCells(const std::string& line) {

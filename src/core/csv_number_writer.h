@@ -1,0 +1,66 @@
+// Rows of numbers written as CSV lines to an AtomicFile, each number in its shortest exact
+// text (CsvNumberLine). The values of kChunkRows rows are gathered, then formatted and
+// written as one block; from the first full block on, that is done by a thread of the
+// writer's own while the caller goes on (the run of a long simulation: formatting is about
+// a tenth of an hour of the bench barge at 1 s rows), with at most kQueuedChunks blocks
+// waiting. A short file never starts the thread. The bytes are the same either way.
+//
+// A write that fails on the thread is thrown by the next add() or by commit(); the rows
+// after it are dropped. Without commit() (an error elsewhere) the destructor stops the
+// thread and the AtomicFile removes its temporary.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "src/core/csv_number_line.h"
+#include "src/core/output_files.h"
+
+namespace shipmotion {
+
+class CsvNumberWriter {
+ public:
+  static constexpr size_t kChunkRows = 256;
+  static constexpr size_t kQueuedChunks = 4;
+
+  // the header line (with its "\n") is written at once
+  CsvNumberWriter(const std::string& path, const std::string& header, size_t columns);
+  ~CsvNumberWriter();
+  CsvNumberWriter(const CsvNumberWriter&) = delete;
+  CsvNumberWriter& operator=(const CsvNumberWriter&) = delete;
+
+  // the next row, `columns` values
+  void add(const std::vector<double>& values);
+  // every row written, then the rename (AtomicFile::commit)
+  void commit();
+  // the thread has started (the file has had a full block of rows)
+  bool isInBackground() const { return thread_.joinable(); }
+
+ private:
+  const size_t columns_;
+  CsvNumberLine line_;                      // the thread's while it runs
+  AtomicFile file_;                         // the thread's while it runs
+  std::string text_;                        // a block's lines
+  std::vector<double> chunk_;               // the rows not yet handed over
+  std::vector<std::vector<double>> spare_;  // handed back by the thread, for reuse
+
+  std::mutex mutex_;
+  std::condition_variable queued_, taken_;
+  std::deque<std::vector<double>> queue_;
+  bool stopping_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+
+  void handOver();
+  void write(const std::vector<double>& chunk);
+  void run();
+  void stop();
+};
+
+}  // namespace shipmotion
