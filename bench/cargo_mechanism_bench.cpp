@@ -34,7 +34,8 @@
 //     end at the same static equilibrium.
 //
 // Counters: rtf = simulated / wall time of one run (rtf_cpu: / its thread CPU time, as the
-// machine may be shared), steps, evaluations (integrator realizations), final_heel (rad,
+// machine may be shared), steps, evaluations (of the loads: run_info.force_evaluations; the
+// free-body case in code, the integrator's realizations), final_heel (rad,
 // roll at t = 3600 s), and for (b): max_heel_diff (rad, the largest |heel_b - heel_a| over
 // the 3601 rows; (a) is run once, untimed, for this; max_heel_diff_at: its time, s),
 // final_heel_diff (heel_b - heel_a at

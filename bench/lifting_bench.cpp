@@ -10,7 +10,8 @@
 // nothing is cached; us_per_eval with and without the lift, and their difference
 // (extra_us_per_eval), what the extra bodies and forces cost per evaluation. (The run's
 // force_evaluations counter counts each evaluation once since 2026-12-23; before, it summed
-// the integrator's running realization count at every restart.) A benchmark only: no timing
+// the integrator's running realization count at every restart. Since 2026-12-24 it counts
+// the loads' evaluations, each step's end included, which Simbody's integrators left out.) A benchmark only: no timing
 // in unit tests.
 #include <benchmark/benchmark.h>
 
