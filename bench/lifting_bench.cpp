@@ -11,8 +11,8 @@
 // (extra_us_per_eval), what the extra bodies and forces cost per evaluation. (The run's
 // force_evaluations counter counts each evaluation once since 2026-12-23; before, it summed
 // the integrator's running realization count at every restart. Since 2026-12-24 it counts
-// the loads' evaluations, each step's end included, which Simbody's integrators left out.) A benchmark only: no timing
-// in unit tests.
+// the loads' evaluations, each step's end included, which Simbody's integrators left out.) A
+// benchmark only: no timing in unit tests.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

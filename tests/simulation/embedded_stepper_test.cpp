@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "src/simulation/ship_system.h"
 #include "tests/support/box_barge.h"
@@ -64,50 +65,64 @@ void runTo(EmbeddedStepper& stepper, double t_end, int limit = 100000) {
   ASSERT_DOUBLE_EQ(stepper.getState().getTime(), t_end);
 }
 
-TEST(RosenbrockStepper, ASingleStepIsSecondOrderAccurate) {
-  // a local error of O(h^3): halving the step divides it by 8 (a first-order method, 4)
+// one step of each size h from the same state, accepted at once (a loose accuracy), against
+// the exact motion: the ratio of the errors of successive sizes (each half the last) lies
+// in [low, high]
+template <typename Stepper>
+void expectTheLocalErrorRatio(std::initializer_list<double> sizes, double low, double high) {
   const Oscillator oscillator(1.0, 0.2, 1.0);
   double previous = 0.0;
-  for (const double h : {0.1, 0.05, 0.025}) {
-    RosenbrockStepper stepper(oscillator.system, 1.0);  // loose: the first try is accepted
+  for (const double h : sizes) {
+    Stepper stepper(oscillator.system, 1.0);
     stepper.initialize(oscillator.start(0.5, 0.0), h);
     stepper.step(h);
     ASSERT_EQ(stepper.getNumErrorTestFailures(), 0);
     ASSERT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), h);
     const double error = oscillator.error(stepper.getState(), 0.5, 0.0);
     if (previous > 0.0) {
-      EXPECT_GT(previous / error, 7.0) << h;
-      EXPECT_LT(previous / error, 9.0) << h;
+      EXPECT_GT(previous / error, low) << h;
+      EXPECT_LT(previous / error, high) << h;
     }
     previous = error;
   }
 }
 
-TEST(RosenbrockStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
-  // 30 s (5 periods), each step against the exact motion from the state it started at
-  // (|x|, |v| < 1: the accuracy is absolute). The estimate is that of the embedded
-  // first-order solution, h^2 |y''| / 2, so the steps scale as accuracy^(1/2): ten times
-  // as many at a hundredth of the accuracy
+// 30 s (5 periods) of the oscillator at `accuracy`, each step against the exact motion from
+// the state it started at (|x|, |v| < 1: the accuracy is absolute): the largest local error
+// |x - x_exact| + |v - v_exact|, and the steps taken
+template <typename Stepper>
+double largestLocalError(double accuracy, long* steps) {
   const Oscillator oscillator(1.0, 0.2, 1.0);
+  Stepper stepper(oscillator.system, accuracy);
+  stepper.initialize(oscillator.start(0.5, 0.0), 0.1);
+  double largest = 0.0;
+  for (int step = 0; step < 100000 && stepper.getState().getTime() < 30.0; ++step) {
+    const double t0 = stepper.getState().getTime();
+    const double x0 = stepper.getState().getQ()[0], v0 = stepper.getState().getU()[0];
+    stepper.step(30.0);
+    const double h = stepper.getState().getTime() - t0;
+    const auto [x, v] = oscillator.exact(x0, v0, h);
+    largest = std::max(largest, std::abs(stepper.getState().getQ()[0] - x) +
+                                    std::abs(stepper.getState().getU()[0] - v));
+  }
+  EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 30.0);
+  *steps = stepper.getNumStepsTaken();
+  return largest;
+}
+
+TEST(RosenbrockStepper, ASingleStepIsSecondOrderAccurate) {
+  // a local error of O(h^3): halving the step divides it by 8 (a first-order method, 4)
+  expectTheLocalErrorRatio<RosenbrockStepper>({0.1, 0.05, 0.025}, 7.0, 9.0);
+}
+
+TEST(RosenbrockStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
+  // the estimate is that of the embedded first-order solution, h^2 |y''| / 2, so the steps
+  // scale as accuracy^(1/2): ten times as many at a hundredth of the accuracy
   long steps[2] = {0, 0};
+  const double accuracies[2] = {1e-4, 1e-6};
   for (int i = 0; i < 2; ++i) {
-    const double accuracy = i == 0 ? 1e-4 : 1e-6;
-    RosenbrockStepper stepper(oscillator.system, accuracy);
-    stepper.initialize(oscillator.start(0.5, 0.0), 0.1);
-    double largest = 0.0;
-    for (int step = 0; step < 100000 && stepper.getState().getTime() < 30.0; ++step) {
-      const double t0 = stepper.getState().getTime();
-      const double x0 = stepper.getState().getQ()[0], v0 = stepper.getState().getU()[0];
-      stepper.step(30.0);
-      const double h = stepper.getState().getTime() - t0;
-      const auto [x, v] = oscillator.exact(x0, v0, h);
-      largest = std::max(largest, std::abs(stepper.getState().getQ()[0] - x) +
-                                      std::abs(stepper.getState().getU()[0] - v));
-    }
-    EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 30.0);
     // each of x and v within the accuracy (their RMS norms are of one component each)
-    EXPECT_LT(largest, 2 * accuracy) << accuracy;
-    steps[i] = stepper.getNumStepsTaken();
+    EXPECT_LT(largestLocalError<RosenbrockStepper>(accuracies[i], &steps[i]), 2 * accuracies[i]);
   }
   const double ratio = static_cast<double>(steps[1]) / static_cast<double>(steps[0]);
   EXPECT_GT(ratio, 7.0);
@@ -252,44 +267,15 @@ TEST(MersonStepper, TakesTheStepsOfSimbodysRungeKuttaMerson) {
 
 TEST(MersonStepper, ASingleStepIsFourthOrderAccurate) {
   // a local error of O(h^5): halving the step divides it by 32 (a third-order method, 16)
-  const Oscillator oscillator(1.0, 0.2, 1.0);
-  double previous = 0.0;
-  for (const double h : {0.4, 0.2, 0.1}) {
-    MersonStepper stepper(oscillator.system, 1.0);  // loose: the first try is accepted
-    stepper.initialize(oscillator.start(0.5, 0.0), h);
-    stepper.step(h);
-    ASSERT_EQ(stepper.getNumErrorTestFailures(), 0);
-    ASSERT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), h);
-    const double error = oscillator.error(stepper.getState(), 0.5, 0.0);
-    if (previous > 0.0) {
-      EXPECT_GT(previous / error, 28.0) << h;
-      EXPECT_LT(previous / error, 36.0) << h;
-    }
-    previous = error;
-  }
+  expectTheLocalErrorRatio<MersonStepper>({0.4, 0.2, 0.1}, 28.0, 36.0);
 }
 
 TEST(MersonStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
-  // 30 s (5 periods), each step against the exact motion from the state it started at
-  // (|x|, |v| < 1: the accuracy is absolute)
-  const Oscillator oscillator(1.0, 0.2, 1.0);
+  // each of x and v within the accuracy: the estimate is that of the third-order solution,
+  // whose error bounds the propagated fourth-order one's
   for (const double accuracy : {1e-4, 1e-6, 1e-8}) {
-    MersonStepper stepper(oscillator.system, accuracy);
-    stepper.initialize(oscillator.start(0.5, 0.0), 0.1);
-    double largest = 0.0;
-    for (int step = 0; step < 100000 && stepper.getState().getTime() < 30.0; ++step) {
-      const double t0 = stepper.getState().getTime();
-      const double x0 = stepper.getState().getQ()[0], v0 = stepper.getState().getU()[0];
-      stepper.step(30.0);
-      const double h = stepper.getState().getTime() - t0;
-      const auto [x, v] = oscillator.exact(x0, v0, h);
-      largest = std::max(largest, std::abs(stepper.getState().getQ()[0] - x) +
-                                      std::abs(stepper.getState().getU()[0] - v));
-    }
-    EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 30.0);
-    // each of x and v within the accuracy: the estimate is that of the third-order
-    // solution, whose error bounds the propagated fourth-order one's
-    EXPECT_LT(largest, 2 * accuracy) << accuracy;
+    long steps = 0;
+    EXPECT_LT(largestLocalError<MersonStepper>(accuracy, &steps), 2 * accuracy) << accuracy;
   }
 }
 
