@@ -84,23 +84,30 @@ void VesselForce::calcForce(const SimTK::State& state,
                             SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                             SimTK::Vector& /*mobility_forces*/) const {
   const HullMotion motion = calcHullMotion(state, hull_);
+  const Vector6 weight = calcWeight(motion);
   Vector6 tau_applied = calcLoadSum(motion);
   if (has_added_mass_ && !cranes_.empty()) {
     tau_applied += calcCorrectionWithCranes(motion, tau_applied);
   } else if (has_added_mass_) {
     // the correction sees every load, the weight included
     tau_applied += calcAddedMassCorrection(M_RB_, A_Bo_, inverse_total_inertia_,
-                                           tau_applied + calcWeight(motion), motion.nu);
+                                           tau_applied + weight, motion.nu);
   }
+  tau_applied += weight;
   hull_.applyBodyForce(state, spatialForceInGround(tau_applied, hull_.getBodyRotation(state)),
                        body_forces);
 }
 
 SimTK::Real VesselForce::calcPotentialEnergy(const SimTK::State& state) const {
   const HullMotion motion = calcHullMotion(state, hull_);
-  double energy = 0.0;
+  double energy = calcWeightPotentialEnergy(motion);
   for (const auto& load : loads_) energy += load->calcPotentialEnergy(motion);
   return energy;
+}
+
+double VesselForce::calcWeightPotentialEnergy(const HullMotion& motion) const {
+  const double z_G = (motion.R_WB * composite_.p_BG + motion.p_WBo).z();
+  return composite_.mass * gravity_ * z_G;
 }
 
 }  // namespace shipmotion

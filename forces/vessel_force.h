@@ -3,8 +3,11 @@
 //
 // tau = sum of the HullLoads + the weight of the rigid composite (hull and everything
 // welded to it, whose mass properties the model builder keeps current with
-// setRigidMassProperties). Simbody's own gravity element applies the weight; this
-// element applies the loads and f_A.
+// setRigidMassProperties) + f_A. The composite's weight is applied here, at its centre, and
+// the composite's bodies are excluded from Simbody's gravity element (ShipSystem), which
+// looked up each body's mass and pose at every evaluation (3.4 % of the instructions of
+// bench/loading_1h.yaml with integrator auto) and still weighs the other bodies: the ship's
+// cranes and the loads on the wires.
 //
 // A ship's crane's own mass rides on the hull on a body of its own whose position in B is
 // prescribed (src/simulation/crane_body.h): it is in neither the composite nor the loads, yet
@@ -48,6 +51,8 @@ class VesselForce : public SimTK::Force::Custom::Implementation {
   Vector6 calcLoadSum(const HullMotion& motion) const;
   // the weight of the composite as [F; M about Bo] in B.
   Vector6 calcWeight(const HullMotion& motion) const;
+  // m g z_G of the composite (J), Simbody's gravitational potential with its zero at z = 0
+  double calcWeightPotentialEnergy(const HullMotion& motion) const;
   // 1/2 nu^T A nu (J), the kinetic energy of the water moved with the hull.
   double calcAddedMassKineticEnergy(const SimTK::State& state) const;
 

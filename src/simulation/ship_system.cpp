@@ -144,6 +144,12 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(cargo_load_);
     setSlotMasses(0.0);
   }
+  // the composite's weight is the vessel force's (vessel_force.h)
+  gravity_.setDefaultBodyIsExcluded(hull_.getMobilizedBodyIndex(), true);
+  for (const auto& slot : item_slots_)
+    gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
+  for (const auto& slot : tank_slots_)
+    gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
   if (model.control) {
     controller_states_ = new ControllerStateHolder(forces_, model.control->getStateSize());
     controller_states_handle_ = SimTK::Force::Custom(forces_, controller_states_);

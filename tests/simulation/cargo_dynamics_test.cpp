@@ -256,6 +256,54 @@ TEST(CargoDynamics, OffCentreCraneHandOverHeelsQuasiStaticallyWithTheSupportedWe
 
 // the box with two wing tanks (y = +7 port, y = -7 starboard) and a transfer of `moved`
 // m^3 from port to starboard at 150 s, run to rest at 450 s
+TEST(CargoDynamics, TheVesselForceWeighsEveryBodyOnTheHullAsSimbodysGravityWould) {
+  // the hull and its cargo and tank slots are left out of Simbody's gravity element, and
+  // the vessel force applies the composite's weight at its centre (vessel_force.h): at every
+  // loading condition that weight must be the sum of m g over those bodies at their own
+  // centres, as Simbody's element would apply it (force and moment about Bo, in W), on a
+  // hull heeled, trimmed and turned so that no term hides
+  const BoxBarge box;
+  CargoItem a = deckItem("a", 3e4, Vector3(10, 5, 11.3), 2.0, 4.0);
+  a.unload = HandOver{20.0, 0.0};
+  CargoItem b = deckItem("b", 7e4, Vector3(-10, -5, 11.3), 6.0);
+  BallastTank tank{"fore_peak", Vector3(45, 0, 2), Vector3(8, 16, 4), 100.0, 1025.0};
+  auto plan = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{a, b}, std::vector<BallastTank>{tank},
+      std::vector<BallastTransfer>{BallastTransfer{-1, 0, 3.0, 50.0, 5.0}});
+  ShipSystem ship(dampedBarge(box, plan));
+  HullPose pose;
+  pose.R_WB = toEigen(rotationFromRollPitchYaw(0.2, -0.1, 0.7));
+  pose.p_WBo = Vector3(3.0, -2.0, -5.0);
+  for (const double t : {0.0, 4.0, 7.5, 25.0}) {
+    SimTK::State state = ship.makeState(pose);
+    state.setTime(t);
+    state = ship.applyCargoPlan(state);
+    ship.getSystem().realize(state, SimTK::Stage::Position);
+    const SimTK::SimbodyMatterSubsystem& matter = ship.getMatter();
+    SimTK::Vec3 force(0), moment(0);
+    double mass = 0.0;
+    const SimTK::Vec3 p_WBo = ship.getHull().getBodyOriginLocation(state);
+    for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+      const SimTK::MobilizedBody& body = matter.getMobilizedBody(i);
+      const SimTK::MassProperties& properties = body.getBodyMassProperties(state);
+      const SimTK::Vec3 weight(0, 0, -properties.getMass() * box.g);
+      const SimTK::Vec3 p_WG = body.findStationLocationInGround(state, properties.getMassCenter());
+      force += weight;
+      moment += (p_WG - p_WBo) % weight;
+      mass += properties.getMass();
+    }
+    const HullMotion motion = ship.getMotion(state);
+    const Vector6 tau_B = ship.getVesselForce().calcWeight(motion);
+    const Vector3 f_W = motion.R_WB * tau_B.head<3>(), m_W = motion.R_WB * tau_B.tail<3>();
+    const double scale = mass * box.g;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(f_W[k], force[k], 1e-12 * scale) << "t = " << t << ", force " << k;
+      EXPECT_NEAR(m_W[k], moment[k], 1e-11 * scale * box.L) << "t = " << t << ", moment " << k;
+    }
+    EXPECT_GT(mass, box.mass()) << t;
+  }
+}
+
 SimulationResult runWingTransfer(const BoxBarge& box, double fill_port, double fill_starboard,
                                  double moved, std::vector<CargoItem> items) {
   const Vector3 size(10, 4, 4);
