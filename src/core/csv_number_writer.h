@@ -5,11 +5,14 @@
 // a tenth of an hour of the bench barge at 1 s rows), with at most kQueuedChunks blocks
 // waiting. A short file never starts the thread. The bytes are the same either way.
 //
-// A write that fails on the thread is thrown by the next add() or by commit(); the rows
-// after it are dropped. Without commit() (an error elsewhere) the destructor stops the
-// thread and the AtomicFile removes its temporary.
+// A write that fails on the thread is thrown by the first add() after it (or by commit()):
+// the caller's run stops within the few blocks the thread was behind, and the rows after
+// the failure are dropped. When no thread can be started, the blocks are written in the
+// caller's thread. Without commit() (an error elsewhere) the destructor drops the blocks
+// waiting, stops the thread and the AtomicFile removes its temporary.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -55,12 +58,16 @@ class CsvNumberWriter {
   std::deque<std::vector<double>> queue_;
   bool stopping_ = false;
   std::exception_ptr error_;
+  std::atomic<bool> failed_{false};  // error_ is set: read by add() without the lock
+  bool in_place_ = false;            // no thread could be started
   std::thread thread_;
 
   void handOver();
+  [[noreturn]] void throwError();
   void write(const std::vector<double>& chunk);
   void run();
-  void stop();
+  // lets the thread finish the blocks waiting (or drops them) and joins it
+  void stop(bool discard);
 };
 
 }  // namespace shipmotion

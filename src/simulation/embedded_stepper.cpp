@@ -32,7 +32,8 @@ void EmbeddedStepper::initialize(SimTK::State state, double initial_step) {
   state_ = std::move(state);
   steps_ = realizations_ = failures_ = 0;
   previous_step_ = 0.0;
-  step_ = initial_step > 0.0 ? initial_step : kFirstStep;
+  // Simbody's first guess without one: a tenth of the system's time scale
+  step_ = initial_step > 0.0 ? initial_step : 0.1 * system_.getDefaultTimeScale();
   derivatives(state_);
   prepare();
 }
@@ -85,38 +86,45 @@ void EmbeddedStepper::step(double t_max) {
     state_.updTime() = t0;
   };
   Eigen::VectorXd y1, error;
-  for (;;) {
-    // no sliver left before t_max
-    const bool landing = t_max - t0 - step_ < 0.01 * step_;
-    const double h = landing ? t_max - t0 : step_;
-    attempt(t0, h, y0, f0, &y1, &error);
-    // a non-finite estimate (a trial state the loads cannot take) is a failed attempt
-    const double norm = errorNorm(error, u0, z0) / accuracy_;
-    const double next = nextStep(h, norm);
-    if (!(norm <= 1.0)) {
-      ++failures_;
-      step_ = next;
-      if (!(step_ > 1e-12 * std::max(1.0, std::abs(t0)))) {
-        restore();
-        std::ostringstream out;
-        out << "the step collapsed to " << step_ << " s at t = " << t0 << " s";
-        SimTK_THROW1(SimTK::Exception::Cant, out.str());
+  try {
+    for (;;) {
+      // no sliver left before t_max (Simbody's band: a step stretched by at most 0.1 %)
+      const bool landing = t_max - t0 <= 1.001 * step_;
+      const double h = landing ? t_max - t0 : step_;
+      attempt(t0, h, y0, f0, &y1, &error);
+      // a non-finite estimate (a trial state the loads cannot take) is a failed attempt
+      const double norm = errorNorm(error, u0, z0) / accuracy_;
+      const double next = nextStep(h, norm);
+      if (!(norm <= 1.0)) {
+        ++failures_;
+        step_ = next;
+        if (!(step_ > 1e-12 * std::max(1.0, std::abs(t0)))) {
+          std::ostringstream out;
+          out << "the step collapsed to " << step_ << " s at t = " << t0 << " s";
+          SimTK_THROW1(SimTK::Exception::Cant, out.str());
+        }
+        continue;
       }
-      continue;
+      state_.updY() = toSimTKVector(y1);
+      state_.updTime() = landing ? t_max : t0 + h;
+      system_.projectQ(state_, 0.1 * accuracy_);  // the quaternion back to unit length
+      // realized at the new state, then its auto-update discrete variables take their
+      // update values, as Simbody's integrators do after an accepted step (no stage is
+      // invalidated: the loads read the update value, the same before and after the swap)
+      derivatives(state_);
+      state_.autoUpdateDiscreteVariables();
+      previous_step_ = h;
+      ++steps_;
+      // a step cut well short to land on t_max leaves the step size as it was (Simbody's
+      // hWasArtificiallyLimited)
+      if (!(landing && h < 0.95 * step_)) step_ = next;
+      return;
     }
-    state_.updY() = toSimTKVector(y1);
-    state_.updTime() = landing ? t_max : t0 + h;
-    system_.projectQ(state_, 0.1 * accuracy_);  // the quaternion back to unit length
-    // realized at the new state, then its auto-update discrete variables take their update
-    // values, as Simbody's integrators do after an accepted step (no stage is invalidated:
-    // the loads read the update value, the same before and after the swap)
-    derivatives(state_);
-    state_.autoUpdateDiscreteVariables();
-    previous_step_ = h;
-    ++steps_;
-    // a step cut short to land on t_max does not shrink the next one
-    step_ = landing && h < step_ ? std::max(step_, next) : next;
-    return;
+  } catch (...) {
+    // whatever threw (a collapse, a force element, an interruption): the state of the
+    // step's start, the last one completed
+    restore();
+    throw;
   }
 }
 

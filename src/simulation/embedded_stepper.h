@@ -8,8 +8,10 @@
 // operations.
 //
 // What they share lives here: the step loop (a step lands exactly on t_max rather than
-// leave a sliver before it; a rejected attempt is retried shorter; a non-finite estimate is a
-// rejection; a collapsing step throws), the error norm, and the end of an accepted step.
+// leave a sliver before it, and one cut well short for it leaves the step size as it was,
+// as in Simbody; a rejected attempt is retried shorter; a non-finite estimate is a
+// rejection; a collapsing step throws; whatever throws leaves the state of the step's
+// start), the error norm, and the end of an accepted step.
 //
 // The error norm is Simbody's (AbstractIntegratorRep): the RMS of the q errors scaled by
 // N Wu N+, and of the u and z errors by their weights, relative above one unit; a step is
@@ -30,7 +32,8 @@ class EmbeddedStepper {
   EmbeddedStepper(const EmbeddedStepper&) = delete;
   EmbeddedStepper& operator=(const EmbeddedStepper&) = delete;
 
-  // from `state` on, trying `initial_step` (s) first (kFirstStep when it is not positive)
+  // from `state` on, trying `initial_step` (s) first (Simbody's guess when it is not
+  // positive: a tenth of System::getDefaultTimeScale)
   void initialize(SimTK::State state, double initial_step);
   // one accepted step, ending at t_max at the latest; throws SimTK::Exception::Cant when the
   // step size collapses
@@ -41,8 +44,6 @@ class EmbeddedStepper {
   long getNumStepsTaken() const { return steps_; }
   long getNumRealizations() const { return realizations_; }
   long getNumErrorTestFailures() const { return failures_; }
-
-  static constexpr double kFirstStep = 0.01;  // s, when the caller has none to suggest
 
  protected:
   EmbeddedStepper(const SimTK::System& system, double accuracy);

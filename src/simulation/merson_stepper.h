@@ -1,7 +1,8 @@
 // The explicit method of integrator "auto" (integrator_switch.h): the Runge-Kutta-Merson
-// method, the same method and step control as Simbody's RungeKuttaMersonIntegrator (the
-// default integrator), on the shared step loop of embedded_stepper.h. Hairer, Norsett and
-// Wanner, Solving ODEs I, table 4.1:
+// method with the first step and the step control of Simbody's RungeKuttaMersonIntegrator
+// (the default integrator), on the shared step loop of embedded_stepper.h: the same steps
+// to rounding (embedded_stepper_test), but at an event, where it goes on with its last step.
+// Hairer, Norsett and Wanner, Solving ODEs I, table 4.1:
 //   k1 = f(t, y)
 //   k2 = f(t + h/3, y + h/3 k1)
 //   k3 = f(t + h/3, y + h/6 (k1 + k2))

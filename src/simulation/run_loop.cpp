@@ -115,7 +115,10 @@ void RunLoop::start() {
   startIntegrator(std::move(start_state));
   // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
   result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
-  prefaultForWriting(result_.rows.data(), result_.rows.capacity() * sizeof(OutputRow));
+  // the first 16 MiB of them faulted in at once (a run that stops early, or a long one at
+  // fine output, need not make the whole block resident at t = 0)
+  prefaultForWriting(result_.rows.data(),
+                     std::min<size_t>(result_.rows.capacity() * sizeof(OutputRow), 16u << 20));
   previous_ = makeKnot(ship_.getSystem(), state());
   pushRow(row_maker_.make(currentMotion(), &state()));
   const StepStop found = step_check_.checkStart(previous_);

@@ -61,7 +61,8 @@ class ShipSystem {
   SimTK::State applyCargoPlan(const SimTK::State& state) {
     return applyCargoPlan(state, state.getTime());
   }
-  // the same at `time` instead of state's own (an event's exact time): no copy of the state
+  // the same at `time` instead of state's own (an event's exact time), so that the caller
+  // need not copy the state to change its time
   SimTK::State applyCargoPlan(const SimTK::State& state, double time);
   // a fresh state of the current topology with state's time, q, u, z and controller states,
   // realized to Velocity stage (an integrator is initialized with it after a control sample:
@@ -86,7 +87,8 @@ class ShipSystem {
   void clearForceFailure();
   // evaluations of the vessel's loads so far (one per realization of Dynamics stage), by
   // whoever asked: an integrator's stages, the run's realization of each step's end, a
-  // Jacobian or a stiffness diagnosis
+  // Jacobian or a stiffness diagnosis; one whose load threw counts, one refused because the
+  // interrupt flag was up does not
   long getForceEvaluations() const;
 
   // the controllers' state vector kept in the State as a discrete variable (empty without

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <stdexcept>
 
 #include "src/simulation/ship_system.h"
 #include "tests/support/box_barge.h"
@@ -271,8 +272,11 @@ TEST(MersonStepper, ASingleStepIsFourthOrderAccurate) {
 }
 
 TEST(MersonStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
-  // each of x and v within the accuracy: the estimate is that of the third-order solution,
-  // whose error bounds the propagated fourth-order one's
+  // each of x and v within the accuracy. On this linear oscillator with constant
+  // coefficients Merson's embedded solution is of fifth order, so the estimate is the
+  // propagated fourth-order solution's own error; on a nonlinear system it is the
+  // third-order one's, larger (TakesTheStepsOfSimbodysRungeKuttaMerson ties the control to
+  // Simbody's)
   for (const double accuracy : {1e-4, 1e-6, 1e-8}) {
     long steps = 0;
     EXPECT_LT(largestLocalError<MersonStepper>(accuracy, &steps), 2 * accuracy) << accuracy;
@@ -297,23 +301,90 @@ TEST(MersonStepper, RetriesATooLongStepAndCountsEveryRealization) {
   EXPECT_EQ(stepper.getNumRealizations(), 1 + 4 * (stepper.getNumErrorTestFailures() + 2) + 2);
 }
 
+// a force element that throws while the time is within (from, to)
+class ThrowingForce : public SimTK::Force::Custom::Implementation {
+ public:
+  ThrowingForce(double from, double to) : from_(from), to_(to) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& /*bodies*/,
+                 SimTK::Vector_<SimTK::Vec3>& /*particles*/,
+                 SimTK::Vector& /*mobilities*/) const override {
+    if (state.getTime() > from_ && state.getTime() < to_) throw std::runtime_error("a bug");
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& /*state*/) const override { return 0.0; }
+
+ private:
+  double from_, to_;
+};
+
+TEST(MersonStepper, AStepThatThrowsLeavesTheStateOfItsStart) {
+  // the run reports a stop at the last completed step (its time, the hull there), not at a
+  // trial stage the throw left behind
+  Oscillator oscillator(1.0, 0.2, 1.0);
+  SimTK::Force::Custom(oscillator.forces, new ThrowingForce(1.05, 1.2));
+  oscillator.system.realizeTopology();
+  MersonStepper stepper(oscillator.system, 1e-6);
+  stepper.initialize(oscillator.start(0.5, 0.0), 0.1);
+  double t_done = 0.0, x_done = 0.5;
+  bool thrown = false;
+  for (int i = 0; i < 100 && !thrown; ++i) {
+    try {
+      stepper.step(10.0);
+      t_done = stepper.getState().getTime();
+      x_done = stepper.getState().getQ()[0];
+    } catch (const std::runtime_error&) {
+      thrown = true;
+    }
+  }
+  ASSERT_TRUE(thrown);
+  EXPECT_LE(t_done, 1.05);
+  EXPECT_EQ(stepper.getState().getTime(), t_done);
+  EXPECT_EQ(stepper.getState().getQ()[0], x_done);
+}
+
 TEST(MersonStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
   expectAnExactSpin<MersonStepper>(1e-8);
 }
 
 TEST(MersonStepper, LandsExactlyOnTheTargetWithoutShrinkingTheNextStep) {
-  // a target 1 % beyond a step is reached in that one step, not left as a sliver
+  // a target 0.1 % beyond a step is reached in that one step, not left as a sliver
   const Oscillator oscillator(1.0, 0.2, 1.0);
   MersonStepper stepper(oscillator.system, 1.0);
   stepper.initialize(oscillator.start(0.5, 0.0), 0.5);
-  stepper.step(0.504);
-  EXPECT_EQ(stepper.getState().getTime(), 0.504);
+  stepper.step(0.5004);
+  EXPECT_EQ(stepper.getState().getTime(), 0.5004);
   EXPECT_EQ(stepper.getNumStepsTaken(), 1);
-  // a step cut short for a target: the next tries the full step again
+  // a step cut well short for a target: the next tries the step size of before
   stepper.step(0.6);
-  EXPECT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), 0.6 - 0.504);
+  EXPECT_DOUBLE_EQ(stepper.getPreviousStepSizeTaken(), 0.6 - 0.5004);
   stepper.step(100.0);
   EXPECT_GE(stepper.getPreviousStepSizeTaken(), 0.5);
+}
+
+TEST(MersonStepper, TakesTheStepsOfSimbodysRungeKuttaMersonBetweenFrequentTargets) {
+  // targets every 0.7 s (integrator "auto" with record_energy lands on each output time):
+  // the steps cut short for them leave the step size as it was and a step stretched by up
+  // to 0.1 % lands, as in Simbody, so the steps are Simbody's to rounding, from Simbody's
+  // first guess (measured: 120 steps and 5 failed attempts each; growing the step from the
+  // short one instead, 116 and 26)
+  const Oscillator oscillator(1.0, 0.2, 1.0);
+  const double accuracy = 1e-6, t_end = 30.1;
+  MersonStepper stepper(oscillator.system, accuracy);
+  stepper.initialize(oscillator.start(0.5, 0.0), 0.0);
+  SimTK::RungeKuttaMersonIntegrator simbody(oscillator.system);
+  simbody.setAccuracy(accuracy);
+  simbody.setFinalTime(t_end);
+  simbody.setAllowInterpolation(false);
+  simbody.initialize(oscillator.start(0.5, 0.0));
+  for (double target = 0.7; target < t_end + 1e-9; target += 0.7) {
+    for (int i = 0; i < 1000 && simbody.getTime() < target - 1e-12; ++i) simbody.stepTo(target);
+    for (int i = 0; i < 1000 && stepper.getState().getTime() < target - 1e-12; ++i) {
+      stepper.step(target);
+    }
+    ASSERT_NEAR(stepper.getState().getQ()[0], simbody.getState().getQ()[0], 1e-10) << target;
+    ASSERT_NEAR(stepper.getState().getU()[0], simbody.getState().getU()[0], 1e-10) << target;
+  }
+  EXPECT_EQ(stepper.getNumStepsTaken(), simbody.getNumStepsTaken());
+  EXPECT_EQ(stepper.getNumErrorTestFailures(), simbody.getNumErrorTestFailures());
 }
 
 }  // namespace

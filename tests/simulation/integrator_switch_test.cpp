@@ -359,11 +359,11 @@ TEST(IntegratorSwitch, WavesKeepRkMersonStepForStep) {
   const auto [explicit_only, automatic] = runBoth(model, options);
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 0);
-  // the method and the step control are Simbody's: from the first step (0.01 s here,
-  // Simbody's own guess there) the steps converge to the same sizes, and the motions differ
-  // by rounding (measured: 1,414 steps each, 7,099 and 7,100 evaluations, 1.6e-12 m and rad)
-  EXPECT_NEAR(automatic.steps, explicit_only.steps, 2);
-  EXPECT_NEAR(automatic.force_evaluations, explicit_only.force_evaluations, 10);
+  // the method, the first step and the step control are Simbody's: the same steps, the
+  // same evaluations but the one Simbody's initialization adds, and motions that differ by
+  // rounding (measured: 1,414 steps each, 7,099 and 7,100 evaluations, 2.5e-12 m and rad)
+  EXPECT_EQ(automatic.steps, explicit_only.steps);
+  EXPECT_NEAR(automatic.force_evaluations, explicit_only.force_evaluations, 1);
   ASSERT_EQ(automatic.rows.size(), explicit_only.rows.size());
   double worst = 0.0;
   for (size_t i = 0; i < automatic.rows.size(); ++i) {

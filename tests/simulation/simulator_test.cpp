@@ -295,6 +295,13 @@ TEST(Simulator, ForceEvaluationsCountEachEvaluationOnceOverTheRestarts) {
   // running total again, and then the count was the integrator's realizations alone.
   EXPECT_EQ(result.force_evaluations, counter->getCount());
   EXPECT_GT(result.force_evaluations, 4 * result.steps);  // RK-Merson: 5 per step
+  // a second run of the same ship, with "auto"'s steppers, counts its own evaluations only
+  const long before = counter->getCount();
+  options.integrator = "auto";
+  const SimulationResult second = simulate(ship, options);
+  ASSERT_EQ(second.stop_reason, StopReason::kCompleted) << second.stop_message;
+  EXPECT_EQ(second.force_evaluations, counter->getCount() - before);
+  EXPECT_GT(second.force_evaluations, 4 * second.steps);
 }
 
 TEST(Simulator, RejectsBadOptions) {
