@@ -33,8 +33,8 @@
 //   that step too.
 // A trial thus costs at most kBudgetShare of the segment's explicit cost, plus the
 // diagnoses (kRadiusIterations each, ever rarer). Measured (bench/simulation_bench, every
-// evaluation counted): the case of bench/loading_1h.yaml 8,732 -> 2,877 evaluations, an hour
-// of roll decay 7,929 -> 1,747.
+// evaluation counted): the case of bench/loading_1h.yaml 8,660 -> 2,887 evaluations, an hour
+// of roll decay 7,907 -> 1,747.
 #pragma once
 
 #include <deque>

@@ -255,7 +255,7 @@ TEST(IntegratorSwitch, SettlingBargeMovesAsWithRkMersonAndEndsAtTheExactEquilibr
   EXPECT_EQ(automatic.integrator_switches, 3);
   EXPECT_EQ(explicit_only.integrator_switches, 0);
   // the two settling spells at rest cost ROS2 a few dozen evaluations where RK-Merson
-  // spends thousands (measured: 2,454 against 6,207 in all)
+  // spends thousands (measured: 2,454 against 6,213 in all)
   EXPECT_LT(automatic.force_evaluations, 0.5 * explicit_only.force_evaluations);
   // both integrators keep the local error within the accuracy: the automatic run is as
   // close to the tight reference as RK-Merson's (within twice its error, and 1e-7 for the
@@ -304,7 +304,7 @@ TEST(IntegratorSwitch, AConstantHeelingMomentLetsItSettleImplicitlyAtTheWallSide
   const auto [explicit_only, automatic] = runBoth(model, settleOptions(box, "rk_merson", 10.0));
   ASSERT_EQ(automatic.stop_reason, StopReason::kCompleted) << automatic.stop_message;
   EXPECT_EQ(automatic.integrator_switches, 1);
-  // measured: 1,064 against 5,684
+  // measured: 1,064 against 5,612
   EXPECT_LT(automatic.force_evaluations, 0.3 * explicit_only.force_evaluations);
   const double weight = box.mass() * box.g;
   double phi = moment / (weight * box.GM_T());
