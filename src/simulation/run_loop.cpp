@@ -277,7 +277,8 @@ bool RunLoop::restartAt(double t_event, bool refold, bool pausing, bool sampling
   }
   // "auto" goes on with the step RK-Merson had reached (its error control shrinks it where
   // the event needs): most events are ballast folds, which barely move the vessel, and a
-  // restart from a first step of 0.01 s costs four short steps each
+  // restart from the first guess (a tenth of the system's time scale) costs four short steps
+  // each
   if (switch_->restart()) ++result_.integrator_switches;
   startIntegrator(std::move(at_event), last_explicit_step_);
   return true;
