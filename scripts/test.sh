@@ -23,15 +23,15 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
   # C++ side runs under the sanitizers in the output tests, so the pass skips its slow demo.
   LSAN_OPTIONS="suppressions=$SHIPMOTION_ROOT/tests/lsan.supp" ctest --test-dir "$SHIPMOTION_ROOT/build-asan" --output-on-failure -j "$jobs" -LE browser
   phase "ASan + UBSan tests"
-  # parallel sweeps, the stepping API's worker thread and the Froude-Krylov load's helper
-  # thread under ThreadSanitizer: only the command, the sweep, API and fast wave-load tests
-  # are built (a data race is an error:
+  # parallel sweeps, the stepping API's worker thread, the Froude-Krylov load's helper
+  # thread and timeseries.csv's writer thread under ThreadSanitizer: only the command, the
+  # sweep, API, fast wave-load and CSV writer tests are built (a data race is an error:
   # halt_on_error, exit code 66)
   BUILD_DIR="$SHIPMOTION_ROOT/build-tsan" BUILD_TARGET=shipmotion_cli \
     CMAKE_ARGS="${CMAKE_ARGS:-} -DSHIPMOTION_TSAN=ON -DSHIPMOTION_WERROR=OFF -DSHIPMOTION_BENCH=OFF -DSHIPMOTION_PCH=ON" \
     source "$here/setup.sh"
   cmake --build "$SHIPMOTION_ROOT/build-tsan" -j "$jobs" --target sweep_test api_test \
-    wave_load_fast_test
+    wave_load_fast_test csv_number_writer_test
   phase "TSan build"
   tsan_out="$(mktemp -d)"
   (
@@ -40,6 +40,10 @@ if [ "${SHIPMOTION_SANITIZE:-0}" = 1 ]; then
     ./tests/sweep_test --gtest_filter='SweepCases.ThreadsBuildTheCasesOneThreadBuilds:SweepInput.CheckedOnSeveralThreads*:SweepRun.*'
     ./tests/api_test
     ./tests/wave_load_fast_test --gtest_filter='FroudeKrylovFast.TwoThreads*'
+    ./tests/csv_number_writer_test
+    # an hour at 1 s rows: timeseries.csv written by its thread while the run goes on
+    ./shipmotion run "$SHIPMOTION_ROOT/bench/loading_1h.yaml" --no-report --out "$tsan_out/run" \
+      >/dev/null
     ./shipmotion sweep "$SHIPMOTION_ROOT/tests/data/scenarios/parallel_sweep.yaml" --jobs 2 \
       --out "$tsan_out/sweep"
   )

@@ -283,6 +283,49 @@ TEST(MersonStepper, HoldsEveryStepsLocalErrorToTheAccuracy) {
   }
 }
 
+TEST(MersonStepper, HoldsEveryStepsLocalErrorToTheAccuracyOnANonlinearPendulum) {
+  // a pendulum swinging to 2 rad (the linear oscillator's estimate is the propagated
+  // solution's own error; here it is the third-order solution's, as in general), each step
+  // against Simbody's RK-Merson from the same start at accuracy 1e-12 (its error far below
+  // the 1e-6 checked)
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::Gravity gravity(forces, matter, -SimTK::YAxis, 9.81);
+  const SimTK::MobilizedBody::Pin pendulum(
+      matter.Ground(), SimTK::Transform(),
+      SimTK::Body::Rigid(SimTK::MassProperties(1.0, SimTK::Vec3(0), SimTK::Inertia(0.01))),
+      SimTK::Transform(SimTK::Vec3(0, 1, 0)));
+  system.realizeTopology();
+  SimTK::State start = system.getDefaultState();
+  pendulum.setOneQ(start, SimTK::MobilizerQIndex(0), 2.0);
+  const double accuracy = 1e-6;
+  MersonStepper stepper(system, accuracy);
+  stepper.initialize(start, 0.1);
+  double largest = 0.0;
+  for (int step = 0; step < 10000 && stepper.getState().getTime() < 10.0; ++step) {
+    const SimTK::State before = stepper.getState();
+    stepper.step(10.0);
+    SimTK::RungeKuttaMersonIntegrator reference(system);
+    reference.setAccuracy(1e-12);
+    reference.setFinalTime(stepper.getState().getTime());
+    reference.initialize(before);
+    for (int i = 0; i < 100000 && reference.getTime() < stepper.getState().getTime(); ++i) {
+      reference.stepTo(stepper.getState().getTime());
+    }
+    ASSERT_DOUBLE_EQ(reference.getTime(), stepper.getState().getTime());
+    largest = std::max(largest,
+                       std::abs(stepper.getState().getQ()[0] - reference.getState().getQ()[0]) +
+                           std::abs(stepper.getState().getU()[0] - reference.getState().getU()[0]));
+  }
+  EXPECT_DOUBLE_EQ(stepper.getState().getTime(), 10.0);
+  EXPECT_GT(stepper.getNumStepsTaken(), 20);
+  // the norm would let u (up to 5.3 rad/s) carry 5.3 times the accuracy, relative above one
+  // unit; the third-order estimate overstates the fourth-order step's error, so both stay
+  // within the accuracy (measured: 3.1e-7 at most over 289 steps)
+  EXPECT_LT(largest, 2 * accuracy);
+}
+
 TEST(MersonStepper, RetriesATooLongStepAndCountsEveryRealization) {
   const Oscillator oscillator(1.0, 0.2, 1.0);
   MersonStepper stepper(oscillator.system, 1e-6);
