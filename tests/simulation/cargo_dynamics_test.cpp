@@ -130,15 +130,21 @@ TEST(CargoDynamics, LoadThenUnloadReturnsToTheInitialEquilibrium) {
   EXPECT_EQ(last.items_on_board, 0);
 }
 
-TEST(CargoDynamics, MassAccountingIsExactAtEveryRow) {
-  const BoxBarge box;
+// a 30 t item craned on from 2 to 6 s and taken off at 20 s, a 70 t item placed at 6 s, and
+// 50 m^3 pumped into a fore peak holding 100 m^3 from 3 s at 5 m^3/s
+std::shared_ptr<const CargoPlan> loadUnloadAndFill() {
   CargoItem a = deckItem("a", 3e4, Vector3(10, 5, 11.3), 2.0, 4.0);
   a.unload = HandOver{20.0, 0.0};
   CargoItem b = deckItem("b", 7e4, Vector3(-10, -5, 11.3), 6.0);
   BallastTank tank{"fore_peak", Vector3(45, 0, 2), Vector3(8, 16, 4), 100.0, 1025.0};
-  auto plan = std::make_shared<CargoPlan>(
+  return std::make_shared<CargoPlan>(
       std::vector<CargoItem>{a, b}, std::vector<BallastTank>{tank},
       std::vector<BallastTransfer>{BallastTransfer{-1, 0, 3.0, 50.0, 5.0}});
+}
+
+TEST(CargoDynamics, MassAccountingIsExactAtEveryRow) {
+  const BoxBarge box;
+  const auto plan = loadUnloadAndFill();
   ShipSystem ship(dampedBarge(box, plan));
   SimulationOptions options = restOptions(box, 30);
   options.output_interval = 0.5;
@@ -263,13 +269,7 @@ TEST(CargoDynamics, TheVesselForceWeighsEveryBodyOnTheHullAsSimbodysGravityWould
   // centres, as Simbody's element would apply it (force and moment about Bo, in W), on a
   // hull heeled, trimmed and turned so that no term hides
   const BoxBarge box;
-  CargoItem a = deckItem("a", 3e4, Vector3(10, 5, 11.3), 2.0, 4.0);
-  a.unload = HandOver{20.0, 0.0};
-  CargoItem b = deckItem("b", 7e4, Vector3(-10, -5, 11.3), 6.0);
-  BallastTank tank{"fore_peak", Vector3(45, 0, 2), Vector3(8, 16, 4), 100.0, 1025.0};
-  auto plan = std::make_shared<CargoPlan>(
-      std::vector<CargoItem>{a, b}, std::vector<BallastTank>{tank},
-      std::vector<BallastTransfer>{BallastTransfer{-1, 0, 3.0, 50.0, 5.0}});
+  const auto plan = loadUnloadAndFill();
   ShipSystem ship(dampedBarge(box, plan));
   HullPose pose;
   pose.R_WB = toEigen(rotationFromRollPitchYaw(0.2, -0.1, 0.7));

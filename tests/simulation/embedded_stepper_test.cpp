@@ -232,6 +232,17 @@ TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
   for (const int dof : {kHeave, kRoll, kPitch}) EXPECT_LT(std::abs(end.nu[dof]), 1e-7) << dof;
 }
 
+// Simbody's RK-Merson, the reference for MersonStepper, started at `state`: every step lands
+// on its target (no interpolation); initial_step > 0: its first try, else its own guess
+void startSimbodysMerson(SimTK::RungeKuttaMersonIntegrator& simbody, const SimTK::State& state,
+                         double accuracy, double t_end, double initial_step) {
+  simbody.setAccuracy(accuracy);
+  if (initial_step > 0.0) simbody.setInitialStepSize(initial_step);
+  simbody.setFinalTime(t_end);
+  simbody.setAllowInterpolation(false);
+  simbody.initialize(state);
+}
+
 TEST(MersonStepper, TakesTheStepsOfSimbodysRungeKuttaMerson) {
   // the method and the step control of Simbody's integrator (the default "rk_merson"): from
   // the same first step, the same steps to rounding, on a motion that makes the step shrink
@@ -241,12 +252,8 @@ TEST(MersonStepper, TakesTheStepsOfSimbodysRungeKuttaMerson) {
   MersonStepper stepper(oscillator.system, accuracy);
   stepper.initialize(oscillator.start(0.5, 0.0), 5.0);
   SimTK::RungeKuttaMersonIntegrator simbody(oscillator.system);
-  simbody.setAccuracy(accuracy);
-  simbody.setInitialStepSize(5.0);
-  simbody.setFinalTime(t_end);
+  startSimbodysMerson(simbody, oscillator.start(0.5, 0.0), accuracy, t_end, 5.0);
   simbody.setReturnEveryInternalStep(true);
-  simbody.setAllowInterpolation(false);
-  simbody.initialize(oscillator.start(0.5, 0.0));
   int steps = 0;
   for (; steps < 10000 && simbody.getTime() < t_end; ++steps) {
     // its first return is the start itself
@@ -414,10 +421,7 @@ TEST(MersonStepper, TakesTheStepsOfSimbodysRungeKuttaMersonBetweenFrequentTarget
   MersonStepper stepper(oscillator.system, accuracy);
   stepper.initialize(oscillator.start(0.5, 0.0), 0.0);
   SimTK::RungeKuttaMersonIntegrator simbody(oscillator.system);
-  simbody.setAccuracy(accuracy);
-  simbody.setFinalTime(t_end);
-  simbody.setAllowInterpolation(false);
-  simbody.initialize(oscillator.start(0.5, 0.0));
+  startSimbodysMerson(simbody, oscillator.start(0.5, 0.0), accuracy, t_end, 0.0);
   for (double target = 0.7; target < t_end + 1e-9; target += 0.7) {
     for (int i = 0; i < 1000 && simbody.getTime() < target - 1e-12; ++i) simbody.stepTo(target);
     for (int i = 0; i < 1000 && stepper.getState().getTime() < target - 1e-12; ++i) {
