@@ -95,10 +95,13 @@ void observeRows(ScenarioModel& model, const RunOptions& options, ProgressBar& b
   model.options.interrupted = options.interrupted;  // checked at every step, too
 }
 
-// the rows the observer was not shown (the row that shows a physical stop), then the rename
-void finishTimeSeries(RowSink& sink, const std::vector<OutputRow>& rows) {
+// the rows the observer was not shown (the row that shows a physical stop: the last of the
+// result's rows, whether it keeps every row or not), then the rename
+void finishTimeSeries(RowSink& sink, const SimulationResult& result) {
   if (!sink.error.empty()) throw std::runtime_error(sink.error);
-  for (size_t i = sink.series.getRowCount(); i < rows.size(); ++i) sink.series.addRow(rows[i]);
+  const long unseen = result.row_count - sink.series.getRowCount();
+  for (size_t i = result.rows.size() - unseen; i < result.rows.size(); ++i)
+    sink.series.addRow(result.rows[i]);
   sink.series.commit();
 }
 
@@ -207,7 +210,12 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   removeRunFiles(files);
   writeSummary(files.summary, makeStartSummary(scenario), false);
 
-  // simulate, the rows streamed to timeseries.csv as they come
+  // simulate, the rows streamed to timeseries.csv as they come, and kept for what reads
+  // them all afterwards
+  const bool compare =
+      options.compare && (!scenario.compare.empty() || !scenario.controllers.empty() ||
+                          hasFrequencyDomainModel(scenario));
+  model.options.keep_rows = options.report || compare;
   RowSink sink{TimeSeriesWriter(model, files.timeseries), ""};
   observeRows(model, options, bar, sink);
   const SimulationResult result = simulate(*ship, model.options);
@@ -217,15 +225,12 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
   outcome.warnings = model.warnings;
   for (const ControlEvent& event : result.control_events) outcome.warnings.push_back(event.message);
   WriteSteps steps;
-  if (steps.run([&] { finishTimeSeries(sink, result.rows); }))
-    outcome.files.push_back(files.timeseries);
+  if (steps.run([&] { finishTimeSeries(sink, result); })) outcome.files.push_back(files.timeseries);
 
   // compare: the models, and with controllers the run with every controller off
   ComparisonResult comparison;
-  const bool compare = options.compare && !result.rows.empty() &&
-                       (!scenario.compare.empty() || !scenario.controllers.empty() ||
-                        hasFrequencyDomainModel(scenario));
-  if (compare) {
+  const bool compared = compare && !result.rows.empty();
+  if (compared) {
     comparison = compareWithModels(scenario, model, result.rows);
     if (!scenario.controllers.empty() && !isInterrupted(options))
       compareWithoutControl(scenario, model, result, options, comparison);
@@ -239,7 +244,7 @@ RunOutcome runScenario(const Scenario& scenario, const RunOptions& options) {
                    model,
                    result,
                    conditions,
-                   compare ? &comparison : nullptr,
+                   compared ? &comparison : nullptr,
                    interrupted || isInterrupted(options),
                    kExitOk};
   record.exit_code = exitCode(result, options, record.interrupted);

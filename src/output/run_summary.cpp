@@ -97,20 +97,14 @@ Json eventsJson(const RunRecord& run) {
   return events;
 }
 
-// max heel, trim, draft and hook load (by magnitude) over every integrator step (the
-// simulator's extremes) and min GM_T fluid over the rows (it needs the waterplane, which
-// only a row computes); rows not empty
+// max heel, trim, draft and hook load (by magnitude) over every integrator step and min
+// GM_T fluid over the rows (the simulator's extremes)
 Json extremesJson(const SimulationResult& result) {
-  const std::vector<OutputRow>& rows = result.rows;
   const Extreme& heel = result.extremes.heel;
   const Extreme& trim = result.extremes.trim;
   const Extreme& draft = result.extremes.draft;
   const Extreme& hook = result.extremes.hook_load;
-  Extreme gm{rows.front().GM_T - rows.front().free_surface_correction, rows.front().time};
-  for (const OutputRow& r : rows) {
-    const double value = r.GM_T - r.free_surface_correction;
-    if (value < gm.value) gm = {value, r.time};
-  }
+  const Extreme& gm = result.extremes.min_gm_t_fluid;
   Json extremes = Json::object();
   extremes["max_heel"] = extremeToJson({radToDeg(heel.value), heel.time}, "deg");
   extremes["max_trim"] = extremeToJson({radToDeg(trim.value), trim.time}, "deg");
@@ -138,7 +132,7 @@ Json runInfoJson(const RunRecord& run) {
   run_info["version"] = SHIPMOTION_VERSION;
   run_info["integrator"] = run.model.options.integrator;
   run_info["accuracy"] = run.model.options.accuracy;
-  run_info["output_rows"] = static_cast<long>(run.result.rows.size());
+  run_info["output_rows"] = run.result.row_count;
   run_info["event_times_handled"] = static_cast<long>(run.result.event_times.size());
   run_info["steps"] = run.result.steps;
   run_info["force_evaluations"] = run.result.force_evaluations;

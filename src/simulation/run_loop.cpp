@@ -113,12 +113,16 @@ void RunLoop::start() {
   if (options_.pause) pauseAt(start_state);
   if (sampler_) sampler_->sample(start_state);
   startIntegrator(std::move(start_state));
-  // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
-  result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
-  // the first 16 MiB of them faulted in at once (a run that stops early, or a long one at
-  // fine output, need not make the whole block resident at t = 0)
-  prefaultForWriting(result_.rows.data(),
-                     std::min<size_t>(result_.rows.capacity() * sizeof(OutputRow), 16u << 20));
+  if (options_.keep_rows) {
+    // every row at once (k = 0 .. output_count_, and a stop row): no copies as it grows
+    result_.rows.reserve(static_cast<size_t>(output_count_) + 2);
+    // the first 16 MiB of them faulted in at once (a run that stops early, or a long one
+    // at fine output, need not make the whole block resident at t = 0)
+    prefaultForWriting(result_.rows.data(),
+                       std::min<size_t>(result_.rows.capacity() * sizeof(OutputRow), 16u << 20));
+  } else {
+    result_.rows.reserve(3);  // the first, the last observed, a stop row
+  }
   previous_ = makeKnot(ship_.getSystem(), state());
   pushRow(row_maker_.make(currentMotion(), &state()));
   const StepStop found = step_check_.checkStart(previous_);
@@ -314,19 +318,31 @@ void RunLoop::emitRowsBefore(const Knot& current, double limit) {
 // the caller's observer sees each row once it is kept; false from it stops the run
 void RunLoop::observe(const OutputRow& row) {
   if (result_.stop_reason != StopReason::kCompleted || !options_.observer) return;
-  if (options_.observer(row)) return;
+  if (options_.observer(row)) {
+    // the caller has the row: the loop keeps the first and this one
+    std::vector<OutputRow>& rows = result_.rows;
+    if (!options_.keep_rows && rows.size() > 2) {
+      rows[1] = std::move(rows.back());
+      rows.pop_back();
+    }
+    return;
+  }
   std::ostringstream out;
   out << "stopped by the caller at t = " << row.time << " s";
   stop(StopReason::kStoppedByCaller, out.str());
 }
 
 void RunLoop::pushRow(OutputRow row) {
-  const OutputRow& kept = result_.rows.emplace_back(std::move(row));
   MotionExtremes& extremes = result_.extremes;
-  extremes.heel.update(kept.eta[kRoll], kept.time);
-  extremes.trim.update(kept.eta[kPitch], kept.time);
-  extremes.draft.update(std::max({kept.draft_mid, kept.draft_fwd, kept.draft_aft}), kept.time);
-  extremes.hook_load.update(kept.hook_load, kept.time);
+  extremes.heel.update(row.eta[kRoll], row.time);
+  extremes.trim.update(row.eta[kPitch], row.time);
+  extremes.draft.update(std::max({row.draft_mid, row.draft_fwd, row.draft_aft}), row.time);
+  extremes.hook_load.update(row.hook_load, row.time);
+  const double gm_fluid = row.GM_T - row.free_surface_correction;
+  if (result_.row_count == 0 || gm_fluid < extremes.min_gm_t_fluid.value)
+    extremes.min_gm_t_fluid = {gm_fluid, row.time};
+  ++result_.row_count;
+  result_.rows.emplace_back(std::move(row));
 }
 
 // the stop row (at the crossing, for a capsize) and the reason

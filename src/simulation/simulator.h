@@ -29,6 +29,11 @@ struct SimulationOptions {
   // it flows (the weight is exact at every instant; the inertia lags by at most one interval)
   double ballast_fold_interval = 10.0;  // s, > 0
   bool record_energy = false;           // fill OutputRow::energy (costs one force evaluation a row)
+  // every row in SimulationResult::rows (the report and the comparisons read them). false,
+  // for a caller that takes the rows from `observer` as they come (timeseries.csv): only
+  // the first row, the last one observed and any after it (a stop row) are kept, so that
+  // the memory does not grow with the run
+  bool keep_rows = true;
   // called with every row once it is recorded (progress, Ctrl-C); returning false stops
   // the run cleanly with StopReason::kStoppedByCaller. May be empty.
   std::function<bool(const OutputRow&)> observer;
@@ -94,6 +99,9 @@ struct MotionExtremes {
   Extreme trim;       // rad, eta[kPitch]
   Extreme draft;      // m, the deepest of draft_mid, draft_fwd and draft_aft
   Extreme hook_load;  // N
+  // m, the smallest GM_T - free_surface_correction (signed) over the rows, which alone
+  // compute the waterplane
+  Extreme min_gm_t_fluid;
 };
 
 // a bug, not physics: a force element threw, or the driver failed for a reason other than
@@ -113,7 +121,8 @@ enum class StopReason {
 };
 
 struct SimulationResult {
-  std::vector<OutputRow> rows;
+  std::vector<OutputRow> rows;  // every row, or those SimulationOptions::keep_rows says
+  long row_count = 0;           // rows recorded, kept or not
   MotionExtremes extremes;
   StopReason stop_reason = StopReason::kCompleted;
   std::string stop_message;                  // why the run stopped early, empty when completed

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -168,6 +169,65 @@ simulation:
   const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
   EXPECT_GT(rows.getRowCount(), 2u);
   EXPECT_LT(rows.getRowCount(), 241u);
+  // without the report the run keeps no rows but the first and the last few
+  // (SimulationOptions::keep_rows): the same files, the stop row and the summary's
+  // extremes and row count included
+  const std::string lean = freshDir("capsize_no_report");
+  EXPECT_EQ(cli({"run", file, "--out", lean, "--no-report"}).code, 3);
+  EXPECT_EQ(readFile(lean + "/timeseries.csv"), readFile(dir + "/timeseries.csv"));
+  EXPECT_EQ(without(readFile(lean + "/summary.json"), "wall_time_s"),
+            without(summary, "wall_time_s"));
+  // the last row is the stop row, at the crossing of the limit
+  const std::vector<std::string>& columns = rows.getColumns();
+  const size_t roll = std::find(columns.begin(), columns.end(), "roll_deg") - columns.begin();
+  ASSERT_LT(roll, columns.size());
+  EXPECT_NEAR(std::abs(std::stod(rows.getRow(rows.getRowCount() - 1)[roll])), 30.0, 1e-6);
+}
+
+TEST(Commands, TheSummarysSmallestFluidGmIsTheTimeSeriesOwn) {
+  // ballast moving to starboard under a free surface: GM_T fluid = gm_t_m -
+  // free_surface_correction_m changes with the heel and the fill, read back from the rows
+  const std::string file = freshDir("fluid_gm_input") + ".yaml";
+  writeFileAtomic(file, R"(name: fluid-gm
+vessel:
+  hull: {type: box, length: 100.0, beam: 20.0, depth: 10.0}
+  mass: 1.025e7
+  centre_of_gravity: [0.0, 0.0, 6.0]
+  radii_of_gyration: [8.0, 25.0, 26.0]
+tanks:
+  - {name: port, centre: [0.0, 7.0, 2.0], size: [10.0, 4.0, 4.0], initial_volume: 120.0}
+  - {name: starboard, centre: [0.0, -7.0, 2.0], size: [10.0, 4.0, 4.0], initial_volume: 40.0}
+transfers:
+  - {from: port, to: starboard, start: 5.0, volume: 60.0, flow_rate: 2.0}
+simulation:
+  duration: 60.0
+  output_interval: 0.5
+)");
+  const std::string dir = freshDir("fluid_gm");
+  ASSERT_EQ(cli({"run", file, "--out", dir, "--no-report"}).code, 0);
+  const CsvTable rows = CsvTable::parse(readFile(dir + "/timeseries.csv"), "timeseries.csv");
+  const std::vector<std::string>& columns = rows.getColumns();
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const size_t time = column("time_s"), gm = column("gm_t_m");
+  const size_t correction = column("free_surface_correction_m");
+  ASSERT_LT(std::max({time, gm, correction}), columns.size());
+  double smallest = std::numeric_limits<double>::infinity(), at = -1.0, largest_correction = 0.0;
+  for (size_t i = 0; i < rows.getRowCount(); ++i) {
+    const std::vector<std::string>& row = rows.getRow(i);
+    const double value = std::stod(row[gm]) - std::stod(row[correction]);
+    largest_correction = std::max(largest_correction, std::stod(row[correction]));
+    if (value < smallest) {
+      smallest = value;
+      at = std::stod(row[time]);
+    }
+  }
+  EXPECT_GT(largest_correction, 0.01);  // the free surface counts
+  const Json extreme = Json::parse(readFile(dir + "/summary.json"))["extremes"]["min_gm_t_fluid"];
+  EXPECT_EQ(extreme["value_m"].get<double>(), smallest);  // the shortest round trip: exact
+  EXPECT_EQ(extreme["time_s"].get<double>(), at);
+  EXPECT_GT(at, 0.0);
 }
 
 TEST(Commands, InterruptedRunStopsAtTheFirstRowAndIsMarkedIncomplete) {

@@ -231,6 +231,67 @@ TEST(Simulator, StopsCleanlyOnCapsize) {
   EXPECT_LT(result.rows.back().time, options.duration);
 }
 
+// keep_rows false (timeseries.csv's runs, which take the rows from the observer): the
+// first row, the last one observed and the stop row after it, from the same run as one
+// that keeps them all, with the same count and extremes
+TEST(Simulator, RowsNotKeptLeaveTheFirstTheLastObservedAndTheStopRow) {
+  testing::BoxBarge box;
+  box.KG = 14.0;  // capsizes, as above: a stop row the observer is not shown
+  ShipSystem ship(box.model());
+  SimulationOptions options;
+  options.initial_pose = box.equilibrium();
+  options.initial_pose.R_WB = toEigen(rotationFromRollPitchYaw(degToRad(1.0), 0, 0));
+  options.duration = 200;
+  options.output_interval = 0.5;
+  options.capsize_heel = degToRad(60);
+  std::vector<double> observed;
+  options.observer = [&observed](const OutputRow& row) {
+    observed.push_back(row.time);
+    return true;
+  };
+  const SimulationResult all = simulate(ship, options);
+  ASSERT_EQ(all.stop_reason, StopReason::kCapsize);
+  ASSERT_GT(all.rows.size(), 10u);
+  const std::vector<double> observed_all = observed;
+  observed.clear();
+  options.keep_rows = false;
+  const SimulationResult lean = simulate(ship, options);
+  ASSERT_EQ(lean.stop_reason, StopReason::kCapsize);
+  EXPECT_EQ(observed, observed_all);
+  EXPECT_EQ(lean.row_count, static_cast<long>(all.rows.size()));
+  EXPECT_EQ(all.row_count, static_cast<long>(all.rows.size()));
+  ASSERT_EQ(observed_all.size() + 1, all.rows.size());  // the stop row is not observed
+  ASSERT_EQ(lean.rows.size(), 3u);
+  const std::vector<const OutputRow*> expected = {&all.rows.front(), &all.rows[all.rows.size() - 2],
+                                                  &all.rows.back()};
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(lean.rows[i].time, expected[i]->time) << i;
+    EXPECT_EQ(lean.rows[i].eta, expected[i]->eta) << i;
+    EXPECT_EQ(lean.rows[i].GM_T, expected[i]->GM_T) << i;
+  }
+  EXPECT_EQ(lean.extremes.heel.value, all.extremes.heel.value);
+  EXPECT_EQ(lean.extremes.draft.time, all.extremes.draft.time);
+  // the smallest GM over the rows, as the rows themselves give it (the run's GM falls as
+  // the hull heels: not the first row's)
+  Extreme smallest{all.rows.front().GM_T, all.rows.front().time};
+  for (const OutputRow& row : all.rows) {
+    if (row.GM_T < smallest.value) smallest = {row.GM_T, row.time};
+  }
+  EXPECT_NE(smallest.time, all.rows.front().time);
+  for (const SimulationResult* result : {&all, &lean}) {
+    EXPECT_EQ(result->extremes.min_gm_t_fluid.value, smallest.value);
+    EXPECT_EQ(result->extremes.min_gm_t_fluid.time, smallest.time);
+  }
+  // a run that completes keeps the first and the last rows
+  options.capsize_heel = degToRad(89);
+  options.duration = 5;
+  const SimulationResult completed = simulate(ship, options);
+  ASSERT_EQ(completed.stop_reason, StopReason::kCompleted);
+  ASSERT_EQ(completed.rows.size(), 2u);
+  EXPECT_EQ(completed.row_count, 11);
+  EXPECT_EQ(completed.rows.back().time, 5.0);
+}
+
 TEST(Simulator, StopsCleanlyOnSinking) {
   // a hull heavier than its full displacement goes under
   testing::BoxBarge box;
