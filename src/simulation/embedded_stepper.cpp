@@ -25,8 +25,21 @@ double relativeRms(const Eigen::VectorXd& v, const SimTK::Vector& x, const SimTK
 
 }  // namespace
 
+namespace {
+
+const SimTK::SimbodyMatterSubsystem* findUnconstrainedMatter(const SimTK::System& system) {
+  if (!SimTK::MultibodySystem::isInstanceOf(system)) return nullptr;
+  const SimTK::SimbodyMatterSubsystem& matter =
+      SimTK::MultibodySystem::downcast(system).getMatterSubsystem();
+  return matter.getNumConstraints() == 0 ? &matter : nullptr;
+}
+
+}  // namespace
+
 EmbeddedStepper::EmbeddedStepper(const SimTK::System& system, double accuracy)
-    : system_(system), accuracy_(accuracy) {}
+    : system_(system),
+      unconstrained_matter_(findUnconstrainedMatter(system)),
+      accuracy_(accuracy) {}
 
 void EmbeddedStepper::initialize(SimTK::State state, double initial_step) {
   state_ = std::move(state);
@@ -107,7 +120,13 @@ void EmbeddedStepper::step(double t_max) {
       }
       state_.updY() = toSimTKVector(y1);
       state_.updTime() = landing ? t_max : t0 + h;
-      system_.projectQ(state_, 0.1 * accuracy_);  // the quaternion back to unit length
+      // the quaternion back to unit length; with constraints, q back onto them as well
+      if (unconstrained_matter_) {
+        system_.realize(state_, SimTK::Stage::Time);
+        unconstrained_matter_->normalizeQuaternions(state_);
+      } else {
+        system_.projectQ(state_, 0.1 * accuracy_);
+      }
       // realized at the new state, then its auto-update discrete variables take their
       // update values, as Simbody's integrators do after an accepted step (no stage is
       // invalidated: the loads read the update value, the same before and after the swap)

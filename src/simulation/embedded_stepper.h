@@ -16,7 +16,9 @@
 // The error norm is Simbody's (AbstractIntegratorRep): the RMS of the q errors scaled by
 // N Wu N+, and of the u and z errors by their weights, relative above one unit; a step is
 // accepted when the largest of the three is at most the accuracy. After an accepted step the
-// quaternion is normalized (System::projectQ), the new state is realized (the next step's
+// quaternions are normalized (System::projectQ where there are constraints, which also puts
+// q back onto them; without, SimbodyMatterSubsystem::normalizeQuaternions, which spares
+// projectQ's two Position realizations), the new state is realized (the next step's
 // first derivative), and the auto-update discrete variables (the convolution's history)
 // advance, as with Simbody's integrators.
 #pragma once
@@ -65,6 +67,9 @@ class EmbeddedStepper {
   Eigen::VectorXd derivatives(const SimTK::State& state);
 
   const SimTK::System& system_;
+  // the bodies of a MultibodySystem without constraints: an accepted step's q needs only
+  // its quaternions normalized (null otherwise: System::projectQ)
+  const SimTK::SimbodyMatterSubsystem* unconstrained_matter_;
   const double accuracy_;
   SimTK::State state_;  // realized to Acceleration between steps
 

@@ -189,8 +189,7 @@ void expectAnExactSpin(double accuracy) {
   if (::testing::Test::HasFatalFailure()) return;
   const SimTK::State& end = stepper.getState();
   spinner.system.realize(end, SimTK::Stage::Position);
-  // projected whenever it drifts beyond a tenth of the accuracy (unprojected: 2.5e-7 with
-  // ROS2 at accuracy 1e-8)
+  // normalized after every step (never normalized: 2.5e-7 with ROS2 at accuracy 1e-8)
   const SimTK::Vector& q = end.getQ();
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   EXPECT_NEAR(norm, 1.0, 0.1 * accuracy);
@@ -206,6 +205,34 @@ void expectAnExactSpin(double accuracy) {
 
 TEST(RosenbrockStepper, KeepsTheQuaternionOfAFreeBodyUnitAndItsRotationExact) {
   expectAnExactSpin<RosenbrockStepper>(1e-8);
+}
+
+// a free body held at 1 m from a ground point by a rod (Constraint::Rod) swings under
+// gravity: with a constraint, an accepted step's q is projected back onto it, not only
+// normalized (System::projectQ)
+TEST(MersonStepper, KeepsAConstrainedBodyOnItsConstraint) {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::UniformGravity gravity(forces, matter, SimTK::Vec3(0, 0, -9.81));
+  SimTK::MobilizedBody::Free bob(matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(
+                                                      1.0, SimTK::Vec3(0), SimTK::Inertia(0.01))));
+  SimTK::Constraint::Rod rod(matter.Ground(), SimTK::Vec3(0), bob, SimTK::Vec3(0), 1.0);
+  system.realizeTopology();
+  SimTK::State state = system.getDefaultState();
+  bob.setQToFitTranslation(state, SimTK::Vec3(1, 0, 0));
+  bob.setUToFitLinearVelocity(state, SimTK::Vec3(0, 1.5, 0));  // swings round and down
+  const double accuracy = 1e-6;
+  MersonStepper stepper(system, accuracy);
+  stepper.initialize(state, 0.0);
+  runTo(stepper, 20.0);
+  if (::testing::Test::HasFatalFailure()) return;
+  const SimTK::State& end = stepper.getState();
+  system.realize(end, SimTK::Stage::Position);
+  // projected to a tenth of the accuracy after each step (unprojected: the distance
+  // drifts by the steps' local errors, 1e-5 m and more over these 20 s)
+  EXPECT_NEAR(bob.getBodyOriginLocation(end).norm(), 1.0, 0.1 * accuracy);
+  EXPECT_GT(stepper.getNumStepsTaken(), 50);
 }
 
 TEST(RosenbrockStepper, TheBargeAtRestTakesStepsOfMinutes) {
