@@ -65,7 +65,7 @@ Vector6 LinearHydrostaticLoad::calcLoad(const HullMotion& motion) const {
   // linear in the heading frame H = Rz(yaw), where buoyancy stays vertical (a restoring
   // linear in B would tilt with the hull and push it sideways: a spurious mean force from
   // heave times pitch), then in B: R_BH = R_WB^T Rz(yaw)
-  const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
+  const Vector3 rpy = rollPitchYawFromRotation(motion.R_WB);
   const Vector6 tau_H = tau_0_ + J_ * calcDeviation(motion, rpy);
   const Matrix3 R_BH =
       motion.R_WB.transpose() * toEigen(rotationFromRollPitchYaw(0.0, 0.0, rpy[2]));
@@ -75,7 +75,7 @@ Vector6 LinearHydrostaticLoad::calcLoad(const HullMotion& motion) const {
 }
 
 double LinearHydrostaticLoad::calcPotentialEnergy(const HullMotion& motion) const {
-  const Vector3 dq = calcDeviation(motion, rollPitchYawFromRotation(toSimTKRotation(motion.R_WB)));
+  const Vector3 dq = calcDeviation(motion, rollPitchYawFromRotation(motion.R_WB));
   return U_0_ + U_gradient_.dot(dq) + 0.5 * dq.dot(U_hessian_ * dq);
 }
 

@@ -48,7 +48,7 @@ Vector6 WindHeelingLoad::calcLoad(const HullMotion& motion) const {
   double factor = 1.0;
   if (!parameters_.constant_with_heel) {
     // area and lever both projected: cos^2 of the heel
-    const double heel = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB))[0];
+    const double heel = rollPitchYawFromRotation(motion.R_WB)[0];
     factor = std::cos(heel) * std::cos(heel);
   }
   tau[kRoll] = factor * calcUprightMoment(motion.time);

@@ -78,6 +78,14 @@ inline Vector3 rollPitchYawFromRotation(const SimTK::Rotation& R_WB) {
       SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
   return {zyx[2], zyx[1], zyx[0]};
 }
+// the same of an R_WB already orthonormal to round-off (from Simbody's body rotation or
+// from a quaternion, as every HullMotion's): not re-orthonormalised first, which would
+// cost more than the angles
+inline Vector3 rollPitchYawFromRotation(const Matrix3& R_WB) {
+  const SimTK::Mat33 m(R_WB(0, 0), R_WB(0, 1), R_WB(0, 2), R_WB(1, 0), R_WB(1, 1), R_WB(1, 2),
+                       R_WB(2, 0), R_WB(2, 1), R_WB(2, 2));
+  return rollPitchYawFromRotation(SimTK::Rotation(m, true));
+}
 
 // ship load [force; moment about Bo] in B -> Simbody SpatialVec [torque; force] in W,
 // still applied at Bo.

@@ -1,5 +1,6 @@
 #include "src/output/built_run.h"
 
+#include <future>
 #include <stdexcept>
 
 #include "src/output/lifting_report.h"
@@ -18,10 +19,18 @@ std::unique_ptr<ShipSystem> buildShip(const Scenario& scenario, const ScenarioMo
 BuiltRun buildRun(const Scenario& scenario) {
   BuiltRun built;
   built.model = buildScenarioModel(scenario);
-  built.ship = buildShip(scenario, built.model);
   const ScenarioModel& model = built.model;
-  built.conditions =
-      computeStaticConditions(scenario, *model.vessel.mesh, *model.plan, model.vessel.lightship);
+  // the static conditions (the GZ curves: a thousand hull clippings) on a second thread
+  // while Simbody builds the ship, or here when no thread can be started (libstdc++ defers
+  // then); the ship's error first when both fail, as one after the other (the future's
+  // destructor waits and drops the other)
+  std::future<StaticConditions> conditions =
+      std::async(std::launch::async | std::launch::deferred, [&] {
+        return computeStaticConditions(scenario, *model.vessel.mesh, *model.plan,
+                                       model.vessel.lightship);
+      });
+  built.ship = buildShip(scenario, built.model);
+  built.conditions = conditions.get();
   return built;
 }
 

@@ -116,8 +116,7 @@ Json extremesJson(const SimulationResult& result) {
 
 Json modelJson(const ScenarioModel& model) {
   const Vector6& linear = model.vessel.damping.linear;
-  const double start_heel =
-      rollPitchYawFromRotation(toSimTKRotation(model.options.initial_pose.R_WB))[0];
+  const double start_heel = rollPitchYawFromRotation(model.options.initial_pose.R_WB)[0];
   Json out = Json::object();
   out["hull"] = model.vessel.mesh->source;
   out["roll_damping_from_ratio_N_m_s_rad"] = model.roll_damping_from_ratio;

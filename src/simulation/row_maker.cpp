@@ -49,7 +49,7 @@ OutputRow RowMaker::make(const HullMotion& motion, const SimTK::State* state,
     row.hanging_mass = lifts->calcHangingMass(motion.time);
   }
   row.time = motion.time;
-  const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(motion.R_WB));
+  const Vector3 rpy = rollPitchYawFromRotation(motion.R_WB);
   row.eta << motion.p_WBo, rpy;
   row.nu = motion.nu;
   if (model.control) row.control = model.control->getRowValues();

@@ -105,7 +105,6 @@ ShipSystem::ShipSystem(const VesselModel& model)
     : model_(validated(model)),
       matter_(system_),
       forces_(system_),
-      gravity_(forces_, matter_, -SimTK::ZAxis, model.gravity),
       hull_(matter_.Ground(), SimTK::Transform(),
             SimTK::Body::Rigid(toSimbodyMassProperties(model.lightship)), SimTK::Transform()),
       vessel_force_(new VesselForce(hull_, model.added_mass_Bo, model.gravity)),
@@ -144,17 +143,20 @@ ShipSystem::ShipSystem(const VesselModel& model)
     vessel_force_->addLoad(cargo_load_);
     setSlotMasses(0.0);
   }
-  // the composite's weight is the vessel force's (vessel_force.h)
-  gravity_.setDefaultBodyIsExcluded(hull_.getMobilizedBodyIndex(), true);
-  for (const auto& slot : item_slots_)
-    gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
-  for (const auto& slot : tank_slots_)
-    gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
   if (model.control) {
     controller_states_ = new ControllerStateHolder(forces_, model.control->getStateSize());
     controller_states_handle_ = SimTK::Force::Custom(forces_, controller_states_);
   }
   if (model.lifts) {
+    // the composite's weight is the vessel force's (vessel_force.h): Simbody's gravity acts
+    // on the crane and lift bodies alone, and without them there is none (a gravity
+    // element that excludes every body still costs a sweep of them each evaluation)
+    gravity_ = SimTK::Force::Gravity(forces_, matter_, -SimTK::ZAxis, model.gravity);
+    gravity_.setDefaultBodyIsExcluded(hull_.getMobilizedBodyIndex(), true);
+    for (const auto& slot : item_slots_)
+      gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
+    for (const auto& slot : tank_slots_)
+      gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
     addCraneBodies(*model.lifts, matter_, hull_);
     vessel_force_->setCranes(model.lifts->cranes);
   }

@@ -1,6 +1,6 @@
-// Builds the Simbody model of a vessel: the hull as a Free body from Ground, Simbody's
-// gravity on the rigid masses, and one VesselForce carrying hydrostatics, damping, the
-// other loads and the added-mass correction.
+// Builds the Simbody model of a vessel: the hull as a Free body from Ground and one
+// VesselForce carrying the composite's weight, hydrostatics, damping, the other loads and
+// the added-mass correction (Simbody's gravity acts on the crane and lift bodies alone).
 //
 // Cargo items and ballast water are bodies of their own: one MobilizedBody::Weld slot on
 // the hull per item (frame at its centre of gravity) and per tank (frame at the tank
@@ -109,6 +109,7 @@ class ShipSystem {
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
+  // Simbody's gravity, on the crane and lift bodies only (empty without them)
   SimTK::Force::Gravity gravity_;
   SimTK::MobilizedBody::Free hull_;
   VesselForce* vessel_force_;  // owned by force_guard_

@@ -57,9 +57,7 @@ HullMotion interpolateMotion(const Knot& a, const Knot& b, double t) {
   return motion;
 }
 
-double heelOf(const HullMotion& motion) {
-  return rollPitchYawFromRotation(toSimTKRotation(motion.R_WB))[0];
-}
+double heelOf(const HullMotion& motion) { return rollPitchYawFromRotation(motion.R_WB)[0]; }
 
 double findHeelCrossing(const Knot& a, const Knot& b, double limit) {
   double low = a.t, high = b.t;

@@ -25,7 +25,7 @@ StepStop StepStopCheck::check(const Knot& previous, const Knot& current, long st
     setNotFinite(previous, &found);
     return found;
   }
-  const Vector3 rpy = rollPitchYawFromRotation(toSimTKRotation(found.motion.R_WB));
+  const Vector3 rpy = rollPitchYawFromRotation(found.motion.R_WB);
   const bool capsized = std::abs(rpy[0]) > options_.capsize_heel;
   if (!capsized) updateExtremes(found.motion, rpy, current.t, extremes);
   if (capsized) {

@@ -35,6 +35,22 @@ TEST(Conventions, RollPitchYawRoundTrip) {
   EXPECT_NEAR(rpy[2], yaw, 1e-14);
 }
 
+TEST(Conventions, RollPitchYawOfAnEigenRotationMatchesThatOfSimbodys) {
+  // the angles straight from an orthonormal R_WB (no re-orthonormalisation) against the
+  // angles that built it, over heels beyond a capsize and every heading
+  for (const double roll : {-2.5, -0.7, 0.0, 0.05, 1.2, 3.0}) {
+    for (const double pitch : {-1.4, -0.1, 0.0, 0.3, 1.5}) {
+      for (const double yaw : {-3.1, -1.0, 0.0, 0.4, 2.9}) {
+        const Matrix3 R_WB = toEigen(rotationFromRollPitchYaw(roll, pitch, yaw));
+        const Vector3 rpy = rollPitchYawFromRotation(R_WB);
+        EXPECT_NEAR(rpy[0], roll, 1e-13) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(rpy[1], pitch, 1e-13) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(rpy[2], yaw, 1e-13) << roll << " " << pitch << " " << yaw;
+      }
+    }
+  }
+}
+
 TEST(Conventions, LoadAndSpeedConversionsInvert) {
   const SimTK::Rotation R_WB = rotationFromRollPitchYaw(0.1, 0.2, 0.3);
   Vector6 tau;
