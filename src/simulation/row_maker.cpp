@@ -33,6 +33,35 @@ RowMaker::RowMaker(const ShipSystem& ship, bool record_energy)
     x_fwd_ = std::max(x_fwd_, vertex.x());
     x_aft_ = std::min(x_aft_, vertex.x());
   }
+  const VesselModel& model = ship_.getModel();
+  if (model.cargo) plan_events_ = model.cargo->getEventTimes(SimTK::Infinity);
+}
+
+// the last row's loading while nothing in the plan happens between its time and t: no
+// event (an item placed or lifted at once, a hand-over or transfer starting or ending) and
+// no change in between (a hand-over, a transfer, controlled pumps); cranes move, and are
+// not kept
+const RowMaker::Loading& RowMaker::loadingAt(double t) const {
+  const VesselModel& model = ship_.getModel();
+  if (last_loading_ && !model.lifts) {
+    const double lo = std::min(t, last_loading_->time), hi = std::max(t, last_loading_->time);
+    const auto event = std::lower_bound(plan_events_.begin(), plan_events_.end(), lo);
+    const bool holds = lo == hi || ((event == plan_events_.end() || *event > hi) &&
+                                    !(model.cargo && model.cargo->changesBetween(lo, hi)));
+    if (holds) return *last_loading_;
+  }
+  Loading loading{
+      t, model.cargo ? model.cargo->calcMassProperties(model.lightship, t) : model.lightship, 0.0,
+      0.0, 0};
+  if (model.lifts) loading.mass = addCraneMasses(*model.lifts, loading.mass, t);
+  if (model.cargo) {
+    loading.free_surface_correction = model.cargo->calcFreeSurfaceMoment(t) / loading.mass.mass;
+    loading.hook_load = model.cargo->calcHookLoad(t, model.gravity);
+    for (const auto& item : model.cargo->getItems()) {
+      loading.items_on_board += CargoPlan::isAttached(item, t) ? 1 : 0;
+    }
+  }
+  return last_loading_.emplace(loading);
 }
 
 double RowMaker::deepestDraft(const HullMotion& motion) const {
@@ -56,16 +85,11 @@ OutputRow RowMaker::make(const HullMotion& motion, const SimTK::State* state,
   if (!(parts & (kRowLoading | kRowHydrostatics))) return row;
   if (record_energy_ && state != nullptr) row.energy = ship_.calcTotalEnergy(*state);
 
-  row.mass =
-      model.cargo ? model.cargo->calcMassProperties(model.lightship, row.time) : model.lightship;
-  if (model.lifts) row.mass = addCraneMasses(*model.lifts, row.mass, row.time);
-  if (model.cargo) {
-    row.free_surface_correction = model.cargo->calcFreeSurfaceMoment(row.time) / row.mass.mass;
-    row.hook_load = model.cargo->calcHookLoad(row.time, model.gravity);
-    for (const auto& item : model.cargo->getItems()) {
-      row.items_on_board += CargoPlan::isAttached(item, row.time) ? 1 : 0;
-    }
-  }
+  const Loading& loading = loadingAt(row.time);
+  row.mass = loading.mass;
+  row.free_surface_correction = loading.free_surface_correction;
+  row.hook_load = loading.hook_load;
+  row.items_on_board = loading.items_on_board;
   if (!(parts & kRowHydrostatics)) return row;
   const SubmergedProperties submerged = hydrostatics_.calcSubmerged(motion);
   row.submerged_volume = submerged.volume;

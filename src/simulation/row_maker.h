@@ -3,6 +3,9 @@
 // controllers' held values).
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include <Simbody.h>
 #include <Eigen/Dense>
 
@@ -38,6 +41,19 @@ class RowMaker {
   const HydrostaticLoad& hydrostatics_;
   double x_fwd_ = -1e300, x_aft_ = 1e300;  // m, ends of the hull in B
   bool record_energy_;
+
+  // the loading condition of a row, a function of time alone
+  struct Loading {
+    double time;  // s
+    MassProperties mass;
+    double free_surface_correction, hook_load;
+    int items_on_board;
+  };
+  std::vector<double> plan_events_;  // s, CargoPlan::getEventTimes, sorted
+  // the last row's (rows come one at a time, from the run's thread): most rows fall where
+  // the plan holds still, and a row's loading costs more than its angles
+  mutable std::optional<Loading> last_loading_;
+  const Loading& loadingAt(double t) const;
 };
 
 }  // namespace shipmotion
