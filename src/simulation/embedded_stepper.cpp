@@ -23,10 +23,6 @@ double relativeRms(const Eigen::VectorXd& v, const SimTK::Vector& x, const SimTK
   return std::sqrt(sum / static_cast<double>(v.size()));
 }
 
-}  // namespace
-
-namespace {
-
 const SimTK::SimbodyMatterSubsystem* findUnconstrainedMatter(const SimTK::System& system) {
   if (!SimTK::MultibodySystem::isInstanceOf(system)) return nullptr;
   const SimTK::SimbodyMatterSubsystem& matter =

@@ -213,17 +213,27 @@ TEST(Simulator, UndampedRollConservesEnergyWithAddedMass) {
   EXPECT_LT(drift_10, 0.1 * drift_8);
 }
 
-TEST(Simulator, StopsCleanlyOnCapsize) {
-  // G far above the metacentre (GM = -4.8 m): no angle of loll, the hull rolls over
+// G far above the metacentre (GM = -4.8 m): no angle of loll, from 1 deg the hull rolls
+// over and the run stops at 60 deg
+testing::BoxBarge capsizingBarge() {
   testing::BoxBarge box;
   box.KG = 14.0;
-  ShipSystem ship(box.model());
+  return box;
+}
+SimulationOptions capsizeOptions(const testing::BoxBarge& box) {
   SimulationOptions options;
   options.initial_pose = box.equilibrium();
   options.initial_pose.R_WB = toEigen(rotationFromRollPitchYaw(degToRad(1.0), 0, 0));
   options.duration = 200;
   options.output_interval = 0.5;
   options.capsize_heel = degToRad(60);
+  return options;
+}
+
+TEST(Simulator, StopsCleanlyOnCapsize) {
+  const testing::BoxBarge box = capsizingBarge();
+  ShipSystem ship(box.model());
+  const SimulationOptions options = capsizeOptions(box);
   const SimulationResult result = simulate(ship, options);
   EXPECT_EQ(result.stop_reason, StopReason::kCapsize);
   EXPECT_NE(result.stop_message.find("capsized"), std::string::npos);
@@ -235,15 +245,9 @@ TEST(Simulator, StopsCleanlyOnCapsize) {
 // first row, the last one observed and the stop row after it, from the same run as one
 // that keeps them all, with the same count and extremes
 TEST(Simulator, RowsNotKeptLeaveTheFirstTheLastObservedAndTheStopRow) {
-  testing::BoxBarge box;
-  box.KG = 14.0;  // capsizes, as above: a stop row the observer is not shown
+  const testing::BoxBarge box = capsizingBarge();  // a stop row the observer is not shown
   ShipSystem ship(box.model());
-  SimulationOptions options;
-  options.initial_pose = box.equilibrium();
-  options.initial_pose.R_WB = toEigen(rotationFromRollPitchYaw(degToRad(1.0), 0, 0));
-  options.duration = 200;
-  options.output_interval = 0.5;
-  options.capsize_heel = degToRad(60);
+  SimulationOptions options = capsizeOptions(box);
   std::vector<double> observed;
   options.observer = [&observed](const OutputRow& row) {
     observed.push_back(row.time);
