@@ -6,8 +6,8 @@
 // setRigidMassProperties) + f_A. The composite's weight is applied here, at its centre, and
 // the composite's bodies are excluded from Simbody's gravity element (ShipSystem), which
 // looked up each body's mass and pose at every evaluation (3.4 % of the instructions of
-// bench/loading_1h.yaml with integrator auto) and still weighs the other bodies: the ship's
-// cranes and the loads on the wires.
+// bench/loading_1h.yaml with integrator auto) and now exists only to weigh the other bodies:
+// the ship's cranes and the loads on the wires.
 //
 // A ship's crane's own mass rides on the hull on a body of its own whose position in B is
 // prescribed (src/simulation/crane_body.h): it is in neither the composite nor the loads, yet

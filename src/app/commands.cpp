@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "src/core/json.h"
 #include "src/core/output_files.h"
@@ -99,8 +101,11 @@ void observeRows(ScenarioModel& model, const RunOptions& options, ProgressBar& b
 // result's rows, whether it keeps every row or not), then the rename
 void finishTimeSeries(RowSink& sink, const SimulationResult& result) {
   if (!sink.error.empty()) throw std::runtime_error(sink.error);
-  const long unseen = result.row_count - sink.series.getRowCount();
-  for (size_t i = result.rows.size() - unseen; i < result.rows.size(); ++i)
+  const long unseen = result.row_count - static_cast<long>(sink.series.getRowCount());
+  if (unseen < 0 || unseen > static_cast<long>(result.rows.size()))
+    throw std::logic_error("timeseries.csv: " + std::to_string(unseen) + " rows not written, of " +
+                           std::to_string(result.rows.size()) + " kept");
+  for (size_t i = result.rows.size() - static_cast<size_t>(unseen); i < result.rows.size(); ++i)
     sink.series.addRow(result.rows[i]);
   sink.series.commit();
 }

@@ -56,14 +56,9 @@ RunFacts collectRunFacts(const RunRecord& run) {
   facts.max_heel_time = run.result.extremes.heel.time;
   facts.final_heel_deg = radToDeg(rows.back().eta[kRoll]);
   double lo = rows.back().eta[kRoll], hi = lo;
-  facts.min_gm_m = rows.front().GM_T - rows.front().free_surface_correction;
-  facts.min_gm_time = rows.front().time;
+  facts.min_gm_m = run.result.extremes.min_gm_t_fluid.value;
+  facts.min_gm_time = run.result.extremes.min_gm_t_fluid.time;
   for (const OutputRow& r : rows) {
-    const double gm = r.GM_T - r.free_surface_correction;
-    if (gm < facts.min_gm_m) {
-      facts.min_gm_m = gm;
-      facts.min_gm_time = r.time;
-    }
     if (r.time >= 0.9 * t_end) {
       lo = std::min(lo, r.eta[kRoll]);
       hi = std::max(hi, r.eta[kRoll]);

@@ -116,9 +116,11 @@ void EmbeddedStepper::step(double t_max) {
       }
       state_.updY() = toSimTKVector(y1);
       state_.updTime() = landing ? t_max : t0 + h;
-      // the quaternion back to unit length; with constraints, q back onto them as well
+      // the prescribed q (a crane's slewing boom, a locked load) set, and the quaternion
+      // back to unit length; with constraints, q back onto them as well
       if (unconstrained_matter_) {
         system_.realize(state_, SimTK::Stage::Time);
+        system_.prescribeQ(state_);
         unconstrained_matter_->normalizeQuaternions(state_);
       } else {
         system_.projectQ(state_, 0.1 * accuracy_);

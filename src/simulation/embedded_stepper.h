@@ -16,8 +16,9 @@
 // The error norm is Simbody's (AbstractIntegratorRep): the RMS of the q errors scaled by
 // N Wu N+, and of the u and z errors by their weights, relative above one unit; a step is
 // accepted when the largest of the three is at most the accuracy. After an accepted step the
-// quaternions are normalized (System::projectQ where there are constraints, which also puts
-// q back onto them; without, SimbodyMatterSubsystem::normalizeQuaternions, which spares
+// prescribed q take their values at the new time and the quaternions are normalized
+// (System::projectQ where there are constraints, which also puts q back onto them; without,
+// System::prescribeQ and SimbodyMatterSubsystem::normalizeQuaternions, which spare
 // projectQ's two Position realizations), the new state is realized (the next step's
 // first derivative), and the auto-update discrete variables (the convolution's history)
 // advance, as with Simbody's integrators.

@@ -32,7 +32,7 @@ struct SimulationOptions {
   // every row in SimulationResult::rows (the report and the comparisons read them). false,
   // for a caller that takes the rows from `observer` as they come (timeseries.csv): only
   // the first row, the last one observed and any after it (a stop row) are kept, so that
-  // the memory does not grow with the run
+  // the memory does not grow with the run (without an observer every row is kept)
   bool keep_rows = true;
   // called with every row once it is recorded (progress, Ctrl-C); returning false stops
   // the run cleanly with StopReason::kStoppedByCaller. May be empty.

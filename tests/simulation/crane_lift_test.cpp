@@ -127,7 +127,8 @@ TEST(CraneLift, QuasiStaticHeelIsThatOfTheWeightAtTheBoomTip) {
 // settled mean against the exact equilibrium with the load's weight at the tip and the
 // crane's 40 t at its G; the windows span several swing periods (7 s), so the small swing
 // left by the start and the slew averages out: 0.05 deg as the quasi-static test.
-void checkSlewThrough90Deg(const Vector6& added_mass_G) {
+void checkSlewThrough90Deg(const Vector6& added_mass_G,
+                           const std::string& integrator = "rk_merson") {
   const BoxBarge box;
   const ShipCrane crane = deckCrane(0.0, 90.0, 60.0, 60.0);
   ShipSystem ship(craneBarge(box, crane, craneLoad(0.0, 0.0), true, added_mass_G));
@@ -142,6 +143,7 @@ void checkSlewThrough90Deg(const Vector6& added_mass_G) {
       Vector3(0.0, 0.0, -(box.mass() + crane.mass + kLoadMass) / (box.rho * box.L * box.B));
   options.duration = 300.0;
   options.output_interval = 0.5;
+  options.integrator = integrator;
   const SimulationResult result = simulate(ship, options);
   ASSERT_EQ(result.stop_reason, StopReason::kCompleted) << result.stop_message;
   const Attitude measured_before = meanAttitude(result.rows, 30.0, 58.0);
@@ -157,6 +159,12 @@ void checkSlewThrough90Deg(const Vector6& added_mass_G) {
 
 TEST(CraneLift, SlewingTheLoadedBoomThrough90DegMovesTheHeelAndTrimWithTheTip) {
   checkSlewThrough90Deg(Vector6::Zero());
+}
+
+TEST(CraneLift, SlewingUnderIntegratorAutoMovesTheHeelAndTrimWithTheTip) {
+  // auto's own steppers hold the boom on its prescribed slew too (System::prescribeQ after
+  // each step, as Simbody's integrators do)
+  checkSlewThrough90Deg(Vector6::Zero(), "auto");
 }
 
 TEST(CraneLift, SlewingWithAddedMassSettlesAtTheSameEquilibria) {
