@@ -29,7 +29,10 @@ namespace shipmotion {
 
 class CsvNumberWriter {
  public:
-  static constexpr size_t kChunkRows = 256;
+  // small blocks: the few buffers in flight are reused, where blocks of 256 rows (72 KiB at
+  // the 35 columns of a cargo run) took fresh pages, each a page fault of several
+  // microseconds on the 2-core VM (bench/compare_with_scipy.sh: 1 ms of a 52 ms run)
+  static constexpr size_t kChunkRows = 32;
   static constexpr size_t kQueuedChunks = 4;
 
   // the header line (with its "\n") is written at once

@@ -135,9 +135,9 @@ ShipSystem::ShipSystem(const VesselModel& model)
       item_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(item.properties.p_BG)), empty_slot,
                                SimTK::Transform());
     }
-    for (const auto& tank : model.cargo->getTanks()) {
-      tank_slots_.emplace_back(hull_, SimTK::Transform(toSimTK(tank.centre)), empty_slot,
-                               SimTK::Transform());
+    if (!model.cargo->getTanks().empty()) {
+      ballast_slot_ =
+          SimTK::MobilizedBody::Weld(hull_, SimTK::Transform(), empty_slot, SimTK::Transform());
     }
     cargo_load_ = std::make_shared<CargoLoad>(model.cargo, model.gravity);
     vessel_force_->addLoad(cargo_load_);
@@ -155,8 +155,8 @@ ShipSystem::ShipSystem(const VesselModel& model)
     gravity_.setDefaultBodyIsExcluded(hull_.getMobilizedBodyIndex(), true);
     for (const auto& slot : item_slots_)
       gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
-    for (const auto& slot : tank_slots_)
-      gravity_.setDefaultBodyIsExcluded(slot.getMobilizedBodyIndex(), true);
+    if (!ballast_slot_.isEmptyHandle())
+      gravity_.setDefaultBodyIsExcluded(ballast_slot_.getMobilizedBodyIndex(), true);
     addCraneBodies(*model.lifts, matter_, hull_);
     vessel_force_->setCranes(model.lifts->cranes);
   }
@@ -181,13 +181,23 @@ void ShipSystem::setSlotMasses(double t) {
     item_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
   }
   cargo_load_->setItemsInSlots(std::move(items_in_slots));
-  std::vector<MassProperties> folded(tank_slots_.size());
-  for (size_t i = 0; i < tank_slots_.size(); ++i) {
-    const int tank = static_cast<int>(i);
-    folded[i] = plan.calcTankWater(tank, plan.getTankVolume(tank, t));
-    MassProperties in_slot = folded[i];  // about the slot frame at the tank centre
-    in_slot.p_BG -= plan.getTanks()[i].centre;
-    tank_slots_[i].setDefaultMassProperties(toSimbodyMassProperties(in_slot));
+  // the water of every tank in the one ballast slot, whose frame is the hull's: the sum of
+  // the tanks' masses, first moments and inertias about Bo
+  std::vector<MassProperties> folded(plan.getTanks().size());
+  double water_mass = 0.0;
+  SimTK::Vec3 first_moment(0);
+  SimTK::Inertia water_inertia(0);
+  for (size_t i = 0; i < folded.size(); ++i) {
+    folded[i] = plan.calcTankWater(static_cast<int>(i), plan.getTankVolume(static_cast<int>(i), t));
+    const SimTK::MassProperties water = toSimbodyMassProperties(folded[i]);
+    water_mass += water.getMass();
+    first_moment += water.getMass() * water.getMassCenter();
+    water_inertia += water.getInertia();
+  }
+  if (!ballast_slot_.isEmptyHandle()) {
+    const SimTK::Vec3 centre = water_mass > 0.0 ? first_moment / water_mass : SimTK::Vec3(0);
+    ballast_slot_.setDefaultMassProperties(
+        SimTK::MassProperties(water_mass, centre, water_inertia));
   }
   cargo_load_->setFoldedWater(std::move(folded));
   vessel_force_->setRigidMassProperties(plan.calcMassProperties(model_.lightship, t));

@@ -3,13 +3,14 @@
 // the added-mass correction (Simbody's gravity acts on the crane and lift bodies alone).
 //
 // Cargo items and ballast water are bodies of their own: one MobilizedBody::Weld slot on
-// the hull per item (frame at its centre of gravity) and per tank (frame at the tank
-// centre). Simbody fixes mass properties at Topology stage, so the cargo plan is applied
-// at events: the slots' masses are set (an item's whole mass from the start of its load
-// hand-over to the end of its unload hand-over, CargoPlan::isAttached, CargoLoad carrying the
-// crane's share meanwhile; zero otherwise), the topology realized again and the state
-// (t, q, u, z) carried over. Velocities are unchanged, as the
-// item arrives moving with the hull (m dv/dt = F).
+// the hull per item (frame at its centre of gravity) and one for the water of every tank
+// (frame at the hull's: a body per tank would cost each force evaluation 0.45 us more, and
+// ships have tens of tanks). Simbody fixes mass properties at Topology stage, so the cargo
+// plan is applied at events: the slots' masses are set (an item's whole mass from the start
+// of its load hand-over to the end of its unload hand-over, CargoPlan::isAttached, CargoLoad
+// carrying the crane's share meanwhile; zero otherwise; the water as folded then), the
+// topology realized again and the state (t, q, u, z) carried over. Velocities are
+// unchanged, as the item arrives moving with the hull (m dv/dt = F).
 #pragma once
 
 #include <atomic>
@@ -116,7 +117,7 @@ class ShipSystem {
   ForceGuard* force_guard_;    // owned by the Force::Custom below
   SimTK::Force::Custom vessel_force_handle_;
   std::vector<SimTK::MobilizedBody::Weld> item_slots_;
-  std::vector<SimTK::MobilizedBody::Weld> tank_slots_;
+  SimTK::MobilizedBody::Weld ballast_slot_;  // every tank's water; empty without tanks
   std::shared_ptr<CargoLoad> cargo_load_;
   ControllerStateHolder* controller_states_ = nullptr;  // owned by the handle below
   SimTK::Force::Custom controller_states_handle_;
