@@ -48,15 +48,27 @@ inline Matrix3 toEigen(const SimTK::Mat33& m) {
   return out;
 }
 inline Matrix3 toEigen(const SimTK::Rotation& R) { return toEigen(R.asMat33()); }
-// a State's vectors (q, u, y and their derivatives), element for element
+// a State's vectors (q, u, y and their derivatives), element for element: one copy of a
+// contiguous block (as a State's are), where SimTK::Vector's operator[] is a call into
+// SimTKcommon per element
 inline Eigen::VectorXd toEigenVector(const SimTK::Vector& v) {
+  if (v.hasContiguousData())
+    return Eigen::Map<const Eigen::VectorXd>(v.getContiguousScalarData(), v.size());
   Eigen::VectorXd out(v.size());
   for (int i = 0; i < v.size(); ++i) out[i] = v[i];
   return out;
 }
+// `to` (of v's size) takes v's values
+inline void copyToSimTKVector(const Eigen::VectorXd& v, SimTK::Vector& to) {
+  if (to.hasContiguousData()) {
+    Eigen::Map<Eigen::VectorXd>(to.updContiguousScalarData(), to.size()) = v;
+    return;
+  }
+  for (int i = 0; i < to.size(); ++i) to[i] = v[i];
+}
 inline SimTK::Vector toSimTKVector(const Eigen::VectorXd& v) {
   SimTK::Vector out(static_cast<int>(v.size()));
-  for (int i = 0; i < out.size(); ++i) out[i] = v[i];
+  copyToSimTKVector(v, out);
   return out;
 }
 // R must be orthonormal (as every R_WB here is); re-orthonormalised to round-off.

@@ -56,8 +56,10 @@ Eigen::VectorXd EmbeddedStepper::derivatives(const SimTK::State& state) {
 }
 
 Eigen::VectorXd EmbeddedStepper::stage(double t, const Eigen::VectorXd& y) {
-  state_.updY() = toSimTKVector(y);
-  state_.updTime() = t;
+  copyToSimTKVector(y, state_.updY());
+  // a stage at the time of the one before (RK-Merson's k3 and k2; a step's end and its last
+  // stage) keeps the Time stage realized: what is realized there depends on t alone
+  if (state_.getTime() != t) state_.updTime() = t;
   return derivatives(state_);
 }
 
@@ -114,8 +116,8 @@ void EmbeddedStepper::step(double t_max) {
         }
         continue;
       }
-      state_.updY() = toSimTKVector(y1);
-      state_.updTime() = landing ? t_max : t0 + h;
+      copyToSimTKVector(y1, state_.updY());
+      if (const double t1 = landing ? t_max : t0 + h; state_.getTime() != t1) state_.updTime() = t1;
       // the prescribed q (a crane's slewing boom, a locked load) set, and the quaternion
       // back to unit length; with constraints, q back onto them as well
       if (unconstrained_matter_) {

@@ -69,5 +69,23 @@ TEST(Conventions, SkewIsCrossProduct) {
   EXPECT_NEAR((skew(a) * b - a.cross(b)).norm(), 0.0, 1e-14);
 }
 
+TEST(Conventions, VectorConversionsCopyEveryElementOfContiguousAndStridedVectors) {
+  SimTK::Matrix m(2, 3);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = 10 * i + j;
+  const SimTK::Vector column = m.col(2);  // contiguous
+  EXPECT_EQ(toEigenVector(column), Eigen::Vector2d(2, 12));
+  SimTK::VectorView row = m.updRow(1).updTranspose();  // a stride of 2
+  ASSERT_FALSE(row.hasContiguousData());
+  EXPECT_EQ(toEigenVector(row), Eigen::Vector3d(10, 11, 12));
+  copyToSimTKVector(Eigen::Vector3d(-1, -2, -3), row);
+  EXPECT_EQ(m(1, 0), -1);
+  EXPECT_EQ(m(1, 2), -3);
+  EXPECT_EQ(m(0, 1), 1);  // the other row untouched
+  const SimTK::Vector back = toSimTKVector(Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(back[0], 4);
+  EXPECT_EQ(back[2], 6);
+}
+
 }  // namespace
 }  // namespace shipmotion
