@@ -59,7 +59,7 @@ inline Eigen::VectorXd toEigenVector(const SimTK::Vector& v) {
   return out;
 }
 // `to` (of v's size) takes v's values
-inline void copyToSimTKVector(const Eigen::VectorXd& v, SimTK::Vector& to) {
+inline void copyToSimTKVector(const Eigen::Ref<const Eigen::VectorXd>& v, SimTK::Vector& to) {
   if (to.hasContiguousData()) {
     Eigen::Map<Eigen::VectorXd>(to.updContiguousScalarData(), to.size()) = v;
     return;

@@ -12,8 +12,10 @@ namespace shipmotion {
 namespace {
 
 // RMS of v_i s_i, s_i = min(w_i, 1/|x_i|): relative above one unit (Simbody's scaling of u, z)
-double relativeRms(const Eigen::VectorXd& v, const SimTK::Vector& x, const SimTK::Vector& w) {
+template <typename V, typename X>
+double relativeRms(const V& v, const X& x, const SimTK::Vector& weights) {
   if (v.size() == 0) return 0.0;
+  const Eigen::VectorXd w = toEigenVector(weights);
   double sum = 0.0;
   for (int i = 0; i < v.size(); ++i) {
     const double xi = std::abs(x[i]);
@@ -63,21 +65,23 @@ Eigen::VectorXd EmbeddedStepper::stage(double t, const Eigen::VectorXd& y) {
   return derivatives(state_);
 }
 
-double EmbeddedStepper::errorNorm(const Eigen::VectorXd& error, const SimTK::Vector& u0,
-                                  const SimTK::Vector& z0) const {
+double EmbeddedStepper::errorNorm(const Eigen::VectorXd& error, const Eigen::VectorXd& y0) const {
   const int nq = state_.getNQ(), nu = state_.getNU(), nz = state_.getNZ();
   // q: |N Wu pinv(N) dq|_RMS, absolute (AbstractIntegratorRep::scaleDQ)
   double q_norm = 0.0;
   if (nq > 0) {
-    SimTK::Vector dq = toSimTKVector(error.head(nq));
-    SimTK::Vector du(nu), dq_weighted(nq);
-    system_.multiplyByNPInv(state_, dq, du);
-    du.rowScaleInPlace(state_.getUWeights());
-    system_.multiplyByN(state_, du, dq_weighted);
-    q_norm = dq_weighted.normRMS();
+    dq_.resize(nq);
+    du_.resize(nu);
+    dq_weighted_.resize(nq);
+    copyToSimTKVector(error.head(nq), dq_);
+    system_.multiplyByNPInv(state_, dq_, du_);
+    du_.rowScaleInPlace(state_.getUWeights());
+    system_.multiplyByN(state_, du_, dq_weighted_);
+    q_norm = dq_weighted_.normRMS();
   }
-  const double u_norm = relativeRms(error.segment(nq, nu), u0, state_.getUWeights());
-  const double z_norm = relativeRms(error.tail(nz), z0, state_.getZWeights());
+  const double u_norm =
+      relativeRms(error.segment(nq, nu), y0.segment(nq, nu), state_.getUWeights());
+  const double z_norm = relativeRms(error.tail(nz), y0.tail(nz), state_.getZWeights());
   return std::max({q_norm, u_norm, z_norm});
 }
 
@@ -86,14 +90,12 @@ void EmbeddedStepper::step(double t_max) {
   if (!(t_max > t0)) {
     SimTK_THROW1(SimTK::Exception::Cant, "a step needs t_max > t");
   }
-  const SimTK::Vector y0_simtk = state_.getY();
-  const SimTK::Vector u0 = state_.getU(), z0 = state_.getZ();  // the error's relative scales
-  const Eigen::VectorXd y0 = toEigenVector(y0_simtk);
+  const Eigen::VectorXd y0 = toEigenVector(state_.getY());  // also the error's scales
   const Eigen::VectorXd f0 = derivatives(state_);
   // the stages are evaluated on state_ itself: its discrete variables are those of the
   // step's start (a history that advances only with accepted steps, RadiationConvolutionForce)
   const auto restore = [&] {
-    state_.updY() = y0_simtk;
+    copyToSimTKVector(y0, state_.updY());
     state_.updTime() = t0;
   };
   Eigen::VectorXd y1, error;
@@ -104,7 +106,7 @@ void EmbeddedStepper::step(double t_max) {
       const double h = landing ? t_max - t0 : step_;
       attempt(t0, h, y0, f0, &y1, &error);
       // a non-finite estimate (a trial state the loads cannot take) is a failed attempt
-      const double norm = errorNorm(error, u0, z0) / accuracy_;
+      const double norm = errorNorm(error, y0) / accuracy_;
       const double next = nextStep(h, norm);
       if (!(norm <= 1.0)) {
         ++failures_;

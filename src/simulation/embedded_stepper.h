@@ -81,9 +81,10 @@ class EmbeddedStepper {
   long realizations_ = 0;
   long failures_ = 0;
 
-  // Simbody's norm of `error`, u and z scaled relative to their values u0, z0 above one unit
-  double errorNorm(const Eigen::VectorXd& error, const SimTK::Vector& u0,
-                   const SimTK::Vector& z0) const;
+  // Simbody's norm of `error`, u and z scaled relative to their values in y0 (the step's
+  // start) above one unit
+  double errorNorm(const Eigen::VectorXd& error, const Eigen::VectorXd& y0) const;
+  mutable SimTK::Vector dq_, du_, dq_weighted_;  // errorNorm's, kept for their storage
 };
 
 }  // namespace shipmotion
