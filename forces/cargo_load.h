@@ -28,7 +28,7 @@ class CargoLoad : public HullLoad {
   // while a hand-over or a transfer runs
   bool variesWithTime(double t0, double t1) const override { return plan_->changesBetween(t0, t1); }
 
-  // the water each tank's slot carries from now on (mass properties in B).
+  // the water of each tank that the ballast slot carries from now on (mass properties in B).
   void setFoldedWater(std::vector<MassProperties> folded) { folded_water_ = std::move(folded); }
   // whether each item's slot carries it from now on (in the plan's order)
   void setItemsInSlots(std::vector<bool> in_slots) { items_in_slots_ = std::move(in_slots); }

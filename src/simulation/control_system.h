@@ -6,7 +6,7 @@
 //   (zero-order hold).
 // - Pumps reuse the cargo plan's ballast machinery: their flows go into a PumpSchedule that
 //   the plan reads (piecewise-constant flows, tank fills exact piecewise-linear in time,
-//   weight exact at every instant through CargoLoad, inertia folded into the tank slots every
+//   weight exact at every instant through CargoLoad, inertia folded into the ballast slot every
 //   fold interval while any pump exists). A pump stops exactly when its source runs dry or
 //   its target is full (an event between samples) with a warning, never making water
 //   negative; it does not restart against that tank.

@@ -60,7 +60,8 @@ Eigen::VectorXd EmbeddedStepper::derivatives(const SimTK::State& state) {
 Eigen::VectorXd EmbeddedStepper::stage(double t, const Eigen::VectorXd& y) {
   copyToSimTKVector(y, state_.updY());
   // a stage at the time of the one before (RK-Merson's k3 and k2; a step's end and its last
-  // stage) keeps the Time stage realized: what is realized there depends on t alone
+  // stage) keeps the Time stage realized: what is realized there depends on t and the
+  // discrete variables, which do not change within a step
   if (state_.getTime() != t) state_.updTime() = t;
   return derivatives(state_);
 }

@@ -263,7 +263,7 @@ TEST(CargoDynamics, OffCentreCraneHandOverHeelsQuasiStaticallyWithTheSupportedWe
 // the box with two wing tanks (y = +7 port, y = -7 starboard) and a transfer of `moved`
 // m^3 from port to starboard at 150 s, run to rest at 450 s
 TEST(CargoDynamics, TheVesselForceWeighsEveryBodyOnTheHullAsSimbodysGravityWould) {
-  // the hull and its cargo and tank slots are left out of Simbody's gravity element, and
+  // the hull and its cargo and ballast slots are left out of Simbody's gravity element, and
   // the vessel force applies the composite's weight at its centre (vessel_force.h): at every
   // loading condition that weight must be the sum of m g over those bodies at their own
   // centres, as Simbody's element would apply it (force and moment about Bo, in W), on a
