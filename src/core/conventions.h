@@ -18,6 +18,8 @@
 //   [w_WB; v_WBo] in Ground. This header holds the only conversions between the two.
 #pragma once
 
+#include <stdexcept>
+
 #include <SimTKcommon.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -58,8 +60,9 @@ inline Eigen::VectorXd toEigenVector(const SimTK::Vector& v) {
   for (int i = 0; i < v.size(); ++i) out[i] = v[i];
   return out;
 }
-// `to` (of v's size) takes v's values
+// `to` takes v's values; a bug (std::logic_error) unless it has v's size
 inline void copyToSimTKVector(const Eigen::Ref<const Eigen::VectorXd>& v, SimTK::Vector& to) {
+  if (v.size() != to.size()) throw std::logic_error("copyToSimTKVector: the sizes differ");
   if (to.hasContiguousData()) {
     Eigen::Map<Eigen::VectorXd>(to.updContiguousScalarData(), to.size()) = v;
     return;

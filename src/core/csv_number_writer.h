@@ -29,9 +29,11 @@ namespace shipmotion {
 
 class CsvNumberWriter {
  public:
-  // small blocks: the few buffers in flight are reused, where blocks of 256 rows (72 KiB at
+  // small blocks: the few buffers in flight are reused, where blocks of 256 rows (70 KiB at
   // the 35 columns of a cargo run) took fresh pages, each a page fault of several
-  // microseconds on the 2-core VM (bench/compare_with_scipy.sh: 1 ms of a 52 ms run)
+  // microseconds on the 2-core VM (bench/compare_with_scipy.sh: 1 ms of a 52 ms run). A file
+  // of a block or more starts the thread (of 256 rows or more before: a sweep's cases of
+  // 32-255 rows now pay its start, about 0.1 ms each)
   static constexpr size_t kChunkRows = 32;
   static constexpr size_t kQueuedChunks = 4;
 

@@ -13,9 +13,8 @@ namespace {
 
 // RMS of v_i s_i, s_i = min(w_i, 1/|x_i|): relative above one unit (Simbody's scaling of u, z)
 template <typename V, typename X>
-double relativeRms(const V& v, const X& x, const SimTK::Vector& weights) {
+double relativeRms(const V& v, const X& x, const SimTK::Vector& w) {
   if (v.size() == 0) return 0.0;
-  const Eigen::VectorXd w = toEigenVector(weights);
   double sum = 0.0;
   for (int i = 0; i < v.size(); ++i) {
     const double xi = std::abs(x[i]);
@@ -60,13 +59,15 @@ Eigen::VectorXd EmbeddedStepper::derivatives(const SimTK::State& state) {
 Eigen::VectorXd EmbeddedStepper::stage(double t, const Eigen::VectorXd& y) {
   copyToSimTKVector(y, state_.updY());
   // a stage at the time of the one before (RK-Merson's k3 and k2; a step's end and its last
-  // stage) keeps the Time stage realized: what is realized there depends on t and the
-  // discrete variables, which do not change within a step
+  // stage) keeps the Time stage realized: Simbody's Time stage (prescribed motion
+  // included) depends on t and the State's discrete variables, which do not change within a
+  // step, and no element of ours realizes anything at Time (none overrides realizeTime; one
+  // that reads data kept outside the State there would need updTime() here)
   if (state_.getTime() != t) state_.updTime() = t;
   return derivatives(state_);
 }
 
-double EmbeddedStepper::errorNorm(const Eigen::VectorXd& error, const Eigen::VectorXd& y0) const {
+double EmbeddedStepper::errorNorm(const Eigen::VectorXd& error, const Eigen::VectorXd& y0) {
   const int nq = state_.getNQ(), nu = state_.getNU(), nz = state_.getNZ();
   // q: |N Wu pinv(N) dq|_RMS, absolute (AbstractIntegratorRep::scaleDQ)
   double q_norm = 0.0;

@@ -83,8 +83,8 @@ class EmbeddedStepper {
 
   // Simbody's norm of `error`, u and z scaled relative to their values in y0 (the step's
   // start) above one unit
-  double errorNorm(const Eigen::VectorXd& error, const Eigen::VectorXd& y0) const;
-  mutable SimTK::Vector dq_, du_, dq_weighted_;  // errorNorm's, kept for their storage
+  double errorNorm(const Eigen::VectorXd& error, const Eigen::VectorXd& y0);
+  SimTK::Vector dq_, du_, dq_weighted_;  // errorNorm's, kept for their storage
 };
 
 }  // namespace shipmotion

@@ -192,7 +192,7 @@ void ShipSystem::setSlotMasses(double t) {
     const SimTK::MassProperties water = toSimbodyMassProperties(folded[i]);
     water_mass += water.getMass();
     first_moment += water.getMass() * water.getMassCenter();
-    water_inertia += water.getInertia();
+    water_inertia += water.calcInertia();
   }
   if (!ballast_slot_.isEmptyHandle()) {
     const SimTK::Vec3 centre = water_mass > 0.0 ? first_moment / water_mass : SimTK::Vec3(0);

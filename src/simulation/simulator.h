@@ -25,7 +25,7 @@ struct SimulationOptions {
   double capsize_heel = kPi / 2;         // rad: stop when |roll| exceeds it
   HullPose initial_pose;
   Vector6 initial_nu = Vector6::Zero();
-  // ballast water is folded into the tanks' rigid slots every fold_interval seconds while
+  // ballast water is folded into the ballast slot's rigid body every fold_interval seconds while
   // it flows (the weight is exact at every instant; the inertia lags by at most one interval)
   double ballast_fold_interval = 10.0;  // s, > 0
   bool record_energy = false;           // fill OutputRow::energy (costs one force evaluation a row)

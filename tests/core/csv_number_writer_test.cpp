@@ -79,7 +79,7 @@ TEST(CsvNumberWriter, AWriteThatFailsOnItsThreadIsThrownToTheCaller) {
   // a full disk without root, as in output_files_test: RLIMIT_FSIZE in a child process makes
   // write(2) fail (EFBIG) beyond 64 KiB, about 2,000 rows in (32 bytes a row); the child
   // reports by exit status whether add() threw the error naming the file within the blocks
-  // the thread can be behind (the queue's 4, the one it writes, the one being filled: 1,536
+  // the thread can be behind (the queue's 4, the one it writes, the one being filled: 192
   // rows), so the run stops there, and not commit() at the end of 50,000 rows
   const std::string path = freshPath("file_size_limit");
   const pid_t child = fork();

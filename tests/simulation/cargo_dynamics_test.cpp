@@ -304,6 +304,43 @@ TEST(CargoDynamics, TheVesselForceWeighsEveryBodyOnTheHullAsSimbodysGravityWould
   }
 }
 
+// the Simbody bodies on the hull (the hull, the items' slots, the ballast slot with every
+// tank's water) carry the plan's composite: its mass, centre and whole inertia about Bo,
+// products included, which the vessel force's added-mass correction takes as the rigid
+// body's; two tanks off the centreline at different heights, one filling from the other
+TEST(CargoDynamics, TheBodiesOnTheHullCarryThePlansCompositeMassProperties) {
+  const BoxBarge box;
+  const BallastTank fore{"fore_port", Vector3(30, 6, 2), Vector3(10, 4, 4), 100.0, 1025.0};
+  const BallastTank aft{"aft_starboard", Vector3(-25, -7, 3), Vector3(8, 5, 3), 30.0, 1025.0};
+  const auto plan = std::make_shared<CargoPlan>(
+      std::vector<CargoItem>{deckItem("a", 5e4, Vector3(-20, 4, 11), 10.0, 5.0),
+                             deckItem("b", 8e4, Vector3(15, -3, 12), 1e6, 5.0)},
+      std::vector<BallastTank>{fore, aft},
+      std::vector<BallastTransfer>{BallastTransfer{0, 1, 20.0, 40.0, 0.5}});
+  const VesselModel model = dampedBarge(box, plan);
+  ShipSystem ship(model);
+  for (const double t : {0.0, 12.0, 50.0, 200.0}) {
+    SimTK::State state = ship.makeState(HullPose());  // B on W: Ground's axes are the hull's
+    state.setTime(t);
+    state = ship.applyCargoPlan(state);
+    ship.getSystem().realize(state, SimTK::Stage::Position);
+    const SimTK::MassProperties bodies = ship.getMatter().calcSystemMassPropertiesInGround(state);
+    const SimTK::MassProperties expected =
+        toSimbodyMassProperties(plan->calcMassProperties(model.lightship, t));
+    const double mass = expected.getMass();
+    EXPECT_NEAR(bodies.getMass(), mass, 1e-12 * mass) << t;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(bodies.getMassCenter()[k], expected.getMassCenter()[k], 1e-12 * box.L) << t;
+    }
+    const SimTK::Mat33 I = bodies.calcInertia().toMat33();
+    const SimTK::Mat33 I_expected = expected.calcInertia().toMat33();
+    const double scale = I_expected(2, 2);  // the largest moment
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(I(i, j), I_expected(i, j), 1e-12 * scale) << t;
+    }
+  }
+}
+
 SimulationResult runWingTransfer(const BoxBarge& box, double fill_port, double fill_starboard,
                                  double moved, std::vector<CargoItem> items) {
   const Vector3 size(10, 4, 4);
